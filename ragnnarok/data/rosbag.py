@@ -1,0 +1,151 @@
+"""ROS 1 / ROS 2 bag reader (through the ``rosbags`` package) for TI radar point clouds and IMU.
+
+One frame per radar ``PointCloud2`` message (fields ``x, y, z`` and optionally
+``intensity`` and ``velocity``): detections ``[x, y, z, v_radial, snr]`` in the
+radar frame, ``snr`` taken from ``intensity``. IMU messages between two radar
+messages (``(t_prev, t]``) are that frame's samples ``[t, wx, wy, wz, ax, ay, az]``.
+Times: ``time_source='header'`` uses header stamps, ``'bag'`` the recording time,
+and ``'auto'`` (default) the header stamps unless some are zero (unset by the
+driver, as in the TI fixture bag), then the recording time. The bag has no wheel odometry or
+ground truth, so those stay ``None``.
+
+Extrinsics: a calibration YAML in the ``rio`` style (``l_b_r_{x,y,z}`` translation,
+``q_b_r_{x,y,z,w}`` radar-to-body rotation) gives ``T_base_radar``; the planar
+pose keeps the yaw of the radar's boresight projected onto the body x-y plane, and
+the full 3D extrinsic is kept in ``meta.sensor_config``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ragnnarok.data.errors import DataError
+from ragnnarok.data.sequence import Ragged, RadarStream, Sequence, SequenceMeta
+
+_PF_DTYPES = {1: "i1", 2: "u1", 3: "i2", 4: "u2", 5: "i4", 6: "u4", 7: "f4", 8: "f8"}
+
+
+def pointcloud2_to_array(msg: Any, fields: tuple[str, ...]) -> np.ndarray:
+    """Decode named float fields of a ``sensor_msgs/PointCloud2`` into ``(N, len(fields))``.
+
+    Missing fields become 0. Raises ``ValueError`` on inconsistent sizes.
+    """
+    n = int(msg.width) * int(msg.height)
+    step = int(msg.point_step)
+    data = np.frombuffer(bytes(msg.data), dtype=np.uint8)
+    if len(data) < n * step:
+        raise ValueError(f"PointCloud2 data has {len(data)} bytes, needs {n * step}")
+    endian = ">" if msg.is_bigendian else "<"
+    names, formats, offsets = [], [], []
+    for f in msg.fields:
+        if f.datatype not in _PF_DTYPES:
+            raise ValueError(f"field {f.name} has unknown datatype {f.datatype}")
+        names.append(f.name)
+        formats.append(endian + _PF_DTYPES[f.datatype])
+        offsets.append(f.offset)
+    dt = np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": step})
+    rec = np.frombuffer(data[: n * step].tobytes(), dtype=dt, count=n)
+    out = np.zeros((n, len(fields)))
+    for j, name in enumerate(fields):
+        if name in names:
+            out[:, j] = rec[name].astype(float)
+    return out
+
+
+def _stamp(msg: Any) -> float:
+    return float(msg.header.stamp.sec) + 1e-9 * float(msg.header.stamp.nanosec)
+
+
+def read_calibration(path: str | Path) -> dict[str, Any]:
+    """Parse a rio-style calibration YAML into topics and the body-to-radar extrinsic."""
+    path = Path(path)
+    try:
+        c = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise DataError(f"unreadable calibration ({exc})", source=path) from exc
+    try:
+        t = np.array([c["l_b_r_x"], c["l_b_r_y"], c["l_b_r_z"]], float)
+        q = np.array([c["q_b_r_w"], c["q_b_r_x"], c["q_b_r_y"], c["q_b_r_z"]], float)
+    except KeyError as exc:
+        raise DataError(f"missing key {exc}", source=path) from exc
+    w, x, y, z = q / np.linalg.norm(q)
+    R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                  [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                  [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    bore = R[:, 0]
+    return {"topic_radar": c.get("topic_radar_scan"), "topic_imu": c.get("topic_imu"),
+            "translation_b_r": t.tolist(), "R_b_r": R.tolist(),
+            "T_base_radar": [float(t[0]), float(t[1]), float(np.arctan2(bore[1], bore[0]))],
+            "z_m": float(t[2]), "rate_hz": c.get("radar_rate")}
+
+
+def read(bag: str | Path, radar_topic: str | None = None, imu_topic: str | None = None,
+         calibration: str | Path | None = None, radar_name: str = "radar",
+         time_source: str = "auto") -> Sequence:
+    """Read radar scans (and IMU) from a ROS 1 ``.bag`` or ROS 2 bag folder."""
+    from rosbags.highlevel import AnyReader
+
+    bag = Path(bag)
+    if not bag.exists():
+        raise DataError("bag not found", source=bag)
+    calib = read_calibration(calibration) if calibration is not None else None
+    radar_topic = radar_topic or (calib or {}).get("topic_radar")
+    imu_topic = imu_topic or (calib or {}).get("topic_imu")
+    if time_source not in ("auto", "header", "bag"):
+        raise ValueError(f"time_source must be 'auto', 'header' or 'bag', not {time_source!r}")
+    scans: list[tuple[float, float, np.ndarray]] = []
+    imu: list[tuple[float, float, list[float]]] = []
+    try:
+        with AnyReader([bag]) as reader:
+            topics = {c.topic: c for c in reader.connections}
+            if radar_topic is None:
+                pcs = [c.topic for c in reader.connections if c.msgtype.endswith("PointCloud2")]
+                if not pcs:
+                    raise DataError("no PointCloud2 topic in bag", source=bag)
+                radar_topic = pcs[0]
+            if radar_topic not in topics:
+                raise DataError(f"topic {radar_topic!r} not in bag (has {sorted(topics)})", source=bag)
+            conns = [c for c in reader.connections if c.topic in (radar_topic, imu_topic)]
+            for conn, bag_ns, raw in reader.messages(connections=conns):
+                msg = reader.deserialize(raw, conn.msgtype)
+                if conn.topic == radar_topic:
+                    try:
+                        pts = pointcloud2_to_array(msg, ("x", "y", "z", "velocity", "intensity"))
+                    except ValueError as exc:
+                        raise DataError(f"bad PointCloud2 ({exc})", source=bag, field=radar_topic,
+                                        frame=len(scans)) from exc
+                    scans.append((_stamp(msg), 1e-9 * bag_ns, pts))
+                else:
+                    imu.append((_stamp(msg), 1e-9 * bag_ns,
+                                [msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z,
+                                 msg.linear_acceleration.x, msg.linear_acceleration.y,
+                                 msg.linear_acceleration.z]))
+    except DataError:
+        raise
+    except Exception as exc:  # rosbags raises several reader-specific errors
+        raise DataError(f"unreadable bag ({type(exc).__name__}: {exc})", source=bag) from exc
+    if not scans:
+        raise DataError(f"no messages on {radar_topic}", source=bag)
+    use_header = time_source == "header" or (
+        time_source == "auto" and all(s[0] > 0 for s in scans) and all(m[0] > 0 for m in imu))
+    k = 0 if use_header else 1
+    scans.sort(key=lambda s: s[k])
+    t = np.array([s[k] for s in scans])
+    imu_arr = np.array(sorted([m[k], *m[2]] for m in imu), float).reshape(-1, 7)
+    edges = np.searchsorted(imu_arr[:, 0], t, side="right")
+    starts = np.concatenate([[0], edges[:-1]])
+    imu_rows = [imu_arr[s:e] for s, e in zip(starts, edges)]
+    T_base_radar = np.asarray(calib["T_base_radar"], float) if calib else np.zeros(3)
+    radar = RadarStream(name=radar_name, T_base_radar=T_base_radar,
+                        detections=Ragged.from_list([s[2] for s in scans], 5, np.float32),
+                        z_m=float(calib["z_m"]) if calib else 0.0)
+    meta = SequenceMeta(name=bag.stem, source=f"rosbag:{bag}",
+                        sensor_config={"radar_topic": radar_topic, "imu_topic": imu_topic,
+                                       "calibration": calib},
+                        extra={"imu_samples": int(len(imu_arr)), "time_source": "header" if use_header else "bag"})
+    return Sequence(meta=meta, t=t, odom=None, imu=Ragged.from_list(imu_rows, 7, np.float64),
+                    lidar=Ragged.from_list([np.zeros((0, 2))] * len(t), 2, np.float32), radars={radar_name: radar})
