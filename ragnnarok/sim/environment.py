@@ -1,0 +1,281 @@
+"""Indoor floor plans: wall segments with materials, obstacles, movable furniture.
+
+File format (YAML, all lengths in metres, world frame)::
+
+    name: office
+    description: free text
+    walls:                        # polylines of wall segments
+      - {material: concrete, points: [[0, 0], [12, 0], [12, 9]], closed: false}
+    boxes:                        # rectangles (desks, pillars, cabinets)
+      - {material: wood, center: [3, 2], size: [1.6, 0.8], yaw_deg: 0,
+         movable: true, jitter_m: 0.4, jitter_deg: 20}
+    points:                       # small strong point scatterers (chair legs, bins)
+      - {material: metal, position: [4, 3], rcs_dbsm: -5, movable: true, jitter_m: 0.5}
+
+``movable`` objects are displaced per trial (uniform within ``jitter_m`` and
+``jitter_deg``) by :meth:`Environment.realise` with the trial's random generator.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+
+from ragnnarok.data.errors import DataError
+
+
+class Material(enum.IntEnum):
+    CONCRETE = 0
+    PLASTERBOARD = 1
+    GLASS = 2
+    METAL = 3
+    WOOD = 4
+
+
+@dataclass(frozen=True)
+class MaterialProps:
+    """Radar and lidar properties of a material at 77 GHz.
+
+    ``gamma``: normal-incidence amplitude reflection coefficient (reference.md s.4:
+    concrete -8 dB, glass -7 dB, plasterboard -12 dB, metal 0 dB).
+    ``spec_dbsm``: specular-lobe RCS of a wall sample point; ``diff_dbsm_per_m``:
+    diffuse RCS per metre of wall; ``corner_dbsm``: RCS of an edge or corner.
+    ``lidar_visible``: glass is transparent to the lidar.
+    """
+
+    gamma: float
+    spec_dbsm: float
+    diff_dbsm_per_m: float
+    corner_dbsm: float
+    lidar_visible: bool = True
+
+
+MATERIALS: dict[Material, MaterialProps] = {
+    Material.CONCRETE: MaterialProps(10 ** (-8 / 20), 9.0, -18.0, 1.0),
+    Material.PLASTERBOARD: MaterialProps(10 ** (-12 / 20), 2.0, -20.0, -6.0),
+    Material.GLASS: MaterialProps(10 ** (-7 / 20), 7.0, -24.0, -6.0, lidar_visible=False),
+    Material.METAL: MaterialProps(1.0, 12.0, -14.0, 4.0),
+    Material.WOOD: MaterialProps(10 ** (-14 / 20), 0.0, -19.0, -6.0),
+}
+
+
+@dataclass
+class Box:
+    material: Material
+    center: NDArray[np.float64]
+    size: NDArray[np.float64]
+    yaw: float = 0.0
+    movable: bool = False
+    jitter_m: float = 0.0
+    jitter_rad: float = 0.0
+
+    def corners(self) -> NDArray[np.float64]:
+        hx, hy = 0.5 * self.size
+        local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+        c, s = np.cos(self.yaw), np.sin(self.yaw)
+        return local @ np.array([[c, s], [-s, c]]) + self.center
+
+
+@dataclass
+class PointObject:
+    material: Material
+    position: NDArray[np.float64]
+    rcs_dbsm: float
+    movable: bool = False
+    jitter_m: float = 0.0
+
+
+@dataclass
+class Layout:
+    """A realised floor plan: flat arrays ready for ray casting and scattering.
+
+    ``seg``: ``(S, 2, 2)`` segment end points; ``seg_mat``: ``(S,)`` material;
+    ``points``/``point_rcs_dbsm``: point scatterers.
+    """
+
+    seg: NDArray[np.float64]
+    seg_mat: NDArray[np.int64]
+    points: NDArray[np.float64]
+    point_rcs_dbsm: NDArray[np.float64]
+    point_mat: NDArray[np.int64]
+
+    @property
+    def n_segments(self) -> int:
+        return len(self.seg)
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        p = self.seg.reshape(-1, 2)
+        return float(p[:, 0].min()), float(p[:, 1].min()), float(p[:, 0].max()), float(p[:, 1].max())
+
+
+@dataclass
+class Environment:
+    name: str
+    walls: list[tuple[Material, NDArray[np.float64]]]  # polylines, already split into segments
+    boxes: list[Box] = field(default_factory=list)
+    points: list[PointObject] = field(default_factory=list)
+    description: str = ""
+
+    # ------------------------------------------------------------------ realisation
+    def realise(self, rng: np.random.Generator | None = None) -> Layout:
+        """Flatten into segments; with ``rng``, movable objects are displaced for this trial."""
+        segs: list[NDArray[np.float64]] = []
+        mats: list[int] = []
+        for mat, poly in self.walls:
+            for a, b in zip(poly[:-1], poly[1:]):
+                segs.append(np.array([a, b]))
+                mats.append(int(mat))
+        for box in self.boxes:
+            center, yaw = box.center.copy(), box.yaw
+            if box.movable and rng is not None:
+                center = center + rng.uniform(-box.jitter_m, box.jitter_m, 2)
+                yaw = yaw + rng.uniform(-box.jitter_rad, box.jitter_rad)
+            c = Box(box.material, center, box.size, yaw).corners()
+            for k in range(4):
+                segs.append(np.array([c[k], c[(k + 1) % 4]]))
+                mats.append(int(box.material))
+        pts, rcs, pm = [], [], []
+        for p in self.points:
+            pos = p.position.copy()
+            if p.movable and rng is not None:
+                pos = pos + rng.uniform(-p.jitter_m, p.jitter_m, 2)
+            pts.append(pos)
+            rcs.append(p.rcs_dbsm)
+            pm.append(int(p.material))
+        return Layout(
+            seg=np.array(segs, float).reshape(-1, 2, 2),
+            seg_mat=np.array(mats, np.int64),
+            points=np.array(pts, float).reshape(-1, 2),
+            point_rcs_dbsm=np.array(rcs, float),
+            point_mat=np.array(pm, np.int64),
+        )
+
+    # ------------------------------------------------------------------ YAML
+    @classmethod
+    def from_dict(cls, d: dict[str, Any], source: str = "<dict>") -> "Environment":
+        def mat(v: Any, where: str) -> Material:
+            try:
+                return Material[str(v).upper()]
+            except KeyError as exc:
+                raise DataError(f"unknown material {v!r} at {where}; allowed: "
+                                f"{[m.name.lower() for m in Material]}", source=source) from exc
+
+        if "name" not in d:
+            raise DataError("missing key 'name'", source=source)
+        walls = []
+        for i, w in enumerate(d.get("walls", [])):
+            pts = np.asarray(w["points"], float)
+            if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2:
+                raise DataError(f"walls[{i}].points must be a list of at least two [x, y]", source=source)
+            if w.get("closed", False):
+                pts = np.vstack([pts, pts[:1]])
+            walls.append((mat(w.get("material", "concrete"), f"walls[{i}]"), pts))
+        boxes = [Box(mat(b.get("material", "wood"), f"boxes[{i}]"), np.asarray(b["center"], float),
+                     np.asarray(b["size"], float), np.deg2rad(b.get("yaw_deg", 0.0)), bool(b.get("movable", False)),
+                     float(b.get("jitter_m", 0.0)), np.deg2rad(b.get("jitter_deg", 0.0)))
+                 for i, b in enumerate(d.get("boxes", []))]
+        points = [PointObject(mat(p.get("material", "metal"), f"points[{i}]"), np.asarray(p["position"], float),
+                              float(p.get("rcs_dbsm", -5.0)), bool(p.get("movable", False)),
+                              float(p.get("jitter_m", 0.0)))
+                  for i, p in enumerate(d.get("points", []))]
+        return cls(name=str(d["name"]), walls=walls, boxes=boxes, points=points,
+                   description=str(d.get("description", "")))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "description": self.description,
+            "walls": [{"material": m.name.lower(), "points": p.round(4).tolist()} for m, p in self.walls],
+            "boxes": [{"material": b.material.name.lower(), "center": b.center.round(4).tolist(),
+                       "size": b.size.round(4).tolist(), "yaw_deg": round(float(np.rad2deg(b.yaw)), 3),
+                       "movable": b.movable, "jitter_m": b.jitter_m,
+                       "jitter_deg": round(float(np.rad2deg(b.jitter_rad)), 3)} for b in self.boxes],
+            "points": [{"material": p.material.name.lower(), "position": p.position.round(4).tolist(),
+                        "rcs_dbsm": p.rcs_dbsm, "movable": p.movable, "jitter_m": p.jitter_m}
+                       for p in self.points],
+        }
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Environment":
+        path = Path(path)
+        try:
+            d = yaml.safe_load(path.read_text())
+        except FileNotFoundError as exc:
+            raise DataError("environment file not found", source=path) from exc
+        except yaml.YAMLError as exc:
+            raise DataError(f"invalid YAML ({exc})", source=path) from exc
+        if not isinstance(d, dict):
+            raise DataError("top level must be a mapping", source=path)
+        try:
+            return cls.from_dict(d, source=str(path))
+        except (KeyError, TypeError, ValueError) as exc:
+            if isinstance(exc, DataError):
+                raise
+            raise DataError(f"malformed environment ({type(exc).__name__}: {exc})", source=path) from exc
+
+    def save(self, path: str | Path) -> None:
+        from ragnnarok.data.atomic import atomic_write_text
+
+        atomic_write_text(path, yaml.safe_dump(self.to_dict(), sort_keys=False, width=120))
+
+
+# --------------------------------------------------------------------------- map_server import
+
+def from_map_server(yaml_path: str | Path, material: Material = Material.CONCRETE,
+                    name: str | None = None) -> Environment:
+    """Build an environment from a ROS map_server map (YAML + PGM/PNG image).
+
+    Occupied pixels (``occupancy > occupied_thresh`` with ROS's trinary convention,
+    honouring ``negate``) become wall segments along the boundaries between occupied
+    and free pixels; collinear unit edges are merged into long segments.
+    """
+    from PIL import Image
+
+    yaml_path = Path(yaml_path)
+    try:
+        info = yaml.safe_load(yaml_path.read_text())
+    except FileNotFoundError as exc:
+        raise DataError("map YAML not found", source=yaml_path) from exc
+    for key in ("image", "resolution", "origin"):
+        if key not in info:
+            raise DataError(f"missing key '{key}'", source=yaml_path)
+    img_path = (yaml_path.parent / info["image"]).resolve()
+    try:
+        img = np.asarray(Image.open(img_path).convert("L"), dtype=float)
+    except (FileNotFoundError, OSError) as exc:
+        raise DataError(f"cannot read map image ({exc})", source=img_path) from exc
+    res = float(info["resolution"])
+    ox, oy = float(info["origin"][0]), float(info["origin"][1])
+    occ_p = (255.0 - img) / 255.0 if not info.get("negate", 0) else img / 255.0
+    occ = occ_p > float(info.get("occupied_thresh", 0.65))
+    occ = occ[::-1]  # row 0 = lowest y
+    h, w = occ.shape
+    pad = np.pad(occ, 1)
+    segs: list[NDArray[np.float64]] = []
+    # horizontal boundaries: between rows r-1 and r (in padded coords)
+    hb = pad[1:, 1:-1] != pad[:-1, 1:-1]  # (h+1, w)
+    for r in range(h + 1):
+        row = hb[r]
+        if not row.any():
+            continue
+        d = np.diff(np.concatenate([[0], row.astype(int), [0]]))
+        for s, e in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)):
+            segs.append(np.array([[ox + s * res, oy + r * res], [ox + e * res, oy + r * res]]))
+    vb = pad[1:-1, 1:] != pad[1:-1, :-1]  # (h, w+1)
+    for c in range(w + 1):
+        col = vb[:, c]
+        if not col.any():
+            continue
+        d = np.diff(np.concatenate([[0], col.astype(int), [0]]))
+        for s, e in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)):
+            segs.append(np.array([[ox + c * res, oy + s * res], [ox + c * res, oy + e * res]]))
+    if not segs:
+        raise DataError("map has no occupied cells", source=img_path)
+    return Environment(name=name or yaml_path.stem, walls=[(material, s) for s in segs],
+                       description=f"imported from map_server map {yaml_path.name}")

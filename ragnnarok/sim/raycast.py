@@ -1,0 +1,96 @@
+"""Vectorised 2D ray casting and line-of-sight tests against wall segments."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+_EPS = 1e-9
+
+
+def cast_rays(origin: NDArray[np.float64], angles: NDArray[np.float64], seg: NDArray[np.float64],
+              max_range: float, circles: NDArray[np.float64] | None = None) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """First hit distance of rays from ``origin`` (world) at ``angles`` (world, rad).
+
+    ``seg``: ``(S, 2, 2)``; ``circles``: optional ``(C, 3)`` ``[cx, cy, radius]`` occluders.
+    Returns ``(ranges, hit)``: ``ranges`` (inf where nothing within ``max_range``) and the
+    index of the hit segment (``-1`` none, ``-2 - c`` circle ``c``).
+    """
+    d = np.stack([np.cos(angles), np.sin(angles)], -1)  # (R, 2)
+    a = seg[:, 0] - origin  # (S, 2)
+    e = seg[:, 1] - seg[:, 0]  # (S, 2)
+    denom = d[:, None, 0] * e[None, :, 1] - d[:, None, 1] * e[None, :, 0]  # (R, S)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (a[None, :, 0] * e[None, :, 1] - a[None, :, 1] * e[None, :, 0]) / denom
+        u = (a[None, :, 0] * d[:, None, 1] - a[None, :, 1] * d[:, None, 0]) / denom
+    valid = (np.abs(denom) > _EPS) & (t > _EPS) & (u >= 0.0) & (u <= 1.0)
+    t = np.where(valid, t, np.inf)
+    hit = np.argmin(t, axis=1)
+    rng = t[np.arange(len(angles)), hit]
+    hit = np.where(np.isfinite(rng), hit, -1)
+    if circles is not None and len(circles):
+        oc = origin - circles[:, :2]  # (C, 2)
+        b = d @ oc.T  # (R, C)
+        c = (oc**2).sum(1) - circles[:, 2] ** 2  # (C,)
+        disc = b**2 - c[None, :]
+        tc = np.where(disc >= 0, -b - np.sqrt(np.maximum(disc, 0)), np.inf)
+        tc = np.where(tc > _EPS, tc, np.inf)
+        ci = np.argmin(tc, axis=1)
+        tcm = tc[np.arange(len(angles)), ci]
+        closer = tcm < rng
+        rng = np.where(closer, tcm, rng)
+        hit = np.where(closer, -2 - ci, hit)
+    far = rng > max_range
+    rng = np.where(far, np.inf, rng)
+    hit = np.where(far, -1, hit)
+    return rng, hit
+
+
+def segments_blocked(p: NDArray[np.float64], q: NDArray[np.float64], seg: NDArray[np.float64],
+                     exclude: NDArray[np.int64] | None = None, exclude2: NDArray[np.int64] | None = None,
+                     margin: float = 1e-3) -> NDArray[np.bool_]:
+    """Whether each straight path ``p[i] -> q[i]`` crosses any segment.
+
+    ``exclude``/``exclude2``: ``(N,)`` segment index per path to ignore (the reflecting
+    wall, the wall a scatterer sits on), ``-1`` for none. Intersections within
+    ``margin`` (fraction of the path) of either end do not count, so a path that ends
+    on a wall is not blocked by that wall.
+    """
+    n = len(p)
+    if n == 0 or len(seg) == 0:
+        return np.zeros(n, bool)
+    r = q - p  # (N, 2)
+    a = seg[None, :, 0] - p[:, None]  # (N, S, 2)
+    e = seg[:, 1] - seg[:, 0]  # (S, 2)
+    denom = r[:, None, 0] * e[None, :, 1] - r[:, None, 1] * e[None, :, 0]  # (N, S)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (a[..., 0] * e[None, :, 1] - a[..., 1] * e[None, :, 0]) / denom
+        u = (a[..., 0] * r[:, None, 1] - a[..., 1] * r[:, None, 0]) / denom
+    hit = (np.abs(denom) > _EPS) & (t > margin) & (t < 1.0 - margin) & (u >= 0.0) & (u <= 1.0)
+    idx = np.arange(n)
+    if exclude is not None:
+        ok = exclude >= 0
+        hit[idx[ok], exclude[ok]] = False
+    if exclude2 is not None:
+        ok = exclude2 >= 0
+        hit[idx[ok], exclude2[ok]] = False
+    return hit.any(axis=1)
+
+
+def circles_blocked(p: NDArray[np.float64], q: NDArray[np.float64], circles: NDArray[np.float64],
+                    exclude: NDArray[np.int64] | None = None) -> NDArray[np.bool_]:
+    """Whether each path ``p[i] -> q[i]`` passes through any circle ``[cx, cy, r]``."""
+    n = len(p)
+    if n == 0 or circles is None or len(circles) == 0:
+        return np.zeros(n, bool)
+    r = q - p
+    L2 = np.maximum((r**2).sum(1), _EPS)
+    w = circles[None, :, :2] - p[:, None]  # (N, C, 2)
+    s = np.clip((w * r[:, None]).sum(-1) / L2[:, None], 0.0, 1.0)
+    closest = p[:, None] + s[..., None] * r[:, None]
+    d2 = ((closest - circles[None, :, :2]) ** 2).sum(-1)
+    inside = (d2 < circles[None, :, 2] ** 2) & (s > 0.02) & (s < 0.98)
+    if exclude is not None:
+        ok = exclude >= 0
+        inside[np.arange(n)[ok], exclude[ok]] = False
+    return inside.any(axis=1)
