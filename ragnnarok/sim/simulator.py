@@ -59,12 +59,22 @@ def trial_seed(base_seed: int, environment: str, trial: int) -> int:
     return int.from_bytes(h[:4], "little")
 
 
+def trial_rngs(seed: int) -> tuple[np.random.Generator, ...]:
+    """Independent generators ``(motion, sensor, radar, layout)`` of a trial seed."""
+    rng = np.random.default_rng(seed)
+    return tuple(np.random.default_rng(s) for s in rng.integers(0, 2**63, 4))
+
+
+def realise_layout(env: Environment, seed: int):
+    """The floor plan of the trial with ``seed`` (movable objects placed as simulated)."""
+    return env.realise(trial_rngs(seed)[3])
+
+
 def simulate_trial(env: Environment, spec: TrialSpec, cfg: SimConfig | None = None,
                    timing: dict[str, float] | None = None) -> Sequence:
     """Simulate one trial; deterministic for a given ``(env, spec, cfg)``."""
     cfg = cfg or SimConfig()
-    rng = np.random.default_rng(spec.seed)
-    rng_motion, rng_sensor, rng_radar, rng_layout = (np.random.default_rng(s) for s in rng.integers(0, 2**63, 4))
+    rng_motion, rng_sensor, rng_radar, rng_layout = trial_rngs(spec.seed)
     timing = timing if timing is not None else {}
     tic = time.perf_counter()
     layout = env.realise(rng_layout)
