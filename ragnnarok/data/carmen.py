@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import gzip
 import io
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +28,8 @@ import numpy as np
 from ragnnarok.data.errors import DataError
 from ragnnarok.data.sequence import Ragged, Sequence, SequenceMeta
 from ragnnarok.geometry import wrap_angle
+
+log = logging.getLogger(__name__)
 
 
 def beam_angles(n: int) -> np.ndarray:
@@ -41,17 +44,22 @@ def _open_text(path: Path) -> io.TextIOBase:
     return open(path, encoding="ascii", errors="replace")
 
 
-def read(path: str | Path, max_range_m: float | None = None, repair: bool = True) -> Sequence:
+def read(path: str | Path, max_range_m: float | None = None, repair: bool = True,
+         nominal_period_s: float = 0.2) -> Sequence:
     """Parse a CARMEN log into a :class:`Sequence` (frames = laser scans).
 
     ``repair`` (default on, since these public logs contain repeated timestamps)
     drops scans whose timestamp does not increase; a parse error always raises
-    :class:`DataError` naming the line.
+    :class:`DataError` naming the line. Where most timestamps do not increase (the
+    csail log prints them with 6 significant digits), times are replaced by
+    ``i * nominal_period_s``, odometry is associated in file order, and
+    ``meta.extra['time_source']`` says ``'file-order'``.
     """
     path = Path(path)
     if not path.exists():
         raise DataError("log file not found", source=path)
     odom_rows: list[list[float]] = []
+    last_odom_before_scan: list[int] = []
     scans: list[np.ndarray] = []
     scan_meta: list[list[float]] = []
     laser_offset = 0.0
@@ -76,6 +84,7 @@ def read(path: str | Path, max_range_m: float | None = None, repair: bool = True
                         if len(tok) < n + 9:
                             raise ValueError(f"FLASER with {n} beams needs {n + 9} fields, has {len(tok)}")
                         scans.append(np.array(tok[2:2 + n], dtype=float))
+                        last_odom_before_scan.append(len(odom_rows) - 1)
                         scan_meta.append([float(v) for v in tok[2 + n:2 + n + 7]])
                 except ValueError as exc:
                     raise DataError(f"line {lineno}: cannot parse {kind} message ({exc})", source=path) from exc
@@ -85,6 +94,14 @@ def read(path: str | Path, max_range_m: float | None = None, repair: bool = True
         raise DataError("no FLASER scans in log", source=path)
     sm = np.array(scan_meta)
     t = sm[:, 6]
+    time_source = "log"
+    if len(t) > 2 and np.mean(np.diff(t) <= 0) > 0.5:
+        # timestamps printed with too few digits (e.g. 1.13486e+09): no usable time; use file order
+        log.warning("%s: %.0f%% of scan timestamps do not increase (printed with too few digits?); "
+                    "using file order and a nominal %.2f s period", path, 100 * np.mean(np.diff(t) <= 0),
+                    nominal_period_s)
+        t = np.arange(len(t)) * nominal_period_s
+        time_source = "file-order"
     keep = np.ones(len(t), bool)
     last = -np.inf
     for i, ti in enumerate(t):
@@ -107,7 +124,12 @@ def read(path: str | Path, max_range_m: float | None = None, repair: bool = True
     pose_gt = np.column_stack([sm[idx, 0], sm[idx, 1], wrap_angle(sm[idx, 2])])
     odom_pose = None
     odom = None
-    if odom_rows:
+    if odom_rows and time_source == "file-order":
+        od = np.array(odom_rows)
+        j = np.maximum(np.array(last_odom_before_scan)[idx], 0)
+        odom_pose = np.column_stack([od[j, 0], od[j, 1], wrap_angle(od[j, 2])])
+        odom = od[j, 3:5]
+    elif odom_rows:
         od = np.array(odom_rows)
         ts = od[:, 6]
         order = np.argsort(ts, kind="stable")
@@ -121,7 +143,7 @@ def read(path: str | Path, max_range_m: float | None = None, repair: bool = True
     meta = SequenceMeta(name=path.name.split(".")[0], environment=path.name.split("-")[0], source=f"carmen:{path}",
                         sensor_config={"lidar": {"max_range_m": rmax, "x_offset_m": laser_offset,
                                                  "beams": int(len(scans[0]))}},
-                        extra={"n_odom_messages": len(odom_rows), "n_scans_in_log": len(scans),
+                        extra={"time_source": time_source, "n_odom_messages": len(odom_rows), "n_scans_in_log": len(scans),
                                "n_scans_dropped": int((~keep).sum())})
     return Sequence(meta=meta, t=t, odom=odom, imu=Ragged.from_list([np.zeros((0, 7))] * len(t), 7, np.float64),
                     lidar=Ragged.from_list(pts, 2, np.float32), radars={}, pose_gt=pose_gt, odom_pose=odom_pose)

@@ -1,0 +1,98 @@
+"""Readers on real data nobody here produced (../shared/fixtures)."""
+
+import gzip
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from conftest import fixture_path
+from ragnnarok.data import carmen, rosbag
+from ragnnarok.data.errors import DataError
+
+
+def _count(path, kind):
+    with gzip.open(path, "rt") as f:
+        return sum(1 for line in f if line.startswith(kind + " "))
+
+
+@pytest.mark.parametrize("log, beams", [("intel", 180), ("aces", 180), ("csail", 361), ("fhw", 180)])
+def test_carmen_logs(log, beams):
+    path = fixture_path("real_lidar", f"{log}-corrected.log.gz")
+    seq = carmen.read(path)
+    n_scans = _count(path, "FLASER")
+    assert seq.meta.extra["n_scans_in_log"] == n_scans
+    assert seq.n_frames == n_scans - seq.meta.extra["n_scans_dropped"]
+    assert seq.meta.extra["n_odom_messages"] == _count(path, "ODOM")
+    assert seq.meta.sensor_config["lidar"]["beams"] == beams
+    assert seq.lidar.counts().max() <= beams
+    # corrected pose and odometry are both present and not identical
+    assert seq.pose_gt is not None and seq.odom_pose is not None
+    assert np.linalg.norm(seq.pose_gt[:, :2] - seq.odom_pose[:, :2], axis=1).max() > 0.2
+    assert (np.diff(seq.t) > 0).all()
+    assert seq.meta.extra["time_source"] == ("file-order" if log == "csail" else "log")
+    assert seq.path_length_m() > 100
+
+
+def test_carmen_intel_first_scan_values():
+    path = fixture_path("real_lidar", "intel-corrected.log.gz")
+    with gzip.open(path, "rt") as f:
+        first = next(line for line in f if line.startswith("FLASER")).split()
+    n = int(first[1])
+    ranges = np.array(first[2:2 + n], float)
+    seq = carmen.read(path)
+    fr = seq.frame(0)
+    assert np.allclose(fr.pose_gt, [float(first[2 + n]), float(first[3 + n]), float(first[4 + n])], atol=1e-6)
+    # beam 90 of 180 looks straight ahead (+x), beam 0 to the right (-y)
+    ahead = fr.lidar_base[np.argmin(np.abs(np.arctan2(fr.lidar_base[:, 1], fr.lidar_base[:, 0])))]
+    assert np.isclose(np.hypot(*ahead), ranges[90], atol=1e-4)
+    assert len(fr.lidar_base) == int(((ranges > 0) & (ranges < 50)).sum())
+    assert np.isclose(seq.path_length_m(), 499.4, atol=2.0)
+
+
+def test_carmen_freiburg_large_log():
+    seq = carmen.read(fixture_path("real_lidar", "freiburg-079-corrected.log.gz"))
+    assert seq.n_frames > 4500 and seq.meta.sensor_config["lidar"]["beams"] == 360
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.sampled_from(["FLASER 3 1.0 2.0", "ODOM 1 2 x", "FLASER 2 1 1 0 0 0 0 0 0 5 h 5",
+                                 "PARAM robot_front_laser_max 20", "ODOM 0 0 0 0 0 0 1 h 1", "garbage \x00",
+                                 "FLASER nan"]), max_size=8))
+def test_carmen_bad_lines_raise_named_errors(tmp_path_factory, lines):
+    p = tmp_path_factory.mktemp("c") / "bad.log"
+    p.write_text("\n".join(lines))
+    try:
+        seq = carmen.read(p)
+    except DataError as e:
+        assert "bad.log" in str(e)
+    else:
+        assert seq.n_frames >= 1
+
+
+def test_ti_radar_bag():
+    bag = fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
+    calib = fixture_path("real_radar", "calib_ti_mmwave_rospkg_dataset.yaml")
+    seq = rosbag.read(bag, calibration=calib)
+    c = seq.radars["radar"].detections.counts()
+    assert seq.n_frames == 412 and c.min() == 19 and c.max() == 87 and abs(c.mean() - 43) < 0.5
+    assert seq.meta.extra["imu_samples"] == 8270
+    assert seq.imu.values.shape[0] <= 8270 and seq.imu.values.shape[0] > 8000
+    assert 39 < seq.t[-1] - seq.t[0] < 41  # a 40 s recording
+    v = seq.radars["radar"].detections.values
+    assert np.abs(v[:, 3]).max() > 0.1  # real Doppler velocities are decoded
+    assert np.allclose(seq.radars["radar"].T_base_radar[:2], [0.03, 0.03])
+    # IMU samples of a frame lie in (t_prev, t]
+    for i in (5, 200):
+        ts = seq.frame(i).imu[:, 0]
+        assert (ts > seq.t[i - 1]).all() and (ts <= seq.t[i]).all()
+
+
+def test_bag_errors(tmp_path):
+    bag = fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
+    with pytest.raises(DataError, match="not in bag"):
+        rosbag.read(bag, radar_topic="/nope")
+    bad = tmp_path / "broken.bag"
+    bad.write_bytes(bag.read_bytes()[:5000])
+    with pytest.raises(DataError, match="broken.bag"):
+        rosbag.read(bad)
