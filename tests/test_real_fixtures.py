@@ -96,3 +96,20 @@ def test_bag_errors(tmp_path):
     bad.write_bytes(bag.read_bytes()[:5000])
     with pytest.raises(DataError, match="broken.bag"):
         rosbag.read(bad)
+
+
+@settings(max_examples=15, deadline=None)
+@given(cut=st.integers(0, 4_000_000), flip=st.integers(0, 255))
+def test_bag_reader_corrupted_bytes(tmp_path_factory, cut, flip):
+    bag = fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
+    raw = bytearray(bag.read_bytes()[:cut])
+    if len(raw) > 100:
+        raw[len(raw) // 2] ^= flip
+    p = tmp_path_factory.mktemp("b") / "corrupt.bag"
+    p.write_bytes(bytes(raw))
+    try:
+        seq = rosbag.read(p)
+    except DataError as e:
+        assert "corrupt.bag" in str(e)
+    else:
+        assert seq.n_frames >= 1

@@ -202,3 +202,19 @@ def test_cpsl_reader_random_arrays(tmp_path_factory, small_sequence, arr):
         assert "frame 1" in str(e)
     else:
         assert seq.frame(1).radar_points_base().shape[1] == 5
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.binary(min_size=0, max_size=300),
+       key=st.sampled_from(["t", "odom", "pose_gt", "imu.values", "imu.offsets", "lidar.offsets",
+                            "radar.front.detections.values", "radar.front.detections.offsets", "meta"]))
+def test_native_reader_corrupted_files(tmp_path_factory, small_sequence, data, key):
+    p = store.save(small_sequence, tmp_path_factory.mktemp("nz") / "s")
+    target = p / ("meta.json" if key == "meta" else f"{key}.npy")
+    target.write_bytes(data)
+    try:
+        seq = store.load(p)
+    except DataError as e:
+        assert str(p) in str(e) or target.name in str(e)
+    else:
+        assert seq.n_frames == small_sequence.n_frames

@@ -155,7 +155,14 @@ def read(root: str | Path, rate_hz: float = 20.0, repair: bool = False,
                 raise DataError(f"expected {frame_name(i)}, found {f.name} (missing or extra frame)",
                                 source=root / name, frame=i)
     extra = root / "_ragnnarok"
-    info = json.loads((extra / "meta.json").read_text()) if (extra / "meta.json").exists() else None
+    info = None
+    if (extra / "meta.json").exists():
+        try:
+            info = json.loads((extra / "meta.json").read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise DataError(f"corrupt JSON ({exc})", source=extra / "meta.json") from exc
+        if not isinstance(info, dict) or not {"meta", "t", "radars"} <= set(info):
+            raise DataError("needs keys 'meta', 't', 'radars'", source=extra / "meta.json")
 
     per: dict[str, list[np.ndarray]] = {k: [] for k in present}
     for name, fl in files.items():

@@ -97,8 +97,10 @@ def load(path: str | Path, mmap: bool = True) -> Sequence:
         meta = json.loads(meta_file.read_text())
     except FileNotFoundError as exc:
         raise DataError("missing meta.json", source=folder) from exc
-    except json.JSONDecodeError as exc:
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise DataError(f"corrupt JSON ({exc})", source=meta_file) from exc
+    if not isinstance(meta, dict):
+        raise DataError("meta.json must hold a JSON object", source=meta_file)
     if meta.get("format") != FORMAT:
         raise DataError(f"not a {FORMAT} folder (format={meta.get('format')!r})", source=meta_file)
     if meta.get("format_version", 0) > FORMAT_VERSION:

@@ -471,19 +471,18 @@ class RadarModel:
                 # label: dominant path at that FFT bin
                 w = np.exp(-2j * np.pi * np.outer(det_k, np.arange(nv)) / cfg.angle_fft)  # (D, 8)
                 starts = np.append(start, len(paths))
-                lab = np.empty(len(det_c), np.int64)
-                bnc = np.empty(len(det_c), np.int64)
-                for j, (c_, wj) in enumerate(zip(det_c, w)):
-                    sl = slice(starts[c_], starts[c_ + 1])
-                    best = starts[c_] + int(np.abs(contrib[sl] @ wj).argmax())
-                    kind_b, b_b, dyn_b = paths[best, 6], int(paths[best, 7]), paths[best, 8] > 0
-                    bnc[j] = b_b
-                    if kind_b == SOURCE_CLUTTER:
-                        lab[j] = DetectionLabel.CLUTTER
-                    elif b_b > 0:
-                        lab[j] = DetectionLabel.MULTIPATH
-                    else:
-                        lab[j] = DetectionLabel.VALID_DYNAMIC if dyn_b else DetectionLabel.VALID_STATIC
+                cnt = starts[det_c + 1] - starts[det_c]
+                jrep = np.repeat(np.arange(len(det_c)), cnt)
+                goff = np.concatenate([[0], np.cumsum(cnt)[:-1]])
+                pidx = np.arange(cnt.sum()) - np.repeat(goff, cnt) + np.repeat(starts[det_c], cnt)
+                val = np.abs((contrib[pidx] * w[jrep]).sum(1))
+                order = np.lexsort((-val, jrep))
+                best = pidx[order[goff]]
+                kind_b, bnc, dyn_b = paths[best, 6], paths[best, 7].astype(np.int64), paths[best, 8] > 0
+                lab = np.where(kind_b == SOURCE_CLUTTER, DetectionLabel.CLUTTER,
+                               np.where(bnc > 0, DetectionLabel.MULTIPATH,
+                                        np.where(dyn_b, DetectionLabel.VALID_DYNAMIC, DetectionLabel.VALID_STATIC)))
+                lab = lab.astype(np.int64)
                 r = cr[det_c] * cfg.range_res_m
                 v = (cd[det_c] - cfg.n_doppler_bins // 2) * cfg.doppler_res_mps
                 snr = 10 * np.log10(det_mag**2 / nv / noise[det_c])
