@@ -37,7 +37,7 @@ from numpy.typing import NDArray
 from ragnnarok.data.sequence import DetectionLabel
 from ragnnarok.geometry import wrap_angle
 from ragnnarok.sim.environment import MATERIALS, Layout, Material
-from ragnnarok.sim.raycast import circles_blocked, segments_blocked
+from ragnnarok.sim.raycast import circles_blocked, segments_blocked, segments_near
 
 SOURCE_WALL, SOURCE_CORNER, SOURCE_OBJECT, SOURCE_PERSON, SOURCE_CLUTTER = 0, 1, 2, 3, 4
 
@@ -194,6 +194,10 @@ class RadarModel:
         self.mount = np.asarray(cfg.T_base_radar, float)
 
     # ------------------------------------------------------------------ helpers
+    def _local(self, seg_idx: NDArray[np.int64]) -> NDArray[np.int64]:
+        """Map global segment indices to indices into this frame's culled segment list (-1 stays -1)."""
+        return np.where(seg_idx >= 0, self._remap[np.maximum(seg_idx, 0)], -1)
+
     def _gain(self, theta: NDArray[np.float64]) -> NDArray[np.float64]:
         c = np.cos(theta)
         return np.where(c > 0, np.maximum(c, 0) ** self.cfg.antenna_exponent, 0.0)
@@ -270,7 +274,12 @@ class RadarModel:
         dvec = P - R
         l_d = np.linalg.norm(dvec, axis=1)
         u_d = dvec / np.maximum(l_d, 1e-9)[:, None]
-        blocked = segments_blocked(np.repeat(R[None], K, 0), P, seg, exclude=pseg)
+        # only walls within reach of a path can block it (paths stay within 1.2 x max range of R)
+        near = segments_near(seg, R, 1.2 * cfg.max_range_m + 0.1)
+        remap = np.full(len(seg), -1, np.int64)
+        remap[near] = np.arange(len(near))
+        self._near_seg, self._remap = seg[near], remap
+        blocked = segments_blocked(np.repeat(R[None], K, 0), P, self._near_seg, exclude=self._local(pseg))
         if len(circles):
             # a person's own scatterers are not blocked by their own body circle
             blocked |= circles_blocked(np.repeat(R[None], K, 0), P, circles,
@@ -379,8 +388,12 @@ class RadarModel:
         if len(k) == 0:
             return None
         si, wi, S, I, dv, l = si[k], wi[k], S[k], I[k], dv[k], l[k]
-        blk = segments_blocked(np.repeat(R[None], len(k), 0), S, seg, exclude=wi)
-        blk |= segments_blocked(S, P[si], seg, exclude=wi, exclude2=pseg[si])
+        # both legs in one call: R -> S (ignoring the mirror) and S -> P (ignoring mirror and P's own wall)
+        lw, lp = self._local(wi), self._local(pseg[si])
+        both = segments_blocked(np.concatenate([np.repeat(R[None], len(k), 0), S]), np.concatenate([S, P[si]]),
+                                self._near_seg, exclude=np.concatenate([lw, lw]),
+                                exclude2=np.concatenate([np.full(len(k), -1), lp]))
+        blk = both[: len(k)] | both[len(k):]
         if len(circles):
             pid = np.where(person_id[si] >= 0, person_id[si], -1)
             blk |= circles_blocked(np.repeat(R[None], len(k), 0), S, circles)

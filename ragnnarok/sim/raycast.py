@@ -54,19 +54,27 @@ def segments_blocked(p: NDArray[np.float64], q: NDArray[np.float64], seg: NDArra
     ``exclude``/``exclude2``: ``(N,)`` segment index per path to ignore (the reflecting
     wall, the wall a scatterer sits on), ``-1`` for none. Intersections within
     ``margin`` (fraction of the path) of either end do not count, so a path that ends
-    on a wall is not blocked by that wall.
+    on a wall is not blocked by that wall. Computed in float32 without divisions
+    (parameters compared against the signed determinant), which is exact enough for
+    indoor scenes (coordinates of tens of metres).
     """
     n = len(p)
     if n == 0 or len(seg) == 0:
         return np.zeros(n, bool)
-    r = q - p  # (N, 2)
-    a = seg[None, :, 0] - p[:, None]  # (N, S, 2)
-    e = seg[:, 1] - seg[:, 0]  # (S, 2)
-    denom = r[:, None, 0] * e[None, :, 1] - r[:, None, 1] * e[None, :, 0]  # (N, S)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = (a[..., 0] * e[None, :, 1] - a[..., 1] * e[None, :, 0]) / denom
-        u = (a[..., 0] * r[:, None, 1] - a[..., 1] * r[:, None, 0]) / denom
-    hit = (np.abs(denom) > _EPS) & (t > margin) & (t < 1.0 - margin) & (u >= 0.0) & (u <= 1.0)
+    p32 = np.asarray(p, np.float32)
+    r = np.asarray(q, np.float32) - p32  # (N, 2)
+    s0 = np.asarray(seg[:, 0], np.float32)
+    e = np.asarray(seg[:, 1], np.float32) - s0  # (S, 2)
+    ax = s0[None, :, 0] - p32[:, None, 0]  # (N, S)
+    ay = s0[None, :, 1] - p32[:, None, 1]
+    rx, ry = r[:, None, 0], r[:, None, 1]
+    ex, ey = e[None, :, 0], e[None, :, 1]
+    denom = rx * ey - ry * ex
+    sgn = np.where(denom < 0, np.float32(-1), np.float32(1))
+    ad = denom * sgn
+    tn = (ax * ey - ay * ex) * sgn
+    un = (ax * ry - ay * rx) * sgn
+    hit = (ad > _EPS) & (tn > margin * ad) & (tn < (1.0 - margin) * ad) & (un >= 0) & (un <= ad)
     idx = np.arange(n)
     if exclude is not None:
         ok = exclude >= 0
@@ -75,6 +83,14 @@ def segments_blocked(p: NDArray[np.float64], q: NDArray[np.float64], seg: NDArra
         ok = exclude2 >= 0
         hit[idx[ok], exclude2[ok]] = False
     return hit.any(axis=1)
+
+
+def segments_near(seg: NDArray[np.float64], center: NDArray[np.float64], radius: float) -> NDArray[np.int64]:
+    """Indices of the segments that come within ``radius`` of ``center``."""
+    e = seg[:, 1] - seg[:, 0]
+    s = np.clip(((center - seg[:, 0]) * e).sum(1) / np.maximum((e**2).sum(1), 1e-12), 0.0, 1.0)
+    d = np.linalg.norm(seg[:, 0] + s[:, None] * e - center, axis=1)
+    return np.flatnonzero(d <= radius)
 
 
 def circles_blocked(p: NDArray[np.float64], q: NDArray[np.float64], circles: NDArray[np.float64],
