@@ -2,8 +2,8 @@
 
     .venv/bin/python scripts/bench_simulator.py [--frames 400] [--out results/simulator_benchmark.md]
 
-Runs each built-in environment for ``--frames`` frames in this process (one core),
-reports the median over environments of frames per second for lidar + both radars
+Runs each built-in environment ``--repeats`` times for ``--frames`` frames in this
+process (one core) and keeps the median run, then reports the median over environments of frames per second for lidar + both radars
 (detection level), the whole trial including motion planning, and the per-frame cost
 of each stage; then saves and re-opens a 3,000-frame sequence to time the load.
 """
@@ -29,15 +29,20 @@ from ragnnarok.sim.simulator import TrialSpec, simulate_trial  # noqa: E402
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--frames", type=int, default=400)
+    ap.add_argument("--repeats", type=int, default=3, help="runs per environment; the median is reported")
     ap.add_argument("--out", type=Path, default=None)
     a = ap.parse_args()
     rows = []
     for env in BUILTIN:
-        timing: dict[str, float] = {}
-        t0 = time.perf_counter()
-        simulate_trial(load_environment(env), TrialSpec(env, 0, a.frames, 11, 2), timing=timing)
-        wall = time.perf_counter() - t0
-        sensors = timing["lidar"] + timing["radar"]
+        runs = []
+        for _ in range(a.repeats):
+            timing: dict[str, float] = {}
+            t0 = time.perf_counter()
+            simulate_trial(load_environment(env), TrialSpec(env, 0, a.frames, 11, 2), timing=timing)
+            wall = time.perf_counter() - t0
+            runs.append((timing["lidar"] + timing["radar"], wall, timing))
+        runs.sort(key=lambda r: r[0])
+        sensors, wall, timing = runs[len(runs) // 2]
         rows.append({"env": env, "fps_sensors": a.frames / sensors, "fps_total": a.frames / wall,
                      "lidar_ms": 1e3 * timing["lidar"] / a.frames, "radar_ms": 1e3 * timing["radar"] / a.frames,
                      "motion_ms": 1e3 * timing["motion"] / a.frames})
@@ -51,7 +56,7 @@ def main() -> None:
             s = store.load(p)
             _ = s.frame(2999).radar_points_base()
             loads.append(time.perf_counter() - t0)
-    lines = [f"# Simulator benchmark ({a.frames} frames per environment, one core, {platform.processor() or platform.machine()})",
+    lines = [f"# Simulator benchmark ({a.frames} frames per environment, median of {a.repeats} runs, one core, {platform.processor() or platform.machine()})",
              "", "Command: `.venv/bin/python scripts/bench_simulator.py`", "",
              "| environment | lidar+radars fps | whole trial fps | lidar ms/frame | radars ms/frame | motion ms/frame |",
              "|---|---|---|---|---|---|"]

@@ -91,25 +91,26 @@ def basement() -> Environment:
 
 
 def hall() -> Environment:
-    walls = [(C, np.array([[0, 0], [24, 0]], float)), (C, np.array([[24, 0], [24, 16]], float)),
-             (C, np.array([[0, 16], [0, 0]], float))]
+    width, height = 18.0, 12.0
+    walls = [(C, np.array([[0, 0], [width, 0]], float)), (C, np.array([[width, 0], [width, height]], float)),
+             (C, np.array([[0, height], [0, 0]], float))]
     # glass facade with metal mullions along the north side
-    walls += [(G, np.array([[x, 16], [x + 2.0, 16]], float)) for x in np.arange(0, 24, 2.0)]
+    walls += [(G, np.array([[x, height], [x + 1.5, height]], float)) for x in np.arange(0, width, 1.5)]
     boxes = []
-    for x in (6.0, 12.0, 18.0):
-        for y in (4.5, 11.0):
+    for x in (4.5, 9.0, 13.5):
+        for y in (3.5, 8.5):
             boxes.append(Box(C, np.array([x, y]), np.array([0.6, 0.6]), 0.0, False))  # pillars
-    boxes += [Box(M, np.array([3.0, 8.0]), np.array([1.0, 1.0]), np.deg2rad(45), True, 0.5, np.deg2rad(30)),
-              Box(M, np.array([21.0, 8.0]), np.array([1.0, 1.0]), 0.0, True, 0.5, np.deg2rad(30)),
-              Box(W, np.array([9.0, 8.0]), np.array([2.0, 1.0]), 0.0, True, 0.6, np.deg2rad(30)),
-              Box(W, np.array([15.0, 8.0]), np.array([2.0, 1.0]), 0.0, True, 0.6, np.deg2rad(30)),
-              Box(W, np.array([12.0, 1.2]), np.array([4.0, 0.8]), 0.0, False),  # reception desk
-              Box(P, np.array([22.5, 14.0]), np.array([2.0, 3.0]), 0.0, False)]  # kiosk
-    points = [PointObject(M, np.array([x, 15.95]), -2.0, False) for x in np.arange(2, 24, 2.0)]  # mullions
-    points += [PointObject(M, np.array(p), -6.0, True, 0.8) for p in
-               [(4.5, 3.0), (19.5, 3.0), (4.5, 13.0), (19.5, 13.0), (12.0, 14.0)]]
+    boxes += [Box(M, np.array([2.2, 6.0]), np.array([0.9, 0.9]), np.deg2rad(45), True, 0.4, np.deg2rad(30)),
+              Box(M, np.array([15.8, 6.0]), np.array([0.9, 0.9]), 0.0, True, 0.4, np.deg2rad(30)),
+              Box(W, np.array([6.8, 6.0]), np.array([1.8, 0.9]), 0.0, True, 0.5, np.deg2rad(30)),
+              Box(W, np.array([11.2, 6.0]), np.array([1.8, 0.9]), 0.0, True, 0.5, np.deg2rad(30)),
+              Box(W, np.array([9.0, 1.0]), np.array([3.5, 0.7]), 0.0, False),  # reception desk
+              Box(P, np.array([16.8, 10.5]), np.array([1.6, 2.2]), 0.0, False)]  # kiosk
+    points = [PointObject(M, np.array([x, height - 0.05]), -2.0, False) for x in np.arange(1.5, width, 1.5)]  # mullions
+    points += [PointObject(M, np.array(p), -6.0, True, 0.6) for p in
+               [(3.0, 2.0), (15.0, 2.0), (3.0, 10.0), (14.5, 9.5), (9.0, 10.5)]]
     return Environment("env3_hall", walls, boxes, points,
-                       "Open hall: concrete pillars, a glass facade with metal mullions, movable stands.")
+                       "Open hall (18 x 12 m): concrete pillars, a glass facade with metal mullions, movable stands.")
 
 
 if __name__ == "__main__":

@@ -37,7 +37,17 @@ from numpy.typing import NDArray
 from ragnnarok.data.sequence import DetectionLabel
 from ragnnarok.geometry import wrap_angle
 from ragnnarok.sim.environment import MATERIALS, Layout, Material
-from ragnnarok.sim.raycast import circles_blocked, segments_blocked, segments_near
+from ragnnarok.sim.raycast import circles_blocked, segment_distances, segments_blocked
+
+def dot2(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Row-wise dot product of 2-vectors (``(N, 2)`` or broadcast ``(2,)``), without a reduction call."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]
+
+
+def norm2(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Row-wise Euclidean norm of 2-vectors."""
+    return np.hypot(a[..., 0], a[..., 1])
+
 
 SOURCE_WALL, SOURCE_CORNER, SOURCE_OBJECT, SOURCE_PERSON, SOURCE_CLUTTER = 0, 1, 2, 3, 4
 
@@ -75,8 +85,8 @@ class RadarConfig:
     floor_clutter_per_frame: float = 1.5
     floor_clutter_range_m: tuple[float, float] = (0.25, 1.4)
     multipath_margin_db: float = 6.0
-    max_mirror_walls: int = 20
-    max_multipath_sources: int = 80
+    max_mirror_walls: int = 24
+    max_multipath_sources: int = 110
     keep_path_margin_db: float = 15.0
 
     @property
@@ -160,14 +170,14 @@ def _bistatic_rcs_db(spec_db, diff_db, normal, a, b, lobe_rad: float = np.deg2ra
     when the two directions lie on opposite sides of the wall. Isotropic points: ``diff_db``.
     """
     iso = ~np.any(normal != 0, axis=1)
-    na = (normal * a).sum(1)
-    nb = (normal * b).sum(1)
+    na = dot2(normal, a)
+    nb = dot2(normal, b)
     same_side = na * nb > 0
     sgn = np.sign(na)
     ca, cb = np.abs(na), np.abs(nb)
     h = a + b
-    hn = np.linalg.norm(h, axis=1)
-    cos_beta = np.abs((normal * h).sum(1)) / np.maximum(hn, 1e-9)
+    hn = norm2(h)
+    cos_beta = np.abs(dot2(normal, h)) / np.maximum(hn, 1e-9)
     beta = np.arccos(np.clip(cos_beta, -1, 1))
     lin = 10 ** (spec_db / 10) * np.exp(-((beta / lobe_rad) ** 2)) + 10 ** (diff_db / 10) * ca * cb
     wall_db = np.where(same_side & (sgn != 0), 10 * np.log10(np.maximum(lin, 1e-30)), -300.0)
@@ -183,7 +193,7 @@ class RadarModel:
         self.scat = scat
         seg = layout.seg
         e = seg[:, 1] - seg[:, 0]
-        L = np.linalg.norm(e, axis=1)
+        L = norm2(e)
         self.seg_len = L
         self.seg_n = np.column_stack([-e[:, 1], e[:, 0]]) / np.maximum(L, 1e-9)[:, None]
         self.seg_c = (self.seg_n * seg[:, 0]).sum(1)
@@ -224,7 +234,7 @@ class RadarModel:
         sc = self.scat
         seg = self.layout.seg
         # ---------------- scatterers of this frame: static within range + people
-        d_static = np.linalg.norm(sc.pos - R, axis=1)
+        d_static = norm2(sc.pos - R)
         cand = np.flatnonzero(d_static < cfg.max_range_m)
         rel = sc.pos[cand] - R
         ang = wrap_angle(np.arctan2(rel[:, 1], rel[:, 0]) - yaw_r)
@@ -243,7 +253,7 @@ class RadarModel:
         circles = np.zeros((0, 3))
         if n_people:
             heading = np.arctan2(people_vel[:, 1], people_vel[:, 0])
-            speed = np.linalg.norm(people_vel, axis=1)
+            speed = norm2(people_vel)
             perp = np.column_stack([-np.sin(heading), np.cos(heading)])
             fwd = np.column_stack([np.cos(heading), np.sin(heading)])
             torso = people_pos
@@ -266,16 +276,20 @@ class RadarModel:
             fluct = np.concatenate([fluct, np.zeros(len(pp))])
             person_id = np.concatenate([person_id, np.tile(np.arange(n_people), 3)])
             circles = np.column_stack([people_pos, np.full(n_people, 0.22)])
+            # people out of reach of every path (paths stay within 1.2 x max range of R) cannot block
+            far = norm2(people_pos - R) > 1.2 * cfg.max_range_m + 0.3
+            circles[far, 2] = 0.0
             del speed
         K = len(P)
         if K == 0:
             return self._detect(np.zeros((0, 9)), R, yaw_r, vR, rng)
         # ---------------- direct legs
         dvec = P - R
-        l_d = np.linalg.norm(dvec, axis=1)
+        l_d = norm2(dvec)
         u_d = dvec / np.maximum(l_d, 1e-9)[:, None]
         # only walls within reach of a path can block it (paths stay within 1.2 x max range of R)
-        near = segments_near(seg, R, 1.2 * cfg.max_range_m + 0.1)
+        self._seg_dist = segment_distances(seg, R)
+        near = np.flatnonzero(self._seg_dist <= 1.2 * cfg.max_range_m + 0.1)
         remap = np.full(len(seg), -1, np.int64)
         remap[near] = np.arange(len(near))
         self._near_seg, self._remap = seg[near], remap
@@ -286,7 +300,7 @@ class RadarModel:
                                        exclude=np.where(person_id >= 0, person_id, -1))
         th_d = wrap_angle(np.arctan2(u_d[:, 1], u_d[:, 0]) - yaw_r)
         g_d = self._gain(th_d)
-        rate_d = (u_d * (Vp - vR)).sum(1)
+        rate_d = dot2(u_d, (Vp - vR))
         a_d = -u_d  # direction from scatterer towards the radar
         # ---------------- reflected legs (image method, one wall) for strong scatterers
         rcs_max = np.maximum(spec, diff) + fluct
@@ -338,7 +352,7 @@ class RadarModel:
         # dynamic flag column for labelling
         if len(paths):
             src_idx = paths[:, 8].astype(int)
-            dyn = np.linalg.norm(Vp[src_idx], axis=1) > 0.05
+            dyn = norm2(Vp[src_idx]) > 0.05
             paths = np.column_stack([paths[:, :8], dyn.astype(float)])
         else:
             paths = np.zeros((0, 9))
@@ -358,32 +372,30 @@ class RadarModel:
         seg = self.layout.seg
         # candidate mirror walls: long enough and within range of the radar
         e = seg[:, 1] - seg[:, 0]
-        s = np.clip(((R - seg[:, 0]) * e).sum(1) / np.maximum((e**2).sum(1), 1e-9), 0, 1)
-        dist = np.linalg.norm(seg[:, 0] + s[:, None] * e - R, axis=1)
-        walls = np.flatnonzero((self.seg_len > 0.6) & (dist < 0.5 * cfg.max_range_m))
+        dist = self._seg_dist
+        walls = np.flatnonzero((self.seg_len > 0.3) & (dist < cfg.max_range_m))
         if len(walls) > cfg.max_mirror_walls:
             walls = walls[np.argsort(dist[walls])[: cfg.max_mirror_walls]]
         if len(walls) == 0:
             return None
-        si, wi = np.meshgrid(strong, walls, indexing="ij")
-        si, wi = si.ravel(), wi.ravel()
-        n = self.seg_n[wi]
-        c = self.seg_c[wi]
-        Pq = P[si]
-        sideP = (n * Pq).sum(1) - c
-        sideR = (n * R).sum(1) - c
-        ok = (sideP * sideR > 0) & (pseg[si] != wi)
-        I = Pq - 2 * sideP[:, None] * n  # image of the scatterer
+        # same-side test as a small matrix product (sources x walls); the image method needs
+        # scatterer and radar on the same side of the mirror line n.X = c
+        nW, cW = self.seg_n[walls], self.seg_c[walls]
+        sideP = P[strong] @ nW.T - cW[None, :]  # (M, W)
+        sideR = nW @ R - cW  # (W,)
+        ok = (sideP * sideR[None, :] > 0) & (pseg[strong][:, None] != walls[None, :])
+        ia, ib = np.nonzero(ok)
+        si, wi = strong[ia], walls[ib]
+        n, sp, sr = nW[ib], sideP[ia, ib], sideR[ib]
+        I = P[si] - 2 * sp[:, None] * n  # image of the scatterer
         dv = I - R
-        l = np.linalg.norm(dv, axis=1)
-        ok &= l < cfg.max_range_m * 1.2
-        # specular point: R + tau (I - R) on the wall line
-        denom = (n * dv).sum(1)
-        tau = np.where(np.abs(denom) > 1e-9, (c - (n * R).sum(1)) / np.where(np.abs(denom) > 1e-9, denom, 1), -1)
+        l = norm2(dv)
+        # specular point S = R + tau (I - R) on the wall line; same side => 0 < tau < 1
+        tau = sr / (sp + sr)
         S = R + tau[:, None] * dv
         ew = e[wi]
-        uw = ((S - seg[wi, 0]) * ew).sum(1) / np.maximum((ew**2).sum(1), 1e-9)
-        ok &= (tau > 0) & (tau < 1) & (uw >= 0) & (uw <= 1)
+        uw = dot2(S - seg[wi, 0], ew) / np.maximum(dot2(ew, ew), 1e-9)
+        ok = (l < cfg.max_range_m * 1.2) & (uw >= 0) & (uw <= 1)
         k = np.flatnonzero(ok)
         if len(k) == 0:
             return None
@@ -396,19 +408,20 @@ class RadarModel:
         blk = both[: len(k)] | both[len(k):]
         if len(circles):
             pid = np.where(person_id[si] >= 0, person_id[si], -1)
-            blk |= circles_blocked(np.repeat(R[None], len(k), 0), S, circles)
-            blk |= circles_blocked(S, P[si], circles, exclude=pid)
+            cb = circles_blocked(np.concatenate([np.repeat(R[None], len(k), 0), S]), np.concatenate([S, P[si]]),
+                                 circles, exclude=np.concatenate([np.full(len(k), -1), pid]))
+            blk |= cb[: len(k)] | cb[len(k):]
         k = np.flatnonzero(~blk)
         if len(k) == 0:
             return None
         si, wi, S, I, dv, l = si[k], wi[k], S[k], I[k], dv[k], l[k]
         u = dv / l[:, None]
         n = self.seg_n[wi]
-        Jv = Vp[si] - 2 * (Vp[si] * n).sum(1)[:, None] * n
-        rate = (u * (Jv - vR)).sum(1)
+        Jv = Vp[si] - 2 * dot2(Vp[si], n)[:, None] * n
+        rate = dot2(u, (Jv - vR))
         th = wrap_angle(np.arctan2(u[:, 1], u[:, 0]) - yaw_r)
         a_at_P = S - P[si]
-        a_at_P = a_at_P / np.maximum(np.linalg.norm(a_at_P, axis=1), 1e-9)[:, None]
+        a_at_P = a_at_P / np.maximum(norm2(a_at_P), 1e-9)[:, None]
         g = self._gain(th)
         keep = g > 0
         return (si[keep], l[keep], rate[keep], th[keep], a_at_P[keep], self.seg_gamma[wi][keep], g[keep])
@@ -423,7 +436,7 @@ class RadarModel:
             r = rng.uniform(*cfg.floor_clutter_range_m, n_fc)
             th = rng.uniform(-np.deg2rad(cfg.fov_deg), np.deg2rad(cfg.fov_deg), n_fc)
             u = np.column_stack([np.cos(th + yaw_r), np.sin(th + yaw_r)])
-            vr = -(u * vR).sum(1)
+            vr = -dot2(u, vR)
             amp = 10 ** ((cfg.cfar_db + rng.exponential(6.0, n_fc) + 3.0) / 20)
             ph = rng.uniform(0, 2 * np.pi, n_fc)
             fc = np.column_stack([r, vr, th, th, amp * np.cos(ph), amp * np.sin(ph), np.full(n_fc, SOURCE_CLUTTER),
@@ -456,11 +469,18 @@ class RadarModel:
             cd = dbin[start]
             # CA-CFAR along range within the same Doppler bin, averaging log power as the
             # TI SDK does (noise-only cells are 0 dB, so only occupied cells raise the mean)
-            same_d = cd[:, None] == cd[None, :]
-            dr = np.abs(cr[:, None] - cr[None, :])
-            in_train = same_d & (dr > cfg.cfar_guard) & (dr <= cfg.cfar_guard + cfg.cfar_train)
+            # dense (Doppler, range) grid of log power; window sums from cumulative sums
             p_db = 10 * np.log10(np.maximum(power, 1.0))
-            noise_db = (in_train * p_db[None, :]).sum(1) / (2 * cfg.cfar_train)
+            g, tr = cfg.cfar_guard, cfg.cfar_train
+            pad = g + tr + 1
+            grid = np.zeros((cfg.n_doppler_bins, int(cr.max()) + 2 * pad + 1))
+            x = cr + pad
+            grid[cd, x] = p_db
+            cs = np.zeros((grid.shape[0], grid.shape[1] + 1))
+            np.cumsum(grid, axis=1, out=cs[:, 1:])
+            right = cs[cd, x + g + tr + 1] - cs[cd, x + g + 1]
+            left = cs[cd, x - g] - cs[cd, x - g - tr]
+            noise_db = (left + right) / (2 * tr)
             noise = 10 ** (noise_db / 10)
             det_cell = p_db - noise_db > cfg.cfar_db
             if det_cell.any():

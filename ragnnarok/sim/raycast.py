@@ -62,35 +62,45 @@ def segments_blocked(p: NDArray[np.float64], q: NDArray[np.float64], seg: NDArra
     if n == 0 or len(seg) == 0:
         return np.zeros(n, bool)
     p32 = np.asarray(p, np.float32)
-    r = np.asarray(q, np.float32) - p32  # (N, 2)
+    q32 = np.asarray(q, np.float32)
     s0 = np.asarray(seg[:, 0], np.float32)
-    e = np.asarray(seg[:, 1], np.float32) - s0  # (S, 2)
-    ax = s0[None, :, 0] - p32[:, None, 0]  # (N, S)
-    ay = s0[None, :, 1] - p32[:, None, 1]
-    rx, ry = r[:, None, 0], r[:, None, 1]
-    ex, ey = e[None, :, 0], e[None, :, 1]
+    s1 = np.asarray(seg[:, 1], np.float32)
+    # bounding-box prefilter: only pairs whose boxes overlap can intersect
+    pmin, pmax = np.minimum(p32, q32), np.maximum(p32, q32)
+    smin, smax = np.minimum(s0, s1), np.maximum(s0, s1)
+    cand = ((pmin[:, None, 0] <= smax[None, :, 0]) & (pmax[:, None, 0] >= smin[None, :, 0])
+            & (pmin[:, None, 1] <= smax[None, :, 1]) & (pmax[:, None, 1] >= smin[None, :, 1]))
+    if exclude is not None:
+        ok = exclude >= 0
+        cand[np.flatnonzero(ok), exclude[ok]] = False
+    if exclude2 is not None:
+        ok = exclude2 >= 0
+        cand[np.flatnonzero(ok), exclude2[ok]] = False
+    i, j = np.nonzero(cand)
+    if len(i) == 0:
+        return np.zeros(n, bool)
+    pi = p32[i]
+    r = q32[i] - pi
+    e = s1[j] - s0[j]
+    ax, ay = s0[j, 0] - pi[:, 0], s0[j, 1] - pi[:, 1]
+    rx, ry, ex, ey = r[:, 0], r[:, 1], e[:, 0], e[:, 1]
     denom = rx * ey - ry * ex
     sgn = np.where(denom < 0, np.float32(-1), np.float32(1))
     ad = denom * sgn
     tn = (ax * ey - ay * ex) * sgn
     un = (ax * ry - ay * rx) * sgn
     hit = (ad > _EPS) & (tn > margin * ad) & (tn < (1.0 - margin) * ad) & (un >= 0) & (un <= ad)
-    idx = np.arange(n)
-    if exclude is not None:
-        ok = exclude >= 0
-        hit[idx[ok], exclude[ok]] = False
-    if exclude2 is not None:
-        ok = exclude2 >= 0
-        hit[idx[ok], exclude2[ok]] = False
-    return hit.any(axis=1)
+    out = np.zeros(n, bool)
+    out[i[hit]] = True
+    return out
 
 
-def segments_near(seg: NDArray[np.float64], center: NDArray[np.float64], radius: float) -> NDArray[np.int64]:
-    """Indices of the segments that come within ``radius`` of ``center``."""
+def segment_distances(seg: NDArray[np.float64], center: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Shortest distance (m) from ``center`` to each segment ``(S, 2, 2)``."""
     e = seg[:, 1] - seg[:, 0]
-    s = np.clip(((center - seg[:, 0]) * e).sum(1) / np.maximum((e**2).sum(1), 1e-12), 0.0, 1.0)
-    d = np.linalg.norm(seg[:, 0] + s[:, None] * e - center, axis=1)
-    return np.flatnonzero(d <= radius)
+    rel = center - seg[:, 0]
+    s = np.clip((rel[:, 0] * e[:, 0] + rel[:, 1] * e[:, 1]) / np.maximum(e[:, 0] ** 2 + e[:, 1] ** 2, 1e-12), 0, 1)
+    return np.hypot(seg[:, 0, 0] + s * e[:, 0] - center[0], seg[:, 0, 1] + s * e[:, 1] - center[1])
 
 
 def circles_blocked(p: NDArray[np.float64], q: NDArray[np.float64], circles: NDArray[np.float64],
@@ -99,13 +109,22 @@ def circles_blocked(p: NDArray[np.float64], q: NDArray[np.float64], circles: NDA
     n = len(p)
     if n == 0 or circles is None or len(circles) == 0:
         return np.zeros(n, bool)
-    r = q - p
-    L2 = np.maximum((r**2).sum(1), _EPS)
-    w = circles[None, :, :2] - p[:, None]  # (N, C, 2)
-    s = np.clip((w * r[:, None]).sum(-1) / L2[:, None], 0.0, 1.0)
-    closest = p[:, None] + s[..., None] * r[:, None]
-    d2 = ((closest - circles[None, :, :2]) ** 2).sum(-1)
-    inside = (d2 < circles[None, :, 2] ** 2) & (s > 0.02) & (s < 0.98)
+    live = circles[:, 2] > 0
+    if not live.any():
+        return np.zeros(n, bool)
+    if not live.all():  # drop zero-radius circles, keeping exclude indices consistent
+        remap = np.full(len(circles), -1, np.int64)
+        remap[live] = np.arange(int(live.sum()))
+        circles = circles[live]
+        if exclude is not None:
+            exclude = np.where(exclude >= 0, remap[np.maximum(exclude, 0)], -1)
+    rx, ry = (q - p)[:, 0:1], (q - p)[:, 1:2]  # (N, 1)
+    L2 = np.maximum(rx * rx + ry * ry, _EPS)
+    wx = circles[None, :, 0] - p[:, 0:1]  # (N, C)
+    wy = circles[None, :, 1] - p[:, 1:2]
+    s = np.clip((wx * rx + wy * ry) / L2, 0.0, 1.0)
+    dx, dy = s * rx - wx, s * ry - wy
+    inside = (dx * dx + dy * dy < circles[None, :, 2] ** 2) & (s > 0.02) & (s < 0.98)
     if exclude is not None:
         ok = exclude >= 0
         inside[np.arange(n)[ok], exclude[ok]] = False

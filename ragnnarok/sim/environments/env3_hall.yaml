@@ -1,101 +1,101 @@
 name: env3_hall
-description: 'Open hall: concrete pillars, a glass facade with metal mullions, movable stands.'
+description: 'Open hall (18 x 12 m): concrete pillars, a glass facade with metal mullions, movable stands.'
 walls:
 - material: concrete
   points:
   - - 0.0
     - 0.0
-  - - 24.0
+  - - 18.0
     - 0.0
 - material: concrete
   points:
-  - - 24.0
+  - - 18.0
     - 0.0
-  - - 24.0
-    - 16.0
+  - - 18.0
+    - 12.0
 - material: concrete
   points:
   - - 0.0
-    - 16.0
+    - 12.0
   - - 0.0
     - 0.0
 - material: glass
   points:
   - - 0.0
-    - 16.0
-  - - 2.0
-    - 16.0
+    - 12.0
+  - - 1.5
+    - 12.0
 - material: glass
   points:
-  - - 2.0
-    - 16.0
-  - - 4.0
-    - 16.0
+  - - 1.5
+    - 12.0
+  - - 3.0
+    - 12.0
 - material: glass
   points:
-  - - 4.0
-    - 16.0
+  - - 3.0
+    - 12.0
+  - - 4.5
+    - 12.0
+- material: glass
+  points:
+  - - 4.5
+    - 12.0
   - - 6.0
-    - 16.0
+    - 12.0
 - material: glass
   points:
   - - 6.0
-    - 16.0
-  - - 8.0
-    - 16.0
+    - 12.0
+  - - 7.5
+    - 12.0
 - material: glass
   points:
-  - - 8.0
-    - 16.0
-  - - 10.0
-    - 16.0
+  - - 7.5
+    - 12.0
+  - - 9.0
+    - 12.0
 - material: glass
   points:
-  - - 10.0
-    - 16.0
+  - - 9.0
+    - 12.0
+  - - 10.5
+    - 12.0
+- material: glass
+  points:
+  - - 10.5
+    - 12.0
   - - 12.0
-    - 16.0
+    - 12.0
 - material: glass
   points:
   - - 12.0
-    - 16.0
-  - - 14.0
-    - 16.0
+    - 12.0
+  - - 13.5
+    - 12.0
 - material: glass
   points:
-  - - 14.0
-    - 16.0
-  - - 16.0
-    - 16.0
+  - - 13.5
+    - 12.0
+  - - 15.0
+    - 12.0
 - material: glass
   points:
-  - - 16.0
-    - 16.0
+  - - 15.0
+    - 12.0
+  - - 16.5
+    - 12.0
+- material: glass
+  points:
+  - - 16.5
+    - 12.0
   - - 18.0
-    - 16.0
-- material: glass
-  points:
-  - - 18.0
-    - 16.0
-  - - 20.0
-    - 16.0
-- material: glass
-  points:
-  - - 20.0
-    - 16.0
-  - - 22.0
-    - 16.0
-- material: glass
-  points:
-  - - 22.0
-    - 16.0
-  - - 24.0
-    - 16.0
+    - 12.0
 boxes:
 - material: concrete
   center:
-  - 6.0
   - 4.5
+  - 3.5
   size:
   - 0.6
   - 0.6
@@ -105,19 +105,8 @@ boxes:
   jitter_deg: 0.0
 - material: concrete
   center:
-  - 6.0
-  - 11.0
-  size:
-  - 0.6
-  - 0.6
-  yaw_deg: 0.0
-  movable: false
-  jitter_m: 0.0
-  jitter_deg: 0.0
-- material: concrete
-  center:
-  - 12.0
   - 4.5
+  - 8.5
   size:
   - 0.6
   - 0.6
@@ -127,8 +116,8 @@ boxes:
   jitter_deg: 0.0
 - material: concrete
   center:
-  - 12.0
-  - 11.0
+  - 9.0
+  - 3.5
   size:
   - 0.6
   - 0.6
@@ -138,8 +127,8 @@ boxes:
   jitter_deg: 0.0
 - material: concrete
   center:
-  - 18.0
-  - 4.5
+  - 9.0
+  - 8.5
   size:
   - 0.6
   - 0.6
@@ -149,8 +138,19 @@ boxes:
   jitter_deg: 0.0
 - material: concrete
   center:
-  - 18.0
-  - 11.0
+  - 13.5
+  - 3.5
+  size:
+  - 0.6
+  - 0.6
+  yaw_deg: 0.0
+  movable: false
+  jitter_m: 0.0
+  jitter_deg: 0.0
+- material: concrete
+  center:
+  - 13.5
+  - 8.5
   size:
   - 0.6
   - 0.6
@@ -160,22 +160,44 @@ boxes:
   jitter_deg: 0.0
 - material: metal
   center:
-  - 3.0
-  - 8.0
+  - 2.2
+  - 6.0
   size:
-  - 1.0
-  - 1.0
+  - 0.9
+  - 0.9
   yaw_deg: 45.0
   movable: true
-  jitter_m: 0.5
+  jitter_m: 0.4
   jitter_deg: 30.0
 - material: metal
   center:
-  - 21.0
-  - 8.0
+  - 15.8
+  - 6.0
   size:
-  - 1.0
-  - 1.0
+  - 0.9
+  - 0.9
+  yaw_deg: 0.0
+  movable: true
+  jitter_m: 0.4
+  jitter_deg: 30.0
+- material: wood
+  center:
+  - 6.8
+  - 6.0
+  size:
+  - 1.8
+  - 0.9
+  yaw_deg: 0.0
+  movable: true
+  jitter_m: 0.5
+  jitter_deg: 30.0
+- material: wood
+  center:
+  - 11.2
+  - 6.0
+  size:
+  - 1.8
+  - 0.9
   yaw_deg: 0.0
   movable: true
   jitter_m: 0.5
@@ -183,43 +205,21 @@ boxes:
 - material: wood
   center:
   - 9.0
-  - 8.0
-  size:
-  - 2.0
   - 1.0
-  yaw_deg: 0.0
-  movable: true
-  jitter_m: 0.6
-  jitter_deg: 30.0
-- material: wood
-  center:
-  - 15.0
-  - 8.0
   size:
-  - 2.0
-  - 1.0
-  yaw_deg: 0.0
-  movable: true
-  jitter_m: 0.6
-  jitter_deg: 30.0
-- material: wood
-  center:
-  - 12.0
-  - 1.2
-  size:
-  - 4.0
-  - 0.8
+  - 3.5
+  - 0.7
   yaw_deg: 0.0
   movable: false
   jitter_m: 0.0
   jitter_deg: 0.0
 - material: plasterboard
   center:
-  - 22.5
-  - 14.0
+  - 16.8
+  - 10.5
   size:
-  - 2.0
-  - 3.0
+  - 1.6
+  - 2.2
   yaw_deg: 0.0
   movable: false
   jitter_m: 0.0
@@ -227,113 +227,113 @@ boxes:
 points:
 - material: metal
   position:
-  - 2.0
-  - 15.95
+  - 1.5
+  - 11.95
   rcs_dbsm: -2.0
   movable: false
   jitter_m: 0.0
 - material: metal
   position:
-  - 4.0
-  - 15.95
+  - 3.0
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 4.5
+  - 11.95
   rcs_dbsm: -2.0
   movable: false
   jitter_m: 0.0
 - material: metal
   position:
   - 6.0
-  - 15.95
+  - 11.95
   rcs_dbsm: -2.0
   movable: false
   jitter_m: 0.0
 - material: metal
   position:
-  - 8.0
-  - 15.95
+  - 7.5
+  - 11.95
   rcs_dbsm: -2.0
   movable: false
   jitter_m: 0.0
 - material: metal
   position:
+  - 9.0
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 10.5
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 12.0
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 13.5
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 15.0
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 16.5
+  - 11.95
+  rcs_dbsm: -2.0
+  movable: false
+  jitter_m: 0.0
+- material: metal
+  position:
+  - 3.0
+  - 2.0
+  rcs_dbsm: -6.0
+  movable: true
+  jitter_m: 0.6
+- material: metal
+  position:
+  - 15.0
+  - 2.0
+  rcs_dbsm: -6.0
+  movable: true
+  jitter_m: 0.6
+- material: metal
+  position:
+  - 3.0
   - 10.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 12.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 14.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 16.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 18.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 20.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 22.0
-  - 15.95
-  rcs_dbsm: -2.0
-  movable: false
-  jitter_m: 0.0
-- material: metal
-  position:
-  - 4.5
-  - 3.0
   rcs_dbsm: -6.0
   movable: true
-  jitter_m: 0.8
+  jitter_m: 0.6
 - material: metal
   position:
-  - 19.5
-  - 3.0
+  - 14.5
+  - 9.5
   rcs_dbsm: -6.0
   movable: true
-  jitter_m: 0.8
+  jitter_m: 0.6
 - material: metal
   position:
-  - 4.5
-  - 13.0
+  - 9.0
+  - 10.5
   rcs_dbsm: -6.0
   movable: true
-  jitter_m: 0.8
-- material: metal
-  position:
-  - 19.5
-  - 13.0
-  rcs_dbsm: -6.0
-  movable: true
-  jitter_m: 0.8
-- material: metal
-  position:
-  - 12.0
-  - 14.0
-  rcs_dbsm: -6.0
-  movable: true
-  jitter_m: 0.8
+  jitter_m: 0.6
