@@ -26,7 +26,7 @@ class RobotLimits:
     """Create3-like limits (reference.md s.3)."""
 
     v_max: float = 0.46  # m/s (0.306 with safety on, 0.46 off)
-    v_min_cruise: float = 0.28
+    v_min_cruise: float = 0.38
     omega_max: float = 1.9  # rad/s
     accel: float = 0.6  # m/s^2
     alpha: float = 4.0  # rad/s^2
@@ -42,6 +42,20 @@ class Roadmap:
     graph: csr_matrix
     dist: NDArray[np.float64]
     pred: NDArray[np.int64]
+    clear_map: NDArray[np.float64]  # distance to the nearest wall on a raster (m)
+    map_origin: NDArray[np.float64]
+    map_res: float
+
+    def clearance_at(self, p: NDArray[np.float64]) -> NDArray[np.float64]:
+        h, w = self.clear_map.shape
+        ix = np.clip(np.round((p[..., 0] - self.map_origin[0]) / self.map_res).astype(int), 0, w - 1)
+        iy = np.clip(np.round((p[..., 1] - self.map_origin[1]) / self.map_res).astype(int), 0, h - 1)
+        return self.clear_map[iy, ix]
+
+    def line_clear(self, a: NDArray[np.float64], b: NDArray[np.float64], clearance: float) -> bool:
+        n = int(np.ceil(np.linalg.norm(b - a) / (0.5 * self.map_res))) + 2
+        s = np.linspace(0, 1, n)[:, None]
+        return bool(self.clearance_at(a + s * (b - a)).min() >= clearance)
 
     def path(self, a: int, b: int) -> list[int]:
         out = [b]
@@ -112,7 +126,21 @@ def build_roadmap(layout: Layout, spacing: float = 0.4, node_clearance: float = 
     g = g[idx][:, idx]
     nodes, clr = nodes[idx], clr[idx]
     dmat, pred = shortest_path(g, directed=False, return_predecessors=True)
-    return Roadmap(nodes, clr, g, dmat, pred)
+    return Roadmap(nodes, clr, g, dmat, pred, dist, origin, res)
+
+
+def string_pull(points: NDArray[np.float64], rm: Roadmap, clearance: float = 0.35) -> NDArray[np.float64]:
+    """Shortcut a waypoint polyline: from each kept point, jump to the farthest later point
+    reachable in a straight line with ``clearance`` (m) to every wall."""
+    out = [points[0]]
+    i = 0
+    while i < len(points) - 1:
+        j = len(points) - 1
+        while j > i + 1 and not rm.line_clear(points[i], points[j], clearance):
+            j -= 1
+        out.append(points[j])
+        i = j
+    return np.array(out)
 
 
 def random_route(rm: Roadmap, rng: np.random.Generator, length_m: float, start: int | None = None,
@@ -126,11 +154,13 @@ def random_route(rm: Roadmap, rng: np.random.Generator, length_m: float, start: 
         if len(far) == 0:
             far = np.flatnonzero(np.isfinite(rm.dist[cur]) & (rm.dist[cur] > 0))
         goal = int(rng.choice(far))
-        nodes = rm.path(cur, goal)[1:]
-        for k in nodes:
+        leg = [pts[-1]]
+        for k in rm.path(cur, goal)[1:]:
             jitter = rng.uniform(-1, 1, 2) * max(0.0, min(0.15, rm.clearance[k] - 0.45))
-            pts.append(rm.nodes[k] + jitter)
-        total += rm.dist[cur, goal]
+            leg.append(rm.nodes[k] + jitter)
+        pulled = string_pull(np.array(leg), rm)
+        pts.extend(pulled[1:])
+        total += float(np.linalg.norm(np.diff(pulled, axis=0), axis=1).sum())
         cur = goal
     return np.array(pts)
 
@@ -160,7 +190,7 @@ def drive_route(route: NDArray[np.float64], n_steps: int, dt: float, rng: np.ran
     cruise = rng.uniform(limits.v_min_cruise, limits.v_max)
     next_speed_change = rng.exponential(8.0)
     stop_until = -1.0
-    next_stop = rng.exponential(40.0)
+    next_stop = rng.exponential(60.0)
     turning = False
     for k in range(n_steps):
         t = k * dt
@@ -176,7 +206,7 @@ def drive_route(route: NDArray[np.float64], n_steps: int, dt: float, rng: np.ran
             next_speed_change = t + rng.exponential(8.0)
         if t >= next_stop:
             stop_until = t + rng.uniform(0.5, 3.0)
-            next_stop = t + rng.exponential(40.0)
+            next_stop = t + rng.exponential(60.0)
         alpha = float(wrap_angle(np.arctan2(target[1] - y, target[0] - x) - yaw))
         if abs(alpha) > np.deg2rad(70):
             turning = True

@@ -83,7 +83,7 @@ def simulate_trial(env: Environment, spec: TrialSpec, cfg: SimConfig | None = No
     dt = 1.0 / cfg.internal_rate_hz
     n_steps = spec.n_frames * step
     duration = n_steps * dt
-    route = random_route(roadmap, rng_motion, length_m=0.5 * cfg.robot.v_max * duration + 5.0)
+    route = random_route(roadmap, rng_motion, length_m=cfg.robot.v_max * duration + 5.0)  # never runs out
     robot = drive_route(route, n_steps, dt, rng_motion, cfg.robot)
     people = walk_people(roadmap, spec.n_people, robot, dt, rng_motion)
     odo = measure_odometry(cfg.odometry, robot.t, robot.v, robot.omega, robot.accel, robot.pose[0], rng_sensor)
