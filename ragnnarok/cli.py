@@ -118,6 +118,128 @@ def info(path: Path = typer.Argument(..., help="Any readable sequence source (se
                           indent=1, default=str))
 
 
+@app.command()
+def train(
+    dataset: Path = typer.Option(Path("data/paper"), help="Dataset folder from `ragnnarok simulate` (uses its "
+                                                          "'train' and 'val' splits: environment 2 only)."),
+    out: Path = typer.Option(..., help="Output folder: model.pth (best validation loss), training_log.csv, "
+                                      "train_config.yaml, summary.json."),
+    model: str = typer.Option("gnn", help="'gnn' (RaGNNarok). 'radcloud' and 'radarhd' come with issue 5."),
+    epochs: int = typer.Option(50, help="Epochs (authors' later code: 50; paper era: 13)."),
+    seed: int = typer.Option(0, help="Seed for shuffling, augmentation and initialisation."),
+    graph_mode: str = typer.Option("knn", help="'knn' (nearest 32 within 10 m) or 'full' radius graph."),
+) -> None:
+    """Train a model on the training environment's train split, validating on its val split."""
+    from ragnnarok.models.gnn_data import GraphSet, LabelAgreement, build_graphs
+    from ragnnarok.models.train_gnn import TrainConfig, train as train_gnn
+    from ragnnarok.sim.dataset import load_dataset
+
+    if model != "gnn":
+        raise typer.BadParameter(f"--model {model!r} is not available yet; allowed: 'gnn'")
+    sets, agree = {}, LabelAgreement()
+    for split in ("train", "val"):
+        gs = GraphSet()
+        seqs = load_dataset(dataset, split=split)
+        if not seqs:
+            raise typer.BadParameter(f"{dataset} has no '{split}' trials")
+        for s in seqs:
+            gs.extend(build_graphs(s, agreement=agree))
+        sets[split] = gs
+        typer.echo(f"{split}: {len(seqs)} trials ({', '.join(sorted({s.meta.environment for s in seqs}))}), "
+                   f"{len(gs)} graphs, {gs.valid_share():.1%} valid nodes")
+    info = {"dataset": str(dataset), "train_environments": sorted({x.split('_t')[0] for x in sets['train'].source}),
+            "label_agreement_with_truth": agree.summary(),
+            "command": f"ragnnarok train --dataset {dataset} --out {out} --epochs {epochs} --seed {seed} "
+                       f"--graph-mode {graph_mode}"}
+    summary = train_gnn(sets["train"], sets["val"], out, TrainConfig(epochs=epochs, seed=seed, graph_mode=graph_mode),
+                        info)
+    typer.echo(json.dumps(summary, indent=1))
+
+
+AUTHORS_CHECKPOINTS = {
+    "authors_final": "RaGNNarok_final_RaGNNarok_ds.pth",
+    "authors_paper_era": "Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth",
+}
+DEFAULT_FIXTURES = Path("../shared/fixtures/authors_checkpoints")
+
+
+def _authors_checkpoints(folder: Path) -> dict[str, Path]:
+    return {k: folder / v for k, v in AUTHORS_CHECKPOINTS.items() if (folder / v).exists()}
+
+
+@app.command("eval-pointclouds")
+def eval_pointclouds(
+    dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder (its 'val' trials are 'seen', "
+                                                          "its 'test' trials 'unseen')."),
+    out: Path = typer.Option(Path("results/table2_quick"), help="Output folder for table2.{md,csv,tex,json}."),
+    frontends: str = typer.Option("naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar",
+                                  help="Comma-separated registered front ends (see `ragnnarok frontends`)."),
+    authors_checkpoints: Path = typer.Option(DEFAULT_FIXTURES, help="Folder with the authors' checkpoints; "
+                                             "each found adds a 'ragnnarok' row with it. Missing: skipped."),
+    workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
+) -> None:
+    """Point-cloud quality per front end, seen vs unseen environments (the paper's Table II)."""
+    from ragnnarok.eval.table2 import FrontEndEntry, evaluate, write_reports
+    from ragnnarok.frontends.builtin import default_checkpoint_path
+
+    entries = [FrontEndEntry(n, n) for n in frontends.split(",") if n]
+    for label, path in _authors_checkpoints(authors_checkpoints).items():
+        entries.append(FrontEndEntry(f"ragnnarok[{label}]", "ragnnarok", {"checkpoint": str(path)}))
+    table, per_seq = evaluate(dataset, entries, workers)
+    cmd = f"ragnnarok eval-pointclouds --dataset {dataset} --out {out}"
+    info_file = default_checkpoint_path().parent / "train_config.yaml"
+    train_envs = "?"
+    if info_file.exists():
+        import yaml
+
+        train_envs = ", ".join(yaml.safe_load(info_file.read_text()).get("train_environments", []))
+    write_reports(table, per_seq, out, {"dataset": str(dataset), "command": cmd, "train_environments": train_envs})
+    typer.echo((out / "table2.md").read_text())
+
+
+@app.command("eval-gnn")
+def eval_gnn(
+    dataset: Path = typer.Option(Path("data/paper"), help="Dataset folder; its 'test' trials are used."),
+    out: Path = typer.Option(Path("results/gnn_checkpoints"), help="Output folder."),
+    authors_checkpoints: Path = typer.Option(DEFAULT_FIXTURES, help="Folder with the authors' checkpoints."),
+) -> None:
+    """Node-level precision/recall/F1 of our checkpoint and the authors' on the test environments,
+    for both graph constructions, and how much the graph choice changes each one's decisions."""
+    from ragnnarok.data.atomic import atomic_write_text
+    from ragnnarok.eval.gnn_eval import evaluate_checkpoints
+    from ragnnarok.frontends.builtin import default_checkpoint_path
+    from ragnnarok.models.gnn_data import GraphSet, build_graphs
+    from ragnnarok.sim.dataset import load_dataset
+
+    graphs = GraphSet()
+    for s in load_dataset(dataset, split="test"):
+        graphs.extend(build_graphs(s))
+    cks = {"ours_sim_env2": default_checkpoint_path(), **_authors_checkpoints(authors_checkpoints)}
+    df = evaluate_checkpoints(cks, graphs)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "gnn_checkpoints.csv", df.to_csv(index=False))
+    md = ["# GNN checkpoints on the simulated test environments (node level)", "",
+          f"Command: `ragnnarok eval-gnn --dataset {dataset} --out {out}`. Targets: lidar-derived node labels "
+          f"(a cell is valid if it holds a detection within 0.2 m of a lidar point); threshold 0.5; "
+          f"{len(graphs)} graphs, {int(df['nodes'].iloc[0])} nodes.", "",
+          "| checkpoint | graph | precision | recall | F1 | accuracy | kept | decisions flipped knn vs full |",
+          "|---|---|---|---|---|---|---|---|"]
+    for _, r in df.iterrows():
+        md.append(f"| {r['checkpoint']} | {r['graph']} | {r['precision']:.3f} | {r['recall']:.3f} | {r['f1']:.3f} | "
+                  f"{r['accuracy']:.3f} | {r['kept_share']:.1%} | {r['decision_flip_knn_vs_full']:.2%} |")
+    atomic_write_text(out / "gnn_checkpoints.md", "\n".join(md) + "\n")
+    typer.echo("\n".join(md))
+
+
+@app.command("frontends")
+def frontends_cmd() -> None:
+    """List registered front ends (built-in and from installed packages' entry points)."""
+    from ragnnarok.frontends.registry import available_frontends
+
+    for name, spec in available_frontends().items():
+        typer.echo(f"{name:<22} {spec.source:<28} {spec.cls.__module__}.{spec.cls.__name__}")
+
+
 @app.callback()
 def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at INFO level.")) -> None:
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")

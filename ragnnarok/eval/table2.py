@@ -1,0 +1,161 @@
+"""The paper's Table II (point-cloud quality) for any set of registered front ends.
+
+Groups: ``seen`` = the training environment's validation trials (same environment,
+never trained on); ``unseen`` = the test trials (environments 1 and 3), as the paper
+reports them separately. Work is spread over processes per (front end, sequence).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from tqdm import tqdm
+
+from ragnnarok.data import store
+from ragnnarok.data.atomic import atomic_write_text
+from ragnnarok.eval.pointcloud import DetectionCounts, detection_counts, frame_metrics, summarise
+from ragnnarok.frontends.registry import create_frontend
+from ragnnarok.frontends.run import run_frontend
+
+CONVENTIONS = ("One-way Chamfer = mean nearest-neighbour distance (m) from each output point to the current "
+               "lidar scan (authors' code; the paper's equation has a 1/(2|S|) factor and a squared norm); "
+               "one-way Hausdorff = maximum of those distances; base frame; mean and 90th percentile over "
+               "frames; frames with an empty cloud are excluded from the distances and counted. Detection "
+               "precision/recall: kept detections vs the simulator's truth (positive = valid static).")
+
+#: The paper's Table II: avg points; Chamfer mean / 90 %; Hausdorff mean / 90 % (m).
+PAPER_TABLE2 = {
+    "RadarHD": (5651, 0.71, 1.17, 3.61, 6.31),
+    "RadCloud": (65, 0.25, 0.42, 0.85, 1.54),
+    "Naive": (65, 0.47, 0.71, 2.30, 4.02),
+    "RaGNNarok (seen)": (109, 0.28, 0.41, 1.41, 2.13),
+    "RaGNNarok (unseen)": (108, 0.30, 0.44, 1.11, 2.40),
+}
+
+
+@dataclass(frozen=True)
+class FrontEndEntry:
+    label: str
+    name: str
+    params: dict[str, Any] = field(default_factory=dict)
+
+
+def _job(entry: FrontEndEntry, seq_path: str) -> tuple[str, str, dict[str, Any], Any, Any]:
+    seq = store.load(seq_path)
+    run = run_frontend(create_frontend(entry.name, entry.params), seq)
+    fm = frame_metrics(run, seq)
+    dc = detection_counts(run, seq)
+    return entry.label, seq.meta.name, {"latency_median_ms": 1e3 * float(np.median(run.latency_s))}, fm, dc
+
+
+def evaluate(dataset: str | Path, entries: list[FrontEndEntry], workers: int | None = None,
+             progress: bool = True) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Returns (table rows per front end and group, per-sequence rows)."""
+    index = json.loads((Path(dataset) / "dataset.json").read_text())
+    groups = {"seen": [t for t in index["trials"] if t["split"] == "val"],
+              "unseen": [t for t in index["trials"] if t["split"] == "test"]}
+    paths = {t["name"]: str(Path(dataset) / f"{t['name']}{store.SUFFIX}") for g in groups.values() for t in g}
+    group_of = {t["name"]: g for g, ts in groups.items() for t in ts}
+    jobs = [(e, paths[name]) for e in entries for name in paths]
+    results = []
+    workers = workers or min(len(jobs), os.cpu_count() or 1)
+    with ProcessPoolExecutor(workers) as ex:
+        futs = [ex.submit(_job, e, p) for e, p in jobs]
+        for f in tqdm(futs, desc="eval point clouds", disable=not progress):
+            results.append(f.result())
+    per_seq, rows = [], []
+    for e in entries:
+        for g in ("seen", "unseen"):
+            mine = [r for r in results if r[0] == e.label and group_of[r[1]] == g]
+            if not mine:
+                continue
+            s = summarise([r[3] for r in mine])
+            counts = DetectionCounts()
+            have = False
+            for r in mine:
+                if r[4] is not None:
+                    have = True
+                    for k in counts.__dataclass_fields__:
+                        setattr(counts, k, getattr(counts, k) + getattr(r[4], k))
+            s.update(counts.summary() if have else {})
+            s["latency_median_ms"] = float(np.median([r[2]["latency_median_ms"] for r in mine]))
+            rows.append({"frontend": e.label, "group": g, "environments": ",".join(sorted({r[1].split("_t")[0] for r in mine})),
+                         **s})
+            for r in mine:
+                per_seq.append({"frontend": e.label, "group": g, "sequence": r[1], **summarise([r[3]])})
+    return pd.DataFrame(rows), pd.DataFrame(per_seq)
+
+
+def _fmt(v: Any, nd: int = 2) -> str:
+    if isinstance(v, float):
+        return "-" if not np.isfinite(v) else f"{v:.{nd}f}"
+    return str(v)
+
+
+def write_reports(table: pd.DataFrame, per_seq: pd.DataFrame, out: str | Path, meta: dict[str, Any]) -> Path:
+    """``table2.md``, ``table2.csv``, ``table2.tex``, ``per_sequence.csv``, ``table2.json`` under ``out``."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "table2.csv", table.to_csv(index=False))
+    atomic_write_text(out / "per_sequence.csv", per_seq.to_csv(index=False))
+    cols = ["avg_points", "chamfer_mean", "chamfer_p90", "hausdorff_mean", "hausdorff_p90"]
+    head = "| front end | group | avg points | Chamfer mean | Chamfer 90% | Hausdorff mean | Hausdorff 90% | " \
+           "det. precision | det. recall | det. F1 | ghosts removed | empty frames |"
+    lines = ["# Point-cloud quality (the paper's Table II)", "", f"Dataset: `{meta.get('dataset')}`. "
+             f"Command: `{meta.get('command')}`", "", CONVENTIONS, "",
+             "Seen = the training environment's validation trials; unseen = the test environments. "
+             f"Training environments of the shipped model: {meta.get('train_environments', '?')}.", "",
+             "## Ours", "", head, "|" + "---|" * 12]
+    for _, r in table.iterrows():
+        lines.append(f"| {r['frontend']} | {r['group']} ({r['environments']}) | {r['avg_points']:.0f} | "
+                     + " | ".join(_fmt(r[c]) for c in cols[1:]) + " | "
+                     + " | ".join(_fmt(r.get(c, float('nan'))) for c in ("det_precision", "det_recall", "det_f1",
+                                                                        "ghosts_removed"))
+                     + f" | {int(r['empty_frames'])} |")
+    lines += ["", "## The paper (real data, Table II)", "",
+              "| method | avg points | Chamfer mean | Chamfer 90% | Hausdorff mean | Hausdorff 90% |", "|---|---|---|---|---|---|"]
+    for k, v in PAPER_TABLE2.items():
+        lines.append(f"| {k} | {v[0]} | " + " | ".join(f"{x:.2f}" for x in v[1:]) + " |")
+    lines += ["", "## Ordering checks", ""] + [f"- {c}" for c in ordering_checks(table)]
+    atomic_write_text(out / "table2.md", "\n".join(lines) + "\n")
+    tex = ["\\begin{tabular}{llrrrrr}", "\\hline",
+           "Front end & Group & Points & CD mean & CD 90\\% & HD mean & HD 90\\% \\\\", "\\hline"]
+    for _, r in table.iterrows():
+        name = str(r["frontend"]).replace("_", r"\_")
+        tex.append(f"{name} & {r['group']} & {r['avg_points']:.0f} & "
+                   + " & ".join(_fmt(r[c]) for c in cols[1:]) + " \\\\")
+    tex.append("\\hline")
+    for k, v in PAPER_TABLE2.items():
+        tex.append(f"Paper: {k} & & {v[0]} & " + " & ".join(f"{x:.2f}" for x in v[1:]) + " \\\\")
+    tex += ["\\hline", "\\end{tabular}"]
+    atomic_write_text(out / "table2.tex", "\n".join(tex) + "\n")
+    atomic_write_text(out / "table2.json", json.dumps({"meta": meta, "conventions": CONVENTIONS,
+                                                       "rows": table.to_dict(orient="records")}, indent=1, default=str))
+    return out
+
+
+def ordering_checks(table: pd.DataFrame) -> list[str]:
+    """Say plainly where our ordering differs from the paper's expectations."""
+    out = []
+
+    def get(fe: str, g: str, c: str) -> float:
+        m = table[(table.frontend == fe) & (table.group == g)]
+        return float(m[c].iloc[0]) if len(m) else float("nan")
+
+    for g in ("seen", "unseen"):
+        for c in ("chamfer_mean", "hausdorff_mean"):
+            a, b = get("ragnnarok", g, c), get("naive", g, c)
+            if np.isfinite(a) and np.isfinite(b):
+                verdict = "below" if a < b else "NOT below"
+                out.append(f"{g}: RaGNNarok {c} {a:.3f} is {verdict} Naive's {b:.3f} (paper: below).")
+    a, b = get("ragnnarok", "seen", "chamfer_mean"), get("ragnnarok", "unseen", "chamfer_mean")
+    if np.isfinite(a) and np.isfinite(b):
+        out.append(f"Seen-to-unseen Chamfer gap of RaGNNarok: {b - a:+.3f} m (paper: +0.02 m).")
+    return out

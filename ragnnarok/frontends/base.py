@@ -1,0 +1,48 @@
+"""The front-end interface: a sequence's frames in order in, a 2D point cloud per frame out."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import BaseModel, ConfigDict
+
+from ragnnarok.data.sequence import Frame, SequenceMeta
+
+
+class FrontEndConfig(BaseModel):
+    """Base of every front end's typed config; unknown keys are errors that name the key."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+@dataclass
+class FrontEndOutput:
+    """One frame's output.
+
+    ``points_base``: ``(N, 2)`` cloud in the base frame (m).
+    ``scores``: optional per-point score (e.g. GNN probability).
+    ``detection_keep``: optional ``(D,)`` flag per merged radar detection of this frame
+    (order of :meth:`Frame.radar_points_base`): whether the front end keeps it. Enables
+    per-detection precision/recall against truth labels.
+    ``dynamic_base``: optional ``(M, 3)`` ``[x, y, v_radial]`` detections judged dynamic.
+    """
+
+    points_base: NDArray[np.float32]
+    scores: NDArray[np.float32] | None = None
+    detection_keep: NDArray[np.bool_] | None = None
+    dynamic_base: NDArray[np.float32] | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@runtime_checkable
+class FrontEnd(Protocol):
+    """What every front end implements. ``reset`` is called before each sequence."""
+
+    name: str
+
+    def reset(self, meta: SequenceMeta) -> None: ...
+
+    def process(self, frame: Frame) -> FrontEndOutput: ...

@@ -1,0 +1,203 @@
+"""Built-in front ends: ``naive``, ``lidar``, ``ragnnarok`` and its ablations.
+
+``ragnnarok_velocity``: range gate + static-velocity filter only (no grid, no history).
+``ragnnarok_grid``: the full pipeline with the GNN replaced by ``p >= grid_threshold``
+on the occupancy probability, so the GNN's own contribution is measurable.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+
+from ragnnarok.data.sequence import Frame, SequenceMeta
+from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
+from ragnnarok.frontends.registry import register_frontend
+from ragnnarok.pipeline.graph import neighbor_matrix
+from ragnnarok.pipeline.grid import OccupancyHistory
+from ragnnarok.pipeline.history import DetectionHistory
+from ragnnarok.pipeline.odometry import DeadReckoning, frame_yaw_rate
+from ragnnarok.pipeline.preprocess import preprocess
+
+DEFAULT_CHECKPOINT = "ragnnarok_sim_paper"
+
+
+def default_checkpoint_path() -> Path:
+    """The checkpoint shipped in the package (trained on the simulator's paper preset, environment 2).
+
+    Its folder also holds the training log, config and the command that produced it.
+    """
+    return Path(str(resources.files("ragnnarok.models") / "checkpoints" / DEFAULT_CHECKPOINT / "model.pth"))
+
+
+class NaiveConfig(FrontEndConfig):
+    pass
+
+
+@register_frontend("naive", NaiveConfig)
+class Naive:
+    """Both radars merged into the base frame, nothing removed (the paper's baseline)."""
+
+    name = "naive"
+
+    def __init__(self, cfg: NaiveConfig) -> None:
+        self.cfg = cfg
+
+    def reset(self, meta: SequenceMeta) -> None:
+        pass
+
+    def process(self, frame: Frame) -> FrontEndOutput:
+        p = frame.radar_points_base()
+        ok = np.isfinite(p[:, :2]).all(1)
+        return FrontEndOutput(p[ok, :2].astype(np.float32), detection_keep=ok)
+
+
+class LidarConfig(FrontEndConfig):
+    pass
+
+
+@register_frontend("lidar", LidarConfig)
+class Lidar:
+    """The reference lidar scan itself (an upper bound for any radar front end)."""
+
+    name = "lidar"
+
+    def __init__(self, cfg: LidarConfig) -> None:
+        self.cfg = cfg
+
+    def reset(self, meta: SequenceMeta) -> None:
+        pass
+
+    def process(self, frame: Frame) -> FrontEndOutput:
+        return FrontEndOutput(np.asarray(frame.lidar_base, np.float32))
+
+
+class RaGNNarokConfig(FrontEndConfig):
+    """Every value of the pipeline; defaults are the paper's. Where the authors' code differs:
+
+    - ``min_range_m``: paper 1.5 m; authors' node code 1.0 m.
+    - ``velocity_threshold_mps`` / ``velocity_test``: paper ``|v - v_hat| > 0.05`` is dynamic
+      (``'abs'``); code ``(v - v_hat)^2 < 0.05`` is static (``'squared'``, about 0.22 m/s).
+    - ``grid_resolution_m``: paper and checkpoint names 0.2 m; later ROS YAML 0.1 m.
+    - ``graph_mode``: ``'knn'`` (nearest 32 within the radius, the stand-in for
+      torch-cluster's capped radius graph) or ``'full'`` (every pair within the radius).
+    - ``output_points``: ``'detections'`` (default) keeps this frame's static detections whose
+      cell the GNN calls valid, at their measured positions, in the 10-frame history ("we keep
+      a list of valid detections"; about 10 per frame x 10 frames, the paper's ~109 points);
+      ``'cells'`` keeps every valid cell centre of the 20-frame grid instead.
+    """
+
+    min_range_m: float = 1.5
+    velocity_threshold_mps: float = 0.05
+    velocity_test: Literal["abs", "squared"] = "abs"
+    yaw_rate_source: Literal["gyro", "wheel"] = "gyro"
+    grid_resolution_m: float = 0.2
+    grid_half_extent_m: float = 5.0
+    grid_frames: int = 20
+    graph_mode: Literal["knn", "full"] = "knn"
+    graph_radius_m: float = 10.0
+    max_neighbors: int = 32
+    threshold: float = 0.5
+    history_frames: int = 10
+    checkpoint: str | None = None
+    engine: Literal["numpy", "torch", "pyg"] = "numpy"
+    stage: Literal["gnn", "grid", "velocity"] = "gnn"
+    grid_threshold: float = 0.5
+    output_points: Literal["detections", "cells"] = "detections"
+
+
+class RaGNNarok:
+    """The RaGNNarok pipeline (reference.md s.1-2); see :class:`RaGNNarokConfig`."""
+
+    name = "ragnnarok"
+
+    def __init__(self, cfg: RaGNNarokConfig) -> None:
+        self.cfg = cfg
+        self.dr = DeadReckoning(cfg.yaw_rate_source)
+        self.grid = OccupancyHistory(cfg.grid_resolution_m, cfg.grid_half_extent_m, cfg.grid_frames)
+        self.history = DetectionHistory(cfg.history_frames)
+        self._infer = None
+        if cfg.stage == "gnn":
+            from ragnnarok.models.gnn import DenseGNN, load_checkpoint
+
+            path = Path(cfg.checkpoint) if cfg.checkpoint else default_checkpoint_path()
+            if not path.exists():
+                raise FileNotFoundError(f"RaGNNarok checkpoint not found: {path} (train one with "
+                                        "`ragnnarok train` or pass checkpoint=...)")
+            self.model = load_checkpoint(path)
+            self.checkpoint_path = path
+            if cfg.engine == "numpy":
+                dense = DenseGNN(self.model)
+                self._infer = lambda x, A: dense(x, A)
+            else:
+                import torch
+
+                from ragnnarok.models.gnn import pyg_forward, pyg_layers
+                from ragnnarok.pipeline.graph import edge_index_from_matrix
+
+                convs = pyg_layers(self.model) if cfg.engine == "pyg" else None
+
+                def infer(x, A):
+                    with torch.no_grad():
+                        xt = torch.from_numpy(np.asarray(x, np.float32))
+                        ei = torch.from_numpy(edge_index_from_matrix(A))
+                        out = pyg_forward(convs, xt, ei) if convs is not None else self.model(xt, ei)
+                    return out.numpy()
+
+                self._infer = infer
+
+    def reset(self, meta: SequenceMeta) -> None:
+        self.dr.reset()
+        self.grid.reset()
+        self.history.reset()
+
+    def process(self, frame: Frame) -> FrontEndOutput:
+        cfg = self.cfg
+        T = self.dr.update(frame)
+        v = float(frame.odom[0])  # type: ignore[index]  (DeadReckoning checked it exists)
+        w = frame_yaw_rate(frame, cfg.yaw_rate_source)
+        pre = preprocess(frame, v, w, cfg.min_range_m, cfg.velocity_threshold_mps, cfg.velocity_test)
+        sel = pre.keep_range & pre.static
+        dyn = pre.keep_range & ~pre.static
+        dynamic = pre.points_base[dyn][:, :3].astype(np.float32)
+        static_pts = pre.points_base[sel, :2]
+        if cfg.stage == "velocity":
+            return FrontEndOutput(static_pts.astype(np.float32), detection_keep=sel, dynamic_base=dynamic)
+        g = self.grid.update(T, static_pts)
+        if cfg.stage == "grid":
+            scores = g.nodes[:, 3]
+            keep = scores >= cfg.grid_threshold
+        else:
+            A = neighbor_matrix(g.nodes[:, :2], cfg.graph_radius_m, cfg.graph_mode, cfg.max_neighbors)
+            scores = self._infer(g.nodes, A) if len(g.nodes) else np.zeros(0, np.float32)
+            keep = scores > cfg.threshold
+        kept_cells = g.cells[keep]
+        det_keep = sel & np.isin(self.grid.cell_ids(pre.points_base[:, :2]), kept_cells)
+        current = pre.points_base[det_keep, :2] if cfg.output_points == "detections" else g.nodes[keep, :2]
+        out = self.history.update(T, current)
+        return FrontEndOutput(out, detection_keep=det_keep, dynamic_base=dynamic,
+                              extra={"n_nodes": int(len(g.nodes)), "n_valid_nodes": int(keep.sum())})
+
+
+register_frontend("ragnnarok", RaGNNarokConfig)(RaGNNarok)
+
+
+class RaGNNarokGridConfig(RaGNNarokConfig):
+    stage: Literal["gnn", "grid", "velocity"] = "grid"
+
+
+class RaGNNarokVelocityConfig(RaGNNarokConfig):
+    stage: Literal["gnn", "grid", "velocity"] = "velocity"
+
+
+@register_frontend("ragnnarok_grid", RaGNNarokGridConfig)
+class RaGNNarokGridOnly(RaGNNarok):
+    name = "ragnnarok_grid"
+
+
+@register_frontend("ragnnarok_velocity", RaGNNarokVelocityConfig)
+class RaGNNarokVelocityOnly(RaGNNarok):
+    name = "ragnnarok_velocity"

@@ -1,0 +1,1 @@
+"""Models: the RaGNNarok GNN (and, later, the RadarHD and RadCloud baselines)."""
