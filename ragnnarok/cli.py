@@ -231,6 +231,25 @@ def eval_gnn(
     typer.echo("\n".join(md))
 
 
+@app.command()
+def reproduce(
+    quick: bool = typer.Option(False, "--quick", help="The quick preset (CI and demo, a few minutes)."),
+    paper: bool = typer.Option(False, "--paper", help="The paper preset (57,641 frames; see README for wall time)."),
+    data: Path = typer.Option(Path("data"), help="Where datasets live."),
+    results: Path = typer.Option(Path("results"), help="Where reports go."),
+) -> None:
+    """Run the chain that exists so far: simulate, load the shipped GNN checkpoint, evaluate point
+    clouds (Table II) for every built-in front end and the authors' checkpoints. Localization, mapping
+    and the baselines (Table I, III) join with the back ends and baselines (issues 4 to 6)."""
+    if quick == paper:
+        raise typer.BadParameter("pass exactly one of --quick or --paper")
+    preset = "quick" if quick else "paper"
+    simulate(preset=preset, out=data, seed=0, workers=None)
+    eval_pointclouds(dataset=data / preset, out=results / f"table2_{preset}",
+                     frontends="naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar",
+                     authors_checkpoints=DEFAULT_FIXTURES, workers=None)
+
+
 @app.command("frontends")
 def frontends_cmd() -> None:
     """List registered front ends (built-in and from installed packages' entry points)."""

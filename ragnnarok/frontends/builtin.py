@@ -175,7 +175,8 @@ class RaGNNarok:
             scores = self._infer(g.nodes, A) if len(g.nodes) else np.zeros(0, np.float32)
             keep = scores > cfg.threshold
         kept_cells = g.cells[keep]
-        det_keep = sel & np.isin(self.grid.cell_ids(pre.points_base[:, :2]), kept_cells)
+        cid = self.grid.cell_ids(pre.points_base[:, :2])
+        det_keep = sel & (cid >= 0) & self.grid.kept_mask(kept_cells)[np.maximum(cid, 0)]
         current = pre.points_base[det_keep, :2] if cfg.output_points == "detections" else g.nodes[keep, :2]
         out = self.history.update(T, current)
         return FrontEndOutput(out, detection_keep=det_keep, dynamic_base=dynamic,

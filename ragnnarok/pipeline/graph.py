@@ -34,7 +34,9 @@ def neighbor_matrix(pos: NDArray[np.floating], radius: float = 10.0, mode: str =
     if mode == "full" or n - 1 <= max_neighbors:
         return within
     k = max_neighbors
-    order = np.argsort(np.where(within, d2, np.inf), axis=1, kind="stable")[:, :k]
+    # nearest k with ties broken by node index: a tie-break far below any real distance gap
+    key = np.where(within, d2, np.inf) + np.arange(n)[None, :] * 1e-12
+    order = np.argpartition(key, k - 1, axis=1)[:, :k]
     A = np.zeros((n, n), bool)
     rows = np.repeat(np.arange(n), k)
     A[rows, order.ravel()] = True

@@ -11,7 +11,6 @@ detection from the window.
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,7 +44,18 @@ class OccupancyHistory:
         self.reset()
 
     def reset(self) -> None:
-        self._frames: deque[tuple[NDArray[np.float64], NDArray[np.bool_] | None]] = deque(maxlen=self.n_frames)
+        # ring buffer of the window: points in the odom frame, frame stamp, validity
+        self._pts = np.zeros((0, 2))
+        self._stamp = np.zeros(0, np.int64)
+        self._valid: NDArray[np.bool_] | None = np.zeros(0, bool)
+        self._count = 0
+        self._occ = np.zeros((self.n_frames, self.n_cells * self.n_cells), bool)
+
+    def kept_mask(self, cells: NDArray[np.int64]) -> NDArray[np.bool_]:
+        """A lookup table over all cells, true at ``cells``."""
+        m = np.zeros(self.n_cells * self.n_cells, bool)
+        m[cells] = True
+        return m
 
     def cell_ids(self, points_base: NDArray[np.floating]) -> NDArray[np.int64]:
         """Flat cell id of each point (``-1`` outside the grid)."""
@@ -61,22 +71,30 @@ class OccupancyHistory:
                valid: NDArray[np.bool_] | None = None) -> GridNodes:
         """Add this frame's static detections ``(K, 2)`` (base frame) and return the grid nodes."""
         pts = np.asarray(points_base, dtype=float).reshape(-1, 2)
-        self._frames.append((transform_points(T_odom_base, pts), None if valid is None else np.asarray(valid, bool)))
-        T_base_odom = invert(T_odom_base)
-        all_pts = np.concatenate([f[0] for f in self._frames])
-        fid = np.concatenate([np.full(len(f[0]), k) for k, f in enumerate(self._frames)])
-        cells = self.cell_ids(transform_points(T_base_odom, all_pts))
+        k = self._count
+        self._count += 1
+        keep = self._stamp > k - self.n_frames  # drop the frame leaving the window
+        self._pts = np.concatenate([self._pts[keep], transform_points(T_odom_base, pts)])
+        self._stamp = np.concatenate([self._stamp[keep], np.full(len(pts), k, np.int64)])
+        if valid is None or self._valid is None:
+            self._valid = None
+        else:
+            self._valid = np.concatenate([self._valid[keep], np.asarray(valid, bool)])
+        cells = self.cell_ids(transform_points(invert(T_odom_base), self._pts))
         ok = cells >= 0
-        cells, fid = cells[ok], fid[ok]
-        # binary grid per frame, then count frames per cell
-        pair = np.unique(fid * (self.n_cells**2) + cells)
-        ucell, counts = np.unique(pair % (self.n_cells**2), return_counts=True)
+        # binary grid per frame (rows of a reused boolean buffer), then frames per cell
+        occ = self._occ
+        occ[:] = False
+        occ[self._stamp[ok] % self.n_frames, cells[ok]] = True
+        counts_all = occ.sum(0)
+        ucell = np.flatnonzero(counts_all)
+        counts = counts_all[ucell]
         ix, iy = ucell // self.n_cells, ucell % self.n_cells
         nodes = np.column_stack([self.centres[ix], self.centres[iy], np.zeros(len(ucell)),
                                  counts / self.n_frames]).astype(np.float32)
         labels = None
-        if all(f[1] is not None for f in self._frames):
-            vflag = np.concatenate([f[1] for f in self._frames])[ok]  # type: ignore[misc]
-            valid_cells = np.unique(cells[vflag])
-            labels = np.isin(ucell, valid_cells).astype(np.int8)
+        if self._valid is not None:
+            vmask = np.zeros(self.n_cells * self.n_cells, bool)
+            vmask[cells[ok & self._valid]] = True
+            labels = vmask[ucell].astype(np.int8)
         return GridNodes(nodes, ucell.astype(np.int64), labels)

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
 from ragnnarok.data.sequence import Frame
-from ragnnarok.geometry import compose
 
 
 def frame_yaw_rate(frame: Frame, source: str = "gyro") -> float:
@@ -49,9 +50,12 @@ class DeadReckoning:
             v, w = float(frame.odom[0]), frame_yaw_rate(frame, self.source)
             dth = w * dt
             if abs(dth) < 1e-9:
-                step = np.array([v * dt, 0.5 * v * dt * dth, dth])
+                dx, dy = v * dt, 0.5 * v * dt * dth
             else:
-                step = np.array([v / w * np.sin(dth), v / w * (1.0 - np.cos(dth)), dth])
-            self.T_odom_base = compose(self.T_odom_base, step)
+                dx, dy = v / w * math.sin(dth), v / w * (1.0 - math.cos(dth))
+            x, y, yaw = (float(a) for a in self.T_odom_base)
+            c, s = math.cos(yaw), math.sin(yaw)  # scalar compose: T_odom_base * step
+            yaw_new = math.atan2(math.sin(yaw + dth), math.cos(yaw + dth))
+            self.T_odom_base = np.array([x + c * dx - s * dy, y + s * dx + c * dy, yaw_new])
         self.t = frame.t
         return self.T_odom_base.copy()

@@ -1,0 +1,57 @@
+"""CLI end to end on a tiny dataset: simulate -> train -> eval-pointclouds -> eval-gnn."""
+
+import json
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from ragnnarok.cli import app
+
+
+@pytest.fixture(scope="module")
+def tiny_dataset(tmp_path_factory):
+    import ragnnarok.sim.builtin as b
+
+    root = tmp_path_factory.mktemp("tiny")
+    real = b.make_preset
+    p = real("quick", 0)
+    tiny = b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": 40}) for t in p.trials), "tiny")
+    b.make_preset = lambda name, seed=0: tiny
+    try:
+        res = CliRunner().invoke(app, ["simulate", "--preset", "quick", "--out", str(root), "--workers", "1"])
+    finally:
+        b.make_preset = real
+    assert res.exit_code == 0, res.output
+    return root / "quick"
+
+
+def test_train_writes_checkpoint_log_and_config(tiny_dataset, tmp_path):
+    out = tmp_path / "ck"
+    res = CliRunner().invoke(app, ["train", "--dataset", str(tiny_dataset), "--out", str(out), "--epochs", "2"])
+    assert res.exit_code == 0, res.output
+    assert "train: 1 trials (env2_basement)" in res.output and "val: 1 trials (env2_basement)" in res.output
+    log = pd.read_csv(out / "training_log.csv")
+    assert list(log["epoch"]) == [1, 2] and {"val_precision", "val_recall", "val_f1"} <= set(log.columns)
+    from ragnnarok.models.gnn import load_checkpoint
+
+    load_checkpoint(out / "model.pth")
+    cfg = (out / "train_config.yaml").read_text()
+    assert "ragnnarok train --dataset" in cfg and "label_agreement_with_truth" in cfg
+    res = CliRunner().invoke(app, ["train", "--dataset", str(tiny_dataset), "--out", str(out), "--model", "radarhd"])
+    assert res.exit_code != 0 and "allowed" in res.output
+
+
+def test_eval_pointclouds_table(tiny_dataset, tmp_path):
+    out = tmp_path / "t2"
+    res = CliRunner().invoke(app, ["eval-pointclouds", "--dataset", str(tiny_dataset), "--out", str(out),
+                                   "--frontends", "naive,ragnnarok_grid,lidar", "--workers", "1"])
+    assert res.exit_code == 0, res.output
+    t = pd.read_csv(out / "table2.csv")
+    assert set(t["group"]) == {"seen", "unseen"}
+    assert {"naive", "ragnnarok_grid", "lidar"} <= set(t["frontend"])
+    lid = t[t.frontend == "lidar"]
+    assert (lid["chamfer_mean"] == 0).all()
+    js = json.loads((out / "table2.json").read_text())
+    assert "one-way" in js["conventions"].lower()
+    assert "RaGNNarok (seen)" in (out / "table2.md").read_text()
