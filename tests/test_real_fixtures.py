@@ -113,3 +113,21 @@ def test_bag_reader_corrupted_bytes(tmp_path_factory, cut, flip):
         assert "corrupt.bag" in str(e)
     else:
         assert seq.n_frames >= 1
+
+
+def test_ros2_bag_reads_like_the_ros1_original(tmp_path):
+    """Convert the real ROS 1 bag to ROS 2 (rosbags.convert) and read both."""
+    from rosbags.convert import convert
+    from rosbags.typesys import Stores, get_typestore
+
+    from ragnnarok.data.loaders import load_any
+
+    bag = fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
+    dst = tmp_path / "ros2"
+    convert([bag], dst, "sqlite3", 8, None, "file", get_typestore(Stores.ROS1_NOETIC), None, [], [], [], [])
+    r2 = load_any(dst)
+    r1 = rosbag.read(bag)
+    assert r2.n_frames == r1.n_frames == 412
+    assert np.array_equal(r2.radars["radar"].detections.values, r1.radars["radar"].detections.values)
+    assert np.allclose(r2.t, r1.t) and r2.imu.values.shape == r1.imu.values.shape
+    assert r1.meta.extra["imu_samples"] == 8270  # found without a calibration file

@@ -107,6 +107,9 @@ def read(bag: str | Path, radar_topic: str | None = None, imu_topic: str | None 
                 if not pcs:
                     raise DataError("no PointCloud2 topic in bag", source=bag)
                 radar_topic = pcs[0]
+            if imu_topic is None:
+                imus = [c.topic for c in reader.connections if c.msgtype.endswith("/Imu")]
+                imu_topic = imus[0] if imus else None
             if radar_topic not in topics:
                 raise DataError(f"topic {radar_topic!r} not in bag (has {sorted(topics)})", source=bag)
             conns = [c for c in reader.connections if c.topic in (radar_topic, imu_topic)]

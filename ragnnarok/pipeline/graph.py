@@ -35,12 +35,10 @@ def neighbor_matrix(pos: NDArray[np.floating], radius: float = 10.0, mode: str =
         return within
     k = max_neighbors
     # nearest k with ties broken by node index: a tie-break far below any real distance gap
+    # makes every key of a row unique, so "key <= k-th smallest key" selects exactly k
     key = np.where(within, d2, np.inf) + np.arange(n)[None, :] * 1e-12
-    order = np.argpartition(key, k - 1, axis=1)[:, :k]
-    A = np.zeros((n, n), bool)
-    rows = np.repeat(np.arange(n), k)
-    A[rows, order.ravel()] = True
-    return A & within
+    kth = np.partition(key, k - 1, axis=1)[:, k - 1:k]
+    return (key <= kth) & within
 
 
 def edge_index_from_matrix(A: NDArray[np.bool_]) -> NDArray[np.int64]:

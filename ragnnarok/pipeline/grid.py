@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ragnnarok.geometry import invert, transform_points
+from ragnnarok.geometry import transform_points
 
 
 @dataclass(frozen=True)
@@ -62,9 +62,12 @@ class OccupancyHistory:
         p = np.asarray(points_base, dtype=float)
         if len(p) == 0:
             return np.zeros(0, np.int64)
-        inside = (np.abs(p[:, 0]) <= self.half) & (np.abs(p[:, 1]) <= self.half)
-        ix = np.clip(np.rint((p[:, 0] + self.half) / self.res).astype(np.int64), 0, self.n_cells - 1)
-        iy = np.clip(np.rint((p[:, 1] + self.half) / self.res).astype(np.int64), 0, self.n_cells - 1)
+        return self._ids(p[:, 0], p[:, 1])
+
+    def _ids(self, x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.int64]:
+        inside = (np.abs(x) <= self.half) & (np.abs(y) <= self.half)
+        ix = np.rint((x + self.half) / self.res).astype(np.int64)
+        iy = np.rint((y + self.half) / self.res).astype(np.int64)
         return np.where(inside, ix * self.n_cells + iy, -1)
 
     def update(self, T_odom_base: NDArray[np.float64], points_base: NDArray[np.floating],
@@ -80,7 +83,11 @@ class OccupancyHistory:
             self._valid = None
         else:
             self._valid = np.concatenate([self._valid[keep], np.asarray(valid, bool)])
-        cells = self.cell_ids(transform_points(invert(T_odom_base), self._pts))
+        # re-express the whole window in the current base frame and snap, in one pass
+        tx, ty, yaw = T_odom_base
+        c, s_ = np.cos(yaw), np.sin(yaw)
+        dx, dy = self._pts[:, 0] - tx, self._pts[:, 1] - ty
+        cells = self._ids(c * dx + s_ * dy, -s_ * dx + c * dy)
         ok = cells >= 0
         # binary grid per frame (rows of a reused boolean buffer), then frames per cell
         occ = self._occ

@@ -14,7 +14,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ragnnarok.data.sequence import Frame
-from ragnnarok.geometry import transform_points
 
 
 def sensor_velocity_radar(T_base_radar: NDArray[np.float64], v: float, omega: float) -> NDArray[np.float64]:
@@ -55,28 +54,26 @@ def preprocess(frame: Frame, v: float, omega: float, min_range_m: float, velocit
     ``'squared'`` (authors' code): static when ``(v - v_hat)^2 < threshold``.
     The range gate uses each detection's range from its own radar.
     """
-    pts, keep, static, labels = [], [], [], []
-    for r in frame.radars.values():
-        det = np.asarray(r.points_radar, dtype=float)
-        if len(det) == 0:
-            continue
-        bad = ~np.isfinite(det[:, :4]).all(1)
-        rng = np.hypot(det[:, 0], det[:, 1])
-        vs = sensor_velocity_radar(r.T_base_radar, v, omega)
-        dv = det[:, 3] - predicted_static_velocity(det, vs)
-        if velocity_test == "abs":
-            st = np.abs(dv) <= velocity_threshold_mps
-        elif velocity_test == "squared":
-            st = dv**2 < velocity_threshold_mps
-        else:
-            raise ValueError(f"velocity_test must be 'abs' or 'squared', not {velocity_test!r}")
-        b = transform_points(r.T_base_radar, det[:, :2])
-        pts.append(np.column_stack([b, det[:, 3], det[:, 4]]))
-        keep.append((rng >= min_range_m) & ~bad)
-        static.append(st & ~bad)
-        labels.append(r.labels if r.labels is not None else np.full(len(det), -1, np.int8))
-    if not pts:
+    if velocity_test not in ("abs", "squared"):
+        raise ValueError(f"velocity_test must be 'abs' or 'squared', not {velocity_test!r}")
+    radars = [r for r in frame.radars.values() if len(r.points_radar)]
+    if not radars:
         return Preprocessed(np.zeros((0, 4)), np.zeros(0, bool), np.zeros(0, bool), np.zeros(0, np.int8))
-    P = np.concatenate(pts)
+    # all radars in one vectorised pass, each row carrying its radar's mounting
+    det = np.concatenate([np.asarray(r.points_radar, dtype=float) for r in radars])
+    counts = [len(r.points_radar) for r in radars]
+    mx, my, myaw = (np.repeat([r.T_base_radar[k] for r in radars], counts) for k in range(3))
+    labels = np.concatenate([r.labels if r.labels is not None else np.full(len(r.points_radar), -1, np.int8)
+                             for r in radars])
+    bad = ~np.isfinite(det[:, :4]).all(1)
+    x, y = det[:, 0], det[:, 1]
+    rng = np.hypot(x, y)
+    c, s = np.cos(myaw), np.sin(myaw)
+    # sensor velocity v_base + omega x r_s in the base frame, then in each radar's frame
+    vbx, vby = v - omega * my, omega * mx
+    vsx, vsy = c * vbx + s * vby, -s * vbx + c * vby
+    dv = det[:, 3] + (x * vsx + y * vsy) / np.maximum(rng, 1e-9)
+    st = (np.abs(dv) <= velocity_threshold_mps) if velocity_test == "abs" else (dv**2 < velocity_threshold_mps)
+    P = np.column_stack([c * x - s * y + mx, s * x + c * y + my, det[:, 3], det[:, 4]])
     P[~np.isfinite(P)] = 0.0
-    return Preprocessed(P, np.concatenate(keep), np.concatenate(static), np.concatenate(labels).astype(np.int8))
+    return Preprocessed(P, (rng >= min_range_m) & ~bad, st & ~bad, labels.astype(np.int8))
