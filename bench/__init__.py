@@ -1,1 +1,4 @@
-"""Benchmark matrices, the runner and reports. Not built yet: see issue 6."""
+"""The command line (`bench.cli`), and later benchmark matrices, the runner and reports (issue 6).
+
+The top layer: it depends on `ragnnarok` (data, simulator, front ends) and `localizers` (back ends).
+"""

@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
-from ragnnarok.cli import app
+from bench.cli import app
 
 
 @pytest.fixture(scope="module")

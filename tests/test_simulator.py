@@ -5,7 +5,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from ragnnarok.cli import app
+from bench.cli import app
 from ragnnarok.data.errors import DataError
 from ragnnarok.sim.builtin import BUILTIN, TRAIN_ENV, load_environment, make_preset
 from ragnnarok.sim.dataset import dataset_stats, sequence_stats

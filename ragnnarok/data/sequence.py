@@ -31,7 +31,7 @@ from ragnnarok.geometry import transform_points
 
 log = logging.getLogger(__name__)
 
-GENERATOR_VERSION = "ragnnarok-sim/0.1"
+GENERATOR_VERSION = "ragnnarok-sim/0.2"  # bump whenever simulated outputs change
 
 
 class DetectionLabel(enum.IntEnum):

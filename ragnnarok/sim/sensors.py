@@ -28,14 +28,15 @@ class OdometryConfig:
     """Wheel encoders (Create3-like) and a MEMS/Xsens-class IMU.
 
     Wheel scale errors are drawn per trial (``N(1, wheel_scale_std)`` per wheel), speeds
-    carry white noise; the gyro has a per-trial bias (std ``gyro_bias_dps``), a random walk
-    and white noise of ``gyro_noise_dps_rthz`` deg/s/sqrt(Hz).
+    carry white noise; the gyro has a per-trial bias of magnitude uniform in
+    ``gyro_bias_dps`` (deg/s) with a random sign, a random walk and white noise of
+    ``gyro_noise_dps_rthz`` deg/s/sqrt(Hz).
     """
 
     wheel_scale_std: float = 0.01
     wheel_speed_noise_mps: float = 0.005
     wheel_separation_m: float = 0.233
-    gyro_bias_dps: float = 0.15
+    gyro_bias_dps: tuple[float, float] = (0.1, 0.2)
     gyro_bias_walk_dps_rts: float = 0.005
     gyro_noise_dps_rthz: float = 0.03
     accel_noise_mps2_rthz: float = 0.002
@@ -83,7 +84,8 @@ def measure_odometry(cfg: OdometryConfig, t: NDArray[np.float64], v: NDArray[np.
     vl, vr = np.where(stopped, 0.0, vl), np.where(stopped, 0.0, vr)  # encoders read zero at rest
     v_m, w_m = 0.5 * (vl + vr), (vr - vl) / b
     odom_pose = integrate_unicycle(T0, v_m, w_m, dt)[:-1]
-    bias0 = np.deg2rad(rng.normal(0, cfg.gyro_bias_dps))
+    # bias magnitude of this IMU class (reference.md s.3: 0.1 to 0.2 deg/s), random sign
+    bias0 = np.deg2rad(rng.uniform(*cfg.gyro_bias_dps) * rng.choice([-1.0, 1.0]))
     bias = bias0 + np.cumsum(rng.normal(0, np.deg2rad(cfg.gyro_bias_walk_dps_rts) * np.sqrt(dt), len(t)))
     sig_g = np.deg2rad(cfg.gyro_noise_dps_rthz) * np.sqrt(1.0 / dt)
     sig_a = cfg.accel_noise_mps2_rthz * np.sqrt(1.0 / dt)

@@ -250,6 +250,142 @@ def reproduce(
                      authors_checkpoints=DEFAULT_FIXTURES, workers=None)
 
 
+@app.command("build-maps")
+def build_maps(
+    out: Path = typer.Option(Path("maps"), help="Folder for <env>.yaml + <env>.pgm (ROS map_server)."),
+    seed: int = typer.Option(0, help="Base seed of the mapping trials."),
+    force: bool = typer.Option(False, help="Rebuild maps that exist."),
+) -> None:
+    """Reference lidar maps per environment from a dedicated mapping trial (the paper's hector maps)."""
+    from bench.maps import build_reference_maps
+
+    for env, p in build_reference_maps(out, seed, force=force).items():
+        typer.echo(f"{env}: {p}")
+
+
+@app.command("eval-trajectories")
+def eval_trajectories(
+    dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder ('val' = seen, 'test' = unseen)."),
+    out: Path = typer.Option(Path("results/table3_quick"), help="Output folder."),
+    frontends: str = typer.Option("naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar",
+                                  help="Comma-separated registered front ends."),
+    icp: str = typer.Option("p2p", help="Comma-separated ICP engines for the EKF: p2p, kiss, open3d."),
+    maps: Path = typer.Option(Path("maps"), help="Reference maps folder (built on demand)."),
+    authors_checkpoints: Path = typer.Option(DEFAULT_FIXTURES, help="Adds a RaGNNarok row per authors' checkpoint."),
+    workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
+) -> None:
+    """EKF + ICP localization of every front end in the reference maps, plus dead reckoning:
+    the paper's Table III, ATE histogram (Figure 5) and trajectory plot (Figure 4)."""
+    from bench.maps import build_reference_maps
+    from bench.table3 import evaluate, write_reports
+    from ragnnarok.eval.table2 import FrontEndEntry
+
+    build_reference_maps(maps)
+    entries = [FrontEndEntry(n, n) for n in frontends.split(",") if n]
+    for label, path in _authors_checkpoints(authors_checkpoints).items():
+        entries.append(FrontEndEntry(f"ragnnarok[{label}]", "ragnnarok", {"checkpoint": str(path)}))
+    table, results = evaluate(dataset, entries, out, maps, tuple(e for e in icp.split(",") if e), workers)
+    write_reports(table, results, out, {"dataset": str(dataset),
+                                        "command": f"ragnnarok eval-trajectories --dataset {dataset} --out {out} --icp {icp}"},
+                  maps)
+    typer.echo((out / "table3.md").read_text())
+
+
+@app.command()
+def slam(
+    log: Path = typer.Argument(..., help="A CARMEN log (scans, odometry, corrected poses as reference)."),
+    out: Path = typer.Option(Path("results/real_lidar"), help="Output folder."),
+    mode: str = typer.Option("isam2", help="'isam2' (incremental) or 'batch' (Levenberg-Marquardt)."),
+    robust: str = typer.Option("huber", help="'huber', 'cauchy' or 'none'."),
+    drift: bool = typer.Option(True, help="Add seeded odometry drift (2 % scale, 0.01 rad/m): the fixtures' "
+                                          "ODOM lines are already corrected."),
+    seed: int = typer.Option(0, help="Seed of the drift noise."),
+) -> None:
+    """GTSAM pose-graph SLAM on a CARMEN log with the lidar as the front end; ATE against the corrected poses."""
+    import numpy as np
+
+    from localizers.backends.slam import PoseGraphSLAM, SLAMConfig, drifted_odometry
+    from localizers.core.metrics import per_frame_errors, summarise
+    from localizers.mapping.occupancy import MapperConfig, build_map
+    from localizers.tools.map_server import save_map
+    from localizers.tools.tum import write_tum
+    from ragnnarok.data import carmen
+    from ragnnarok.data.atomic import atomic_write_text
+    from ragnnarok.geometry import compose, invert
+
+    seq = carmen.read(log)
+    odo = drifted_odometry(seq.odom_pose, np.random.default_rng(seed)) if drift else np.asarray(seq.odom_pose)
+    odo_w = compose(np.broadcast_to(compose(seq.pose_gt[0], invert(odo[0])), odo.shape), odo)
+    name = seq.meta.name
+    out.mkdir(parents=True, exist_ok=True)
+    res = PoseGraphSLAM(SLAMConfig(mode=mode, robust=robust)).run(seq, seq.lidar, odom_pose=odo,
+                                                                   g2o_path=out / f"{name}_{mode}.g2o")
+    s_odo = summarise(per_frame_errors(odo_w, seq.pose_gt))
+    s_slam = summarise(per_frame_errors(res.poses, seq.pose_gt))
+    write_tum(out / f"{name}_gt.tum", seq.t, seq.pose_gt)
+    write_tum(out / f"{name}_odometry.tum", seq.t, odo_w)
+    write_tum(out / f"{name}_slam_{mode}.tum", seq.t, res.poses)
+    scans = [seq.lidar[i] for i in range(seq.n_frames)]
+    ref = build_map(seq.pose_gt, scans, MapperConfig(resolution=0.05))
+    est = build_map(res.poses, scans, MapperConfig(resolution=0.05), template=ref)
+    save_map(est, out / f"{name}_slam_{mode}.yaml")
+    from localizers.mapping.occupancy import compare_maps
+
+    cmp = compare_maps(est, ref)
+    report = {"log": str(log), "frames": seq.n_frames, "drift": drift, "seed": seed, "odometry": s_odo.to_dict(),
+              "slam": s_slam.to_dict(), "diagnostics": res.diagnostics, "map_vs_reference": cmp,
+              "ate_reduction_factor": s_odo.ate_tr_mean / s_slam.ate_tr_mean}
+    atomic_write_text(out / f"{name}_slam_{mode}.json", json.dumps(report, indent=1))
+    typer.echo(f"{name}: odometry ATE {s_odo.ate_tr_mean:.3f} m -> SLAM ({mode}) {s_slam.ate_tr_mean:.3f} m "
+               f"(x{report['ate_reduction_factor']:.1f}); {res.diagnostics}; map vs reference {cmp}")
+
+
+@app.command("localize-log")
+def localize_log(
+    log: Path = typer.Argument(..., help="A CARMEN log."),
+    out: Path = typer.Option(Path("results/real_lidar"), help="Output folder."),
+    icp: str = typer.Option("p2p", help="ICP engine: p2p, kiss, open3d."),
+    nn: str = typer.Option("kdtree", help="p2p nearest neighbours: 'grid' (precomputed field) or 'kdtree'."),
+    drift: bool = typer.Option(True, help="Predict with drifted odometry (see `slam`)."),
+    seed: int = typer.Option(0, help="Seed of the drift noise."),
+) -> None:
+    """EKF localization on a CARMEN log in a map built from its corrected poses (lidar front end)."""
+    import numpy as np
+
+    from localizers.backends import EKFConfig, EKFLocalizer
+    from localizers.backends.slam import drifted_odometry
+    from localizers.core.metrics import per_frame_errors, summarise
+    from localizers.icp import ICPConfig
+    from localizers.mapping.occupancy import MapperConfig, build_map
+    from localizers.tools.tum import write_tum
+    from ragnnarok.data import carmen
+    from ragnnarok.data.atomic import atomic_write_text
+    from ragnnarok.data.sequence import Sequence
+    from ragnnarok.geometry import compose, invert
+
+    seq = carmen.read(log)
+    odo = drifted_odometry(seq.odom_pose, np.random.default_rng(seed)) if drift else np.asarray(seq.odom_pose)
+    inc = compose(invert(odo[:-1]), odo[1:])
+    dt = np.diff(seq.t)
+    v = np.r_[0.0, np.hypot(inc[:, 0], inc[:, 1]) * np.sign(inc[:, 0] + 1e-12) / dt]
+    w = np.r_[0.0, inc[:, 2] / dt]
+    s2 = Sequence(seq.meta, seq.t, np.column_stack([v, w]), seq.imu, seq.lidar, {}, seq.pose_gt, None, odo)
+    m = build_map(seq.pose_gt, [seq.lidar[i] for i in range(seq.n_frames)], MapperConfig(resolution=0.05))
+    # one scan every ~3 s: motion-proportional process noise and more ICP iterations than at 20 Hz
+    cfg = EKFConfig(icp=ICPConfig(engine=icp, max_correspondence_m=0.5, trim_ratio=0.8, min_pairs=20, max_iterations=20, nn=nn),
+                    yaw_rate_source="wheel", q_motion=(0.2, 0.2), r_sigma=(0.1, 0.1, 0.05),
+                    motion_model="odometry_increment")
+    res = EKFLocalizer(cfg, m.occupied_points()).run(s2, seq.lidar)
+    s = summarise(per_frame_errors(res.poses, seq.pose_gt))
+    out.mkdir(parents=True, exist_ok=True)
+    write_tum(out / f"{seq.meta.name}_ekf_{icp}.tum", seq.t, res.poses)
+    atomic_write_text(out / f"{seq.meta.name}_ekf_{icp}.json",
+                      json.dumps({"log": str(log), "icp": icp, "drift": drift, "summary": s.to_dict(),
+                                  "diagnostics": res.diagnostics}, indent=1))
+    typer.echo(f"{seq.meta.name}: EKF[{icp}] ATE {s.ate_tr_mean:.3f} m (p90 {s.ate_tr_p90:.3f}), "
+               f"heading {s.ate_hd_mean_deg:.2f} deg; {res.diagnostics}")
+
+
 @app.command("frontends")
 def frontends_cmd() -> None:
     """List registered front ends (built-in and from installed packages' entry points)."""

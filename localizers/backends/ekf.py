@@ -1,0 +1,187 @@
+"""EKF localization in a prior map with ICP pose updates and chi-square gating (filterpy).
+
+State ``[x, y, yaw, b_g, k_v]`` (world frame; gyro bias rad/s; wheel-speed scale).
+Prediction per frame from the wheel speed ``v`` and the mean gyro yaw rate ``w`` over
+the frame interval: ``yaw' = yaw + (w - b_g) dt``, ``x' = x + k_v v dt cos(yaw + (w - b_g) dt / 2)``
+(and ``y`` with sin), first-order Jacobian. Measurement: the ICP pose ``[x, y, yaw]``
+of the scan against the map, seeded by the predicted pose, covariance ``R``. The
+chi-square gate is computed before the update (filterpy's ``update`` never gates):
+``d2 = y^T S^-1 y`` with the yaw residual wrapped; the update is skipped when
+``d2 > chi2.ppf(p, 3)`` (7.815 at 0.95). The covariance is kept symmetric.
+
+Lost: after ``lost_after_s`` seconds without an accepted update while moving, the
+frames are flagged (reported, not averaged away silently); a later accepted update
+clears the flag.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from filterpy.kalman import ExtendedKalmanFilter
+from numpy.typing import NDArray
+from scipy.stats import chi2
+
+from localizers.backends.base import BackEndResult
+from localizers.icp.base import ICPConfig, ScanMatcher, make_matcher
+from ragnnarok.data.sequence import Ragged, Sequence
+from ragnnarok.geometry import compose, invert, wrap_angle
+from ragnnarok.pipeline.odometry import frame_yaw_rate
+
+
+@dataclass(frozen=True)
+class EKFConfig:
+    icp: ICPConfig = field(default_factory=ICPConfig)
+    q_diag_per_s: tuple[float, float, float, float, float] = (1e-3, 1e-3, 5e-3, 1e-5, 1e-5)
+    # motion-proportional process noise (sigma per metre for x, y; per radian for yaw); 0 keeps the
+    # authors' time-only Q, right for 20 Hz data; sparse logs (CARMEN, 0.3 Hz) need it
+    q_motion: tuple[float, float] = (0.0, 0.0)
+    r_sigma: tuple[float, float, float] = (0.5, 0.5, 0.25)  # authors: R = diag([0.5, 0.5, 0.25])^2
+    gate_probability: float = 0.95
+    init_sigma: tuple[float, float, float] = (0.05, 0.05, 0.02)
+    init_perturbation: tuple[float, float, float] = (0.0, 0.0, 0.0)  # added to the start pose (m, m, rad)
+    lost_after_s: float = 5.0
+    yaw_rate_source: str = "gyro"
+    # 'velocity': wheel speed + gyro (the authors', for 20 Hz data); 'odometry_increment':
+    # x' = x (+) Delta_odom from consecutive odom poses (for sparse logs whose increments have
+    # lateral parts a unicycle cannot represent, e.g. CARMEN at ~0.3 Hz)
+    motion_model: str = "velocity"
+
+
+def _residual(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    y = a - b
+    y[2] = wrap_angle(y[2])
+    return y
+
+
+class _EKF(ExtendedKalmanFilter):
+    """filterpy's EKF with the nonlinear unicycle (or odometry-increment) prediction."""
+
+    def predict_x(self, u: NDArray[np.float64] = 0) -> None:  # type: ignore[override]
+        if len(u) == 4:  # odometry increment (dx, dy, dyaw) in the body frame
+            dx, dy, dyaw, _ = u
+            x, y, yaw, bg, k = self.x
+            c, s = np.cos(yaw), np.sin(yaw)
+            self.x = np.array([x + c * dx - s * dy, y + s * dx + c * dy, float(wrap_angle(yaw + dyaw)), bg, k])
+            return
+        v, w, dt = u
+        x, y, yaw, bg, k = self.x
+        wc = w - bg
+        mid = yaw + 0.5 * wc * dt
+        self.x = np.array([x + k * v * dt * np.cos(mid), y + k * v * dt * np.sin(mid),
+                           float(wrap_angle(yaw + wc * dt)), bg, k])
+
+
+class EKFLocalizer:
+    name = "ekf"
+
+    def __init__(self, cfg: EKFConfig, map_points_world: NDArray[np.floating]) -> None:
+        self.cfg = cfg
+        self.matcher: ScanMatcher = make_matcher(cfg.icp, map_points_world)
+        self.gate = float(chi2.ppf(cfg.gate_probability, 3))
+        self.R = np.diag(np.square(cfg.r_sigma))
+
+    def run(self, seq: Sequence, clouds: Ragged, T_world_start: NDArray[np.floating] | None = None) -> BackEndResult:
+        cfg = self.cfg
+        if clouds.n_frames != seq.n_frames:
+            raise ValueError(f"{seq.meta.name}: {clouds.n_frames} clouds for {seq.n_frames} frames")
+        odo = None
+        if cfg.motion_model == "odometry_increment":
+            if seq.odom_pose is None:
+                raise ValueError(f"{seq.meta.name}: the odometry-increment model needs odom_pose")
+            odo = np.asarray(seq.odom_pose, float)
+        elif cfg.motion_model != "velocity":
+            raise ValueError(f"motion_model must be 'velocity' or 'odometry_increment', not {cfg.motion_model!r}")
+        elif seq.odom is None:
+            raise ValueError(f"{seq.meta.name}: EKF prediction needs wheel odometry")
+        if T_world_start is None:
+            if seq.pose_gt is None:
+                raise ValueError(f"{seq.meta.name}: no ground truth for the start pose; pass T_world_start")
+            T_world_start = seq.pose_gt[0]
+        ekf = _EKF(dim_x=5, dim_z=3)
+        ekf.x = np.array([*(np.asarray(T_world_start, float) + cfg.init_perturbation), 0.0, 1.0])
+        ekf.P = np.diag([*np.square(np.asarray(cfg.init_sigma) + np.abs(cfg.init_perturbation)), 1e-4, 1e-4])
+        H = np.hstack([np.eye(3), np.zeros((3, 2))])
+        n = seq.n_frames
+        poses = np.zeros((n, 3))
+        lost = np.zeros(n, bool)
+        nis = np.full(n, np.nan)
+        gated = np.zeros(n, bool)
+        icp_fail = np.zeros(n, bool)
+        t_icp = t_ekf = 0.0
+        last_ok_t = float(seq.t[0])
+        q = np.asarray(cfg.q_diag_per_s)
+        for i in range(n):
+            fr = seq.frame(i)
+            t0 = time.perf_counter()
+            if i > 0 and cfg.motion_model == "odometry_increment":
+                dt = float(seq.t[i] - seq.t[i - 1])
+                d = compose(invert(odo[i - 1]), odo[i])
+                yaw = ekf.x[2]
+                c, s = np.cos(yaw), np.sin(yaw)
+                F = np.eye(5)
+                F[0, 2] = -s * d[0] - c * d[1]
+                F[1, 2] = c * d[0] - s * d[1]
+                ekf.F = F
+                step = float(np.hypot(d[0], d[1]))
+                Q = q * dt
+                Q = Q.copy()
+                Q[:2] += (cfg.q_motion[0] * step) ** 2
+                Q[2] += (cfg.q_motion[1] * abs(d[2])) ** 2
+                ekf.Q = np.diag(Q)
+                ekf.predict(u=np.array([d[0], d[1], d[2], 0.0]))
+            elif i > 0:
+                dt = float(seq.t[i] - seq.t[i - 1])
+                v = float(fr.odom[0])  # type: ignore[index]
+                w = frame_yaw_rate(fr, cfg.yaw_rate_source)
+                xk, yk, yaw, bg, k = ekf.x
+                wc = w - bg
+                mid = yaw + 0.5 * wc * dt
+                F = np.eye(5)
+                F[0, 2] = -k * v * dt * np.sin(mid)
+                F[1, 2] = k * v * dt * np.cos(mid)
+                F[0, 3] = 0.5 * k * v * dt * dt * np.sin(mid)
+                F[1, 3] = -0.5 * k * v * dt * dt * np.cos(mid)
+                F[0, 4] = v * dt * np.cos(mid)
+                F[1, 4] = v * dt * np.sin(mid)
+                F[2, 3] = -dt
+                ekf.F = F
+                Q = q * dt
+                if cfg.q_motion != (0.0, 0.0):
+                    Q = Q.copy()
+                    Q[:2] += (cfg.q_motion[0] * abs(v) * dt) ** 2
+                    Q[2] += (cfg.q_motion[1] * abs(w) * dt) ** 2
+                ekf.Q = np.diag(Q)
+                ekf.predict(u=np.array([v, w, dt]))
+            t1 = time.perf_counter()
+            res = self.matcher.align(clouds[i], ekf.x[:3])
+            t2 = time.perf_counter()
+            if res.ok:
+                y = _residual(res.T_world_base, ekf.x[:3])
+                S = H @ ekf.P @ H.T + self.R
+                d2 = float(y @ np.linalg.solve(S, y))
+                nis[i] = d2
+                if d2 <= self.gate:
+                    ekf.update(res.T_world_base, HJacobian=lambda x: H, Hx=lambda x: x[:3], R=self.R,
+                               residual=_residual)
+                    ekf.x[2] = wrap_angle(ekf.x[2])
+                    last_ok_t = float(seq.t[i])
+                else:
+                    gated[i] = True
+            else:
+                icp_fail[i] = True
+            ekf.P = 0.5 * (ekf.P + ekf.P.T)
+            t_ekf += (t1 - t0) + (time.perf_counter() - t2)
+            t_icp += t2 - t1
+            poses[i] = ekf.x[:3]
+            lost[i] = float(seq.t[i]) - last_ok_t > cfg.lost_after_s
+        tried = ~icp_fail
+        diag = {"gated_share": float(gated[tried].mean()) if tried.any() else float("nan"),
+                "icp_fail_share": float(icp_fail.mean()), "nis_mean": float(np.nanmean(nis)) if tried.any() else float("nan"),
+                "lost_share": float(lost.mean()), "gate": self.gate, "icp_engine": self.matcher.name,
+                "icp_ms_per_frame": 1e3 * t_icp / n, "ekf_ms_per_frame": 1e3 * t_ekf / n,
+                "final_P_min_eig": float(np.linalg.eigvalsh(ekf.P).min()),
+                "bias_gyro": float(ekf.x[3]), "wheel_scale": float(ekf.x[4])}
+        return BackEndResult(f"ekf[{self.matcher.name}]", np.asarray(seq.t, float), poses, lost, diag)

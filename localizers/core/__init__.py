@@ -1,0 +1,1 @@
+"""Pure maths of the back ends: trajectories and trajectory metrics (no I/O)."""

@@ -1,0 +1,96 @@
+"""ICP interface, config and factory.
+
+A matcher is built once per map (``points_world (M, 2)``) and aligns a scan
+``points_base (N, 2)`` from an initial ``T_world_base`` guess. Engines:
+
+- ``"p2p"``: our vectorised point-to-point ICP (nearest neighbours from a precomputed
+  field over the map raster, ``nn='grid'``, or an exact k-d tree, ``nn='kdtree'``;
+  distance and trimming rejection, minimum pair count, convergence test, closed-form
+  2D Kabsch);
+- ``"kiss"``: KISS-ICP's registration against a prior voxel map (``z = 0``);
+- ``"open3d"``: open3d's ``registration_icp`` (point-to-point), where open3d imports.
+
+Defaults follow the authors' radar settings (reference.md s.2): match threshold 0.5 m,
+keep the best 85 % of pairs, at least 7 pairs, 5 iterations.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+@dataclass(frozen=True)
+class ICPConfig:
+    engine: Literal["p2p", "kiss", "open3d"] = "p2p"
+    max_correspondence_m: float = 0.5
+    trim_ratio: float = 0.85
+    min_pairs: int = 7
+    max_iterations: int = 5
+    convergence_m: float = 1e-3
+    convergence_rad: float = 1e-4
+    kiss_voxel_m: float = 0.1
+    # p2p nearest neighbours: exact k-d tree (default) or a precomputed field ("grid": about 2x faster, but on
+    # lattice maps (occupied-cell centres) it picks biased neighbours: median error 0.07 vs 0.036 m, tested)
+    nn: Literal["grid", "kdtree"] = "kdtree"
+    nn_grid_m: float = 0.025  # at 0.025 m as accurate as the k-d tree (tested), at 0.05 m not
+
+
+@dataclass(frozen=True)
+class ICPResult:
+    """``T_world_base`` after alignment; ``ok`` false when too few pairs matched."""
+
+    T_world_base: NDArray[np.float64]
+    ok: bool
+    n_pairs: int
+    fitness: float  # share of scan points with a correspondence
+    rmse: float
+    iterations: int
+    converged: bool
+
+
+class ScanMatcher(Protocol):
+    name: str
+
+    def align(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]) -> ICPResult: ...
+
+
+def make_matcher(cfg: ICPConfig, map_points_world: NDArray[np.floating]) -> ScanMatcher:
+    """Build the engine named in ``cfg`` for a map given as world points."""
+    if cfg.engine == "p2p":
+        from localizers.icp.p2p import PointToPointICP
+
+        return PointToPointICP(cfg, map_points_world)
+    if cfg.engine == "kiss":
+        from localizers.icp.kiss import KissICPMatcher
+
+        return KissICPMatcher(cfg, map_points_world)
+    if cfg.engine == "open3d":
+        from localizers.icp.open3d_icp import Open3DMatcher
+
+        return Open3DMatcher(cfg, map_points_world)
+    raise ValueError(f"unknown ICP engine {cfg.engine!r}; allowed: 'p2p', 'kiss', 'open3d'")
+
+
+def _se2_to_mat(T: NDArray[np.floating]) -> NDArray[np.float64]:
+    c, s = np.cos(T[2]), np.sin(T[2])
+    M = np.eye(4)
+    M[:2, :2] = [[c, -s], [s, c]]
+    M[:2, 3] = T[:2]
+    return M
+
+
+def _mat_to_se2(M: NDArray[np.floating]) -> NDArray[np.float64]:
+    return np.array([M[0, 3], M[1, 3], np.arctan2(M[1, 0], M[0, 0])])
+
+
+def score(points_world: NDArray[np.float64], tree, max_corr: float) -> tuple[int, float, float]:
+    """Pairs within ``max_corr``, their share, and RMSE (for engines that do not report them)."""
+    if len(points_world) == 0:
+        return 0, 0.0, float("inf")
+    d, _ = tree.query(points_world, distance_upper_bound=max_corr)
+    ok = np.isfinite(d)
+    return int(ok.sum()), float(ok.mean()), float(np.sqrt(np.mean(d[ok] ** 2))) if ok.any() else float("inf")

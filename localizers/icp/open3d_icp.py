@@ -1,0 +1,42 @@
+"""open3d's point-to-point ``registration_icp`` (optional: open3d needs libusb-1.0 to import)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial import cKDTree
+
+from localizers.icp.base import ICPConfig, ICPResult, _mat_to_se2, _se2_to_mat, score
+
+
+class Open3DMatcher:
+    name = "open3d"
+
+    def __init__(self, cfg: ICPConfig, map_points_world: NDArray[np.floating]) -> None:
+        try:
+            import open3d as o3d
+        except (ImportError, OSError) as exc:
+            raise ImportError("the 'open3d' ICP engine needs `pip install -e '.[open3d]'` and the system library "
+                              f"libusb-1.0-0 ({exc})") from exc
+        self.o3d = o3d
+        self.cfg = cfg
+        m = np.asarray(map_points_world, float)
+        self.target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.column_stack([m, np.zeros(len(m))])))
+        self.tree = cKDTree(m)
+
+    def align(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]) -> ICPResult:
+        o3d, cfg = self.o3d, self.cfg
+        p = np.asarray(points_base, float).reshape(-1, 2)
+        T0 = np.asarray(T_init, float)
+        if len(p) < cfg.min_pairs:
+            return ICPResult(T0.copy(), False, len(p), 0.0, float("inf"), 0, False)
+        src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.column_stack([p, np.zeros(len(p))])))
+        r = o3d.pipelines.registration.registration_icp(
+            src, self.target, cfg.max_correspondence_m, _se2_to_mat(T0),
+            o3d.pipelines.registration.TransformationEstimationPointToPoint(),
+            o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=cfg.max_iterations))
+        T = _mat_to_se2(np.asarray(r.transformation))
+        c, s = np.cos(T[2]), np.sin(T[2])
+        n, fit, rmse = score(np.column_stack([c * p[:, 0] - s * p[:, 1] + T[0], s * p[:, 0] + c * p[:, 1] + T[1]]),
+                             self.tree, cfg.max_correspondence_m)
+        return ICPResult(T, n >= cfg.min_pairs, n, fit, rmse, cfg.max_iterations, True)

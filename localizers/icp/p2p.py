@@ -1,0 +1,108 @@
+"""Our vectorised point-to-point ICP against a fixed map (2D, closed-form Kabsch)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial import cKDTree
+
+from localizers.icp.base import ICPConfig, ICPResult
+
+
+class NearestField:
+    """Nearest map point for every cell of a raster (one distance transform, then O(1) lookups).
+
+    The neighbour of a query is the map point nearest to the centre of the query's cell,
+    so the chosen point can differ from the exact one by at most a cell diagonal.
+    """
+
+    def __init__(self, points: NDArray[np.float64], res: float, margin: float) -> None:
+        from scipy import ndimage
+
+        self.res = res
+        self.lo = points.min(0) - margin
+        shape = (np.ceil((points.max(0) + margin - self.lo) / res).astype(int) + 1)[::-1]  # (rows=y, cols=x)
+        ij = np.floor((points - self.lo) / res).astype(np.int64)
+        owner = np.full(tuple(shape), -1, np.int64)
+        owner[ij[:, 1], ij[:, 0]] = np.arange(len(points))
+        _, (ri, ci) = ndimage.distance_transform_edt(owner < 0, return_indices=True)
+        self.nearest = owner[ri, ci]
+        self.shape = shape
+
+    def query(self, q: NDArray[np.float64]) -> NDArray[np.int64]:
+        """Index of the nearest map point per query, ``-1`` outside the raster."""
+        c = np.floor((q[:, 0] - self.lo[0]) / self.res).astype(np.int64)
+        r = np.floor((q[:, 1] - self.lo[1]) / self.res).astype(np.int64)
+        inside = (r >= 0) & (r < self.shape[0]) & (c >= 0) & (c < self.shape[1])
+        out = np.full(len(q), -1, np.int64)
+        out[inside] = self.nearest[r[inside], c[inside]]
+        return out
+
+
+class PointToPointICP:
+    name = "p2p"
+
+    def __init__(self, cfg: ICPConfig, map_points_world: NDArray[np.floating]) -> None:
+        self.cfg = cfg
+        self.map = np.asarray(map_points_world, float)
+        if len(self.map) == 0:
+            raise ValueError("ICP needs a non-empty map")
+        if cfg.nn == "grid":
+            self.field = NearestField(self.map, cfg.nn_grid_m, cfg.max_correspondence_m + 1.0)
+            self.tree = None
+        else:
+            self.field = None
+            self.tree = cKDTree(self.map)
+
+    def _nn(self, pw: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        if self.tree is not None:
+            d, idx = self.tree.query(pw, distance_upper_bound=self.cfg.max_correspondence_m)
+            return d, np.where(np.isfinite(d), idx, 0)
+        idx = self.field.query(pw)  # type: ignore[union-attr]
+        q = self.map[np.maximum(idx, 0)]
+        d = np.hypot(pw[:, 0] - q[:, 0], pw[:, 1] - q[:, 1])
+        d[(idx < 0) | (d > self.cfg.max_correspondence_m)] = np.inf
+        return d, np.maximum(idx, 0)
+
+    def align(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]) -> ICPResult:
+        cfg = self.cfg
+        p = np.asarray(points_base, float)
+        p = p[np.isfinite(p).all(1)] if len(p) else p.reshape(0, 2)
+        T = np.asarray(T_init, float).copy()
+        n_pairs, rmse, converged, it = 0, float("inf"), False, 0
+        if len(p) < cfg.min_pairs:
+            return ICPResult(T, False, len(p), 0.0, rmse, 0, False)
+        px, py = p[:, 0].copy(), p[:, 1].copy()
+        pw = np.empty_like(p)
+        x, y, yaw = float(T[0]), float(T[1]), float(T[2])
+        for it in range(1, cfg.max_iterations + 1):
+            c, s = math.cos(yaw), math.sin(yaw)
+            pw[:, 0] = c * px - s * py + x
+            pw[:, 1] = s * px + c * py + y
+            d, idx = self._nn(pw)
+            ok = np.flatnonzero(d < np.inf)
+            if cfg.trim_ratio < 1.0 and len(ok) > cfg.min_pairs:
+                keep = max(cfg.min_pairs, int(math.ceil(cfg.trim_ratio * len(ok))))
+                ok = ok[np.argpartition(d[ok], keep - 1)[:keep]]
+            n_pairs = len(ok)
+            if n_pairs < cfg.min_pairs:
+                return ICPResult(np.array([x, y, yaw]), False, n_pairs, n_pairs / len(p), rmse, it, False)
+            src, dst = pw[ok], self.map[idx[ok]]
+            cs, cd = src.sum(0) / n_pairs, dst.sum(0) / n_pairs
+            a, b = src - cs, dst - cd
+            th = math.atan2(float((a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]).sum()), float((a * b).sum()))
+            cth, sth = math.cos(th), math.sin(th)
+            tx = cd[0] - (cth * cs[0] - sth * cs[1])
+            ty = cd[1] - (sth * cs[0] + cth * cs[1])
+            # T <- dT * T (dT acts in the world frame)
+            x, y = cth * x - sth * y + tx, sth * x + cth * y + ty
+            yaw = math.atan2(math.sin(yaw + th), math.cos(yaw + th))
+            dk = d[ok]
+            rmse = math.sqrt(float((dk * dk).sum()) / n_pairs)
+            if math.hypot(tx, ty) < cfg.convergence_m and abs(th) < cfg.convergence_rad:
+                converged = True
+                break
+        T = np.array([x, y, yaw])
+        return ICPResult(T, True, n_pairs, n_pairs / len(p), rmse, it, converged)

@@ -1,0 +1,1 @@
+"""Occupancy-grid mapping and map comparison."""

@@ -1,0 +1,171 @@
+"""Back ends: ICP engines, EKF gating and robustness, mapping and map_server files, SLAM on a real log."""
+
+import numpy as np
+import pytest
+import yaml
+from PIL import Image
+
+from conftest import fixture_path
+from localizers.backends import EKFConfig, EKFLocalizer, dead_reckoning
+from localizers.backends.slam import PoseGraphSLAM, SLAMConfig, drifted_odometry
+from localizers.core.metrics import per_frame_errors, summarise
+from localizers.icp import ICPConfig, make_matcher
+from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
+from localizers.tools.map_server import load_map, save_map
+from ragnnarok.data.sequence import Ragged, Sequence, SequenceMeta
+from ragnnarok.geometry import compose, integrate_unicycle, invert, transform_points
+from ragnnarok.sim.raycast import cast_rays
+
+ROOM = np.array([[[0, 0], [12, 0]], [[12, 0], [12, 8]], [[12, 8], [0, 8]], [[0, 8], [0, 0]],
+                 [[4, 3], [6, 3]], [[6, 3], [6, 4]], [[9, 5], [9, 7]]], float)
+
+
+def room_points(step=0.02):
+    pts = []
+    for (a, b) in ROOM:
+        n = int(np.linalg.norm(b - a) / step) + 1
+        s = np.linspace(0, 1, n)[:, None]
+        pts.append(a + s * (b - a))
+    return np.concatenate(pts)
+
+
+def synthetic_sequence(n, rng, seg=ROOM, gap_at=None, n_beams=180):
+    """A robot circling (radius 2.5 m at 0.3 m/s) in a room; lidar by ray casting; wheel odometry
+    with a 2 % scale error and a 0.2 deg/s gyro bias; ``gap_at`` inserts a 10 s time gap."""
+    t = np.arange(n) * 0.05
+    if gap_at is not None:
+        t[gap_at:] += 10.0
+    v, radius = 0.3, 2.5
+    th = v / radius * t
+    gt = np.column_stack([6.0 + radius * np.sin(th), 4.0 - radius * np.cos(th), th])
+    gt[:, 2] = np.arctan2(np.sin(th), np.cos(th))
+    scans = []
+    ang = np.linspace(-np.pi, np.pi, n_beams, endpoint=False)
+    for T in gt:
+        r, _ = cast_rays(T[:2], ang + T[2], seg, 10.0)
+        ok = np.isfinite(r)
+        scans.append(np.column_stack([r[ok] * np.cos(ang[ok]), r[ok] * np.sin(ang[ok])]) +
+                     rng.normal(0, 0.01, (ok.sum(), 2)))
+    vm = np.full(n, v * 1.02)
+    wm = np.full(n, v / radius + np.deg2rad(0.2))
+    imu = [np.array([[ti, 0, 0, wi, 0, 0, 9.8]]) for ti, wi in zip(t, wm)]
+    return Sequence(SequenceMeta("synthetic"), t, np.column_stack([vm, wm]), Ragged.from_list(imu, 7, np.float64),
+                    Ragged.from_list(scans, 2), {}, pose_gt=gt)
+
+
+@pytest.mark.parametrize("engine,nn", [("p2p", "kdtree"), ("p2p", "grid"), ("kiss", "kdtree")])
+def test_icp_engines_recover_offset(engine, nn):
+    rng = np.random.default_rng(0)
+    mp = room_points()
+    T = np.array([5.0, 5.5, 0.4])
+    r, _ = cast_rays(T[:2], np.linspace(-np.pi, np.pi, 200, endpoint=False) + T[2], ROOM, 10.0)
+    ang = np.linspace(-np.pi, np.pi, 200, endpoint=False)
+    scan = np.column_stack([r * np.cos(ang), r * np.sin(ang)]) + rng.normal(0, 0.01, (200, 2))
+    m = make_matcher(ICPConfig(engine=engine, nn=nn, max_iterations=30), mp)
+    res = m.align(scan, T + [0.15, -0.12, 0.04])
+    assert res.ok and np.hypot(*(res.T_world_base - T)[:2]) < 0.03 and abs(res.T_world_base[2] - T[2]) < 0.01
+
+
+def test_icp_too_few_points_and_nan():
+    m = make_matcher(ICPConfig(), room_points())
+    res = m.align(np.array([[1.0, 0.0], [np.nan, 2.0]]), np.zeros(3))
+    assert not res.ok and np.allclose(res.T_world_base, 0)
+    with pytest.raises(ValueError, match="non-empty map"):
+        make_matcher(ICPConfig(), np.zeros((0, 2)))
+    with pytest.raises(ValueError, match="allowed"):
+        make_matcher(ICPConfig(engine="ndt"), room_points())  # type: ignore[arg-type]
+
+
+def test_ekf_tracks_gates_outliers_and_stays_spd():
+    rng = np.random.default_rng(1)
+    seq = synthetic_sequence(10_000, rng, n_beams=90)
+    clouds = [seq.lidar[i] for i in range(seq.n_frames)]
+    # corrupt every 50th scan: shifted by 0.3 m, ICP follows it to a wrong, well-matched pose
+    bad = np.arange(100, seq.n_frames, 50)
+    for i in bad:
+        clouds[i] = clouds[i] + np.array([0.3, 0.0])
+    # a tight R (the authors' 0.5 m sigma gates only errors above ~1.4 m)
+    ekf = EKFLocalizer(EKFConfig(r_sigma=(0.05, 0.05, 0.02)), room_points(0.05))
+    res = ekf.run(seq, Ragged.from_list(clouds, 2))
+    s = summarise(per_frame_errors(res.poses, seq.pose_gt))
+    dr = summarise(per_frame_errors(dead_reckoning(seq).poses, seq.pose_gt))
+    assert s.ate_tr_mean < 0.1 < dr.ate_tr_mean
+    assert res.diagnostics["final_P_min_eig"] > 0  # symmetric positive definite after 10,000 frames
+    assert not res.lost.any()
+    gated_frames = np.isin(np.arange(seq.n_frames), bad)
+    assert res.diagnostics["gated_share"] >= 0.5 * gated_frames.mean()  # most corrupted updates rejected
+
+
+def test_ekf_time_gap_and_perturbed_start_and_lost():
+    rng = np.random.default_rng(2)
+    seq = synthetic_sequence(600, rng, gap_at=300)
+    ekf = EKFLocalizer(EKFConfig(init_perturbation=(0.3, -0.2, 0.1)), room_points(0.05))
+    res = ekf.run(seq, seq.lidar)
+    e = per_frame_errors(res.poses, seq.pose_gt)
+    assert e.ate_tr[-100:].mean() < 0.1  # converged from the perturbed start and through the gap
+    # with no usable scans the filter reports itself lost instead of averaging silently
+    empty = Ragged.from_list([np.zeros((0, 2))] * seq.n_frames, 2)
+    res = ekf.run(seq, empty)
+    assert res.lost.any() and res.diagnostics["icp_fail_share"] == 1.0
+    with pytest.raises(ValueError, match="clouds for"):
+        ekf.run(seq, Ragged.from_list([np.zeros((0, 2))] * 3, 2))
+
+
+def test_degenerate_corridor_does_not_corrupt_the_filter():
+    corridor = np.array([[[-50, 0], [50, 0]], [[-50, 2], [50, 2]]], float)
+    rng = np.random.default_rng(3)
+    n = 400
+    t = np.arange(n) * 0.05
+    gt = np.column_stack([np.linspace(0, 0.3 * 0.05 * n, n), np.full(n, 1.0), np.zeros(n)])
+    ang = np.linspace(-np.pi, np.pi, 120, endpoint=False)
+    scans = []
+    for T in gt:
+        r, _ = cast_rays(T[:2], ang, corridor, 10.0)
+        ok = np.isfinite(r)
+        scans.append(np.column_stack([r[ok] * np.cos(ang[ok]), r[ok] * np.sin(ang[ok])]))
+    seq = Sequence(SequenceMeta("corridor"), t, np.tile([0.3 * 1.05, 0.0], (n, 1)),
+                   Ragged.from_list([np.array([[ti, 0, 0, 0, 0, 0, 9.8]]) for ti in t], 7, np.float64),
+                   Ragged.from_list(scans, 2), {}, pose_gt=gt)
+    mp = np.concatenate([np.column_stack([np.linspace(-50, 50, 5000), np.zeros(5000)]),
+                         np.column_stack([np.linspace(-50, 50, 5000), np.full(5000, 2.0)])])
+    res = EKFLocalizer(EKFConfig(), mp).run(seq, seq.lidar)
+    e = per_frame_errors(res.poses, seq.pose_gt)
+    # across the corridor ICP constrains y and yaw; along it the 5 % odometry error remains, unamplified
+    assert np.abs(res.poses[:, 1] - 1.0).max() < 0.05
+    assert e.ate_tr[-1] < 0.05 * gt[-1, 0] + 0.1
+    assert res.diagnostics["final_P_min_eig"] > 0
+
+
+def test_map_server_files_read_by_plain_yaml_and_image(tmp_path):
+    rng = np.random.default_rng(4)
+    seq = synthetic_sequence(200, rng)
+    m = build_map(seq.pose_gt, [seq.lidar[i] for i in range(seq.n_frames)], MapperConfig(resolution=0.05))
+    p = save_map(m, tmp_path / "room.yaml")
+    info = yaml.safe_load(p.read_text())  # what a ROS user's map_server reads
+    img = np.asarray(Image.open(tmp_path / info["image"]))
+    assert img.dtype == np.uint8 and img.shape == m.shape and set(np.unique(img)) <= {0, 205, 254}
+    assert info["resolution"] == 0.05 and len(info["origin"]) == 3 and info["negate"] == 0
+    # a wall cell: world (12, 4) is the east wall; row 0 of the image is the highest y
+    col = int((12.0 - info["origin"][0]) / 0.05)
+    row = img.shape[0] - 1 - int((4.0 - info["origin"][1]) / 0.05)
+    assert (img[row - 2:row + 3, col - 2:col + 3] == 0).any()
+    back = load_map(p)
+    assert compare_maps(back, m)["f1"] > 0.99
+    wrong = build_map(seq.pose_gt + [0.3, 0.0, 0.0], [seq.lidar[i] for i in range(seq.n_frames)], template=m)
+    assert compare_maps(wrong, m)["f1"] < compare_maps(back, m)["f1"]
+
+
+def test_slam_on_intel_log_removes_drift(tmp_path):
+    from ragnnarok.data import carmen
+    import gtsam
+
+    seq = carmen.read(fixture_path("real_lidar", "intel-corrected.log.gz"))
+    odo = drifted_odometry(seq.odom_pose, np.random.default_rng(0))
+    odo_w = compose(np.broadcast_to(compose(seq.pose_gt[0], invert(odo[0])), odo.shape), odo)
+    res = PoseGraphSLAM(SLAMConfig(mode="isam2")).run(seq, seq.lidar, odom_pose=odo, g2o_path=tmp_path / "g.g2o")
+    a_odo = summarise(per_frame_errors(odo_w, seq.pose_gt)).ate_tr_mean
+    a_slam = summarise(per_frame_errors(res.poses, seq.pose_gt)).ate_tr_mean
+    assert a_odo / a_slam > 5, (a_odo, a_slam)
+    assert res.diagnostics["loop_closures"] > 50
+    graph, initial = gtsam.readG2o(str(tmp_path / "g.g2o"), False)
+    assert initial.size() == res.diagnostics["keyframes"] and graph.size() > initial.size()
