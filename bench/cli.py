@@ -238,16 +238,19 @@ def reproduce(
     data: Path = typer.Option(Path("data"), help="Where datasets live."),
     results: Path = typer.Option(Path("results"), help="Where reports go."),
 ) -> None:
-    """Run the chain that exists so far: simulate, load the shipped GNN checkpoint, evaluate point
-    clouds (Table II) for every built-in front end and the authors' checkpoints. Localization, mapping
-    and the baselines (Table I, III) join with the back ends and baselines (issues 4 to 6)."""
+    """Run the chain built so far: simulate, load the shipped GNN checkpoint, point-cloud quality
+    (Table II), reference maps, EKF + ICP localization of every front end and dead reckoning
+    (Table III, ATE histogram, trajectories). The RadarHD/RadCloud baselines and Table I join with
+    issue 5, the cached benchmark runner with issue 6."""
     if quick == paper:
         raise typer.BadParameter("pass exactly one of --quick or --paper")
     preset = "quick" if quick else "paper"
+    fes = "naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar"
     simulate(preset=preset, out=data, seed=0, workers=None)
-    eval_pointclouds(dataset=data / preset, out=results / f"table2_{preset}",
-                     frontends="naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar",
+    eval_pointclouds(dataset=data / preset, out=results / f"table2_{preset}", frontends=fes,
                      authors_checkpoints=DEFAULT_FIXTURES, workers=None)
+    eval_trajectories(dataset=data / preset, out=results / f"table3_{preset}", frontends=fes, icp="p2p",
+                      maps=Path("maps"), authors_checkpoints=DEFAULT_FIXTURES, workers=None)
 
 
 @app.command("build-maps")

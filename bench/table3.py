@@ -120,7 +120,8 @@ def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dic
     tex = ["\\begin{tabular}{lllrrrr}", "\\hline", "Front end & Back end & Group & ATE m & ATE deg & RTE m & RTE deg \\\\", "\\hline"]
     for _, r in table.iterrows():
         name = str(r["frontend"]).replace("_", r"\_")
-        tex.append(f"{name} & {r['backend'].replace('_', r'\_')} & {r['group']} & {_fmt(r['ate_tr_mean'], 3)} & "
+        backend = str(r["backend"]).replace("_", r"\_")
+        tex.append(f"{name} & {backend} & {r['group']} & {_fmt(r['ate_tr_mean'], 3)} & "
                    f"{_fmt(r['ate_hd_mean_deg'], 2)} & {_fmt(r['rte_tr_mean'], 4)} & {_fmt(r['rte_hd_mean_deg'], 3)} \\\\")
     tex.append("\\hline")
     for k, v in PAPER_TABLE3.items():

@@ -55,3 +55,18 @@ def test_eval_pointclouds_table(tiny_dataset, tmp_path):
     js = json.loads((out / "table2.json").read_text())
     assert "one-way" in js["conventions"].lower()
     assert "RaGNNarok (seen)" in (out / "table2.md").read_text()
+
+
+def test_eval_trajectories_table(tiny_dataset, tmp_path):
+    out = tmp_path / "t3"
+    res = CliRunner().invoke(app, ["eval-trajectories", "--dataset", str(tiny_dataset), "--out", str(out),
+                                   "--frontends", "naive,lidar", "--maps", "maps", "--workers", "2"])
+    assert res.exit_code == 0, res.output
+    t = pd.read_csv(out / "table3.csv")
+    assert {"naive", "lidar", "odometry"} <= set(t["frontend"]) and set(t["group"]) == {"seen", "unseen"}
+    lid = t[(t.frontend == "lidar")]
+    assert (lid["ate_tr_mean"] < 0.2).all()
+    assert (out / "ate_histogram.png").stat().st_size > 5000 and (out / "trajectories.png").exists()
+    assert len(list((out / "trajectories" / "ground_truth").glob("*.tum"))) == 3
+    md = (out / "table3.md").read_text()
+    assert "RaGNNarok (unseen) | 0.2" in md and "without alignment" in md
