@@ -294,6 +294,24 @@ def eval_trajectories(
     typer.echo((out / "table3.md").read_text())
 
 
+@app.command("eval-maps")
+def eval_maps(
+    dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder."),
+    sequence: Optional[str] = typer.Option(None, help="Trial name (default: the first test trial)."),
+    out: Path = typer.Option(Path("results/maps_quick"), help="Output folder."),
+    frontends: str = typer.Option("lidar,naive,ragnnarok", help="Comma-separated front ends."),
+    maps: Path = typer.Option(Path("maps"), help="Reference maps folder."),
+) -> None:
+    """Maps from each front end's clouds (EKF poses and radar SLAM) vs the lidar reference (Figure 7)."""
+    from bench.maps_eval import evaluate_maps
+    from ragnnarok.data import store
+    from ragnnarok.sim.dataset import load_dataset
+
+    seq = store.load(dataset / f"{sequence}.rseq") if sequence else load_dataset(dataset, split="test")[0]
+    evaluate_maps(seq, [f for f in frontends.split(",") if f], out, maps)
+    typer.echo((out / "map_comparison.md").read_text())
+
+
 @app.command()
 def slam(
     log: Path = typer.Argument(..., help="A CARMEN log (scans, odometry, corrected poses as reference)."),
