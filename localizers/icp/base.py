@@ -33,8 +33,8 @@ class ICPConfig:
     convergence_m: float = 1e-3
     convergence_rad: float = 1e-4
     kiss_voxel_m: float = 0.1
-    # p2p nearest neighbours: exact k-d tree (default) or a precomputed field ("grid": about 2x faster, but on
-    # lattice maps (occupied-cell centres) it picks biased neighbours: median error 0.07 vs 0.036 m, tested)
+    # p2p nearest neighbours: exact k-d tree (default) or a precomputed field ("grid": about 2x faster;
+    # less accurate on real maps: on the Intel log from perturbed starts median 0.087 vs 0.04 m, tested by hand)
     nn: Literal["grid", "kdtree"] = "kdtree"
     nn_grid_m: float = 0.025  # at 0.025 m as accurate as the k-d tree (tested), at 0.05 m not
 

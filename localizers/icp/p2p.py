@@ -22,7 +22,8 @@ class NearestField:
         from scipy import ndimage
 
         self.res = res
-        self.lo = points.min(0) - margin
+        # half-cell offset: points on a lattice (occupied-cell centres) fall inside field cells, not on their edges
+        self.lo = points.min(0) - margin - 0.5 * res
         shape = (np.ceil((points.max(0) + margin - self.lo) / res).astype(int) + 1)[::-1]  # (rows=y, cols=x)
         ij = np.floor((points - self.lo) / res).astype(np.int64)
         owner = np.full(tuple(shape), -1, np.int64)
