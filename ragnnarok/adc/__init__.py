@@ -1,0 +1,1 @@
+"""Raw ADC cubes rendered from simulated propagation paths, and a radar DSP chain."""
