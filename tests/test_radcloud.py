@@ -1,0 +1,60 @@
+"""RadCloud: parameter count, encoders and decoder, on-disk format."""
+
+import numpy as np
+import pytest
+import torch
+
+from ragnnarok.adc import radcloud_format
+from ragnnarok.adc.render import RADCLOUD, render_cube
+from ragnnarok.data.errors import DataError
+from ragnnarok.models.gnn import n_parameters
+from ragnnarok.models.radcloud import N_ANGLE, N_RANGE, RANGE_RES_M, RadCloudUNet, angle_bins, decode, \
+    encode_cube, encode_lidar
+
+
+def test_parameter_count_and_shape():
+    m = RadCloudUNet()
+    assert n_parameters(m) == 7_724_289
+    with torch.no_grad():
+        assert m(torch.zeros(1, 40, 64, 48)).shape == (1, 1, 64, 48)
+    with pytest.raises(ValueError, match=r"expected \(B, 40"):
+        m(torch.zeros(1, 3, 64, 48))
+
+
+def test_encoder_puts_a_reflector_in_its_cell():
+    r, th = 5.0, np.deg2rad(-20)
+    cube = render_cube(np.array([[r, 0.0, th, th, 10 ** (40 / 20), 0, 0, 0]]), RADCLOUD, np.random.default_rng(0))
+    x = encode_cube(cube)
+    assert x.shape == (64, 48, 40) and 0 <= x.min() and x.max() <= 1
+    ri, ai = np.unravel_index(x.mean(2).argmax(), x.shape[:2])
+    assert abs(ri * RADCLOUD.range_res_m - r) <= RADCLOUD.range_res_m  # rows ascending range here
+    _, ths = angle_bins()
+    assert abs(np.sin(ths[ai]) - np.sin(th)) <= 1.5 / 32  # one bin plus the label-axis convention
+    with pytest.raises(ValueError, match="rx=4, sample=64"):
+        encode_cube(np.zeros((8, 64, 64), complex))
+
+
+def test_lidar_label_and_decode_roundtrip():
+    _, ths = angle_bins()
+    assert len(ths) == N_ANGLE and np.isclose(np.rad2deg(ths.max()), 48.2, atol=0.1)
+    # a short wall segment at 4 m, 10 deg wide: a blob; a single stray point: removed
+    ang = np.deg2rad(np.linspace(-5, 5, 60))
+    wall = np.column_stack([4.0 * np.cos(ang), 4.0 * np.sin(ang)])
+    stray = np.array([[2.0 * np.cos(0.5), 2.0 * np.sin(0.5)]])
+    g = encode_lidar(np.vstack([wall, stray]))
+    assert g.shape == (N_RANGE, N_ANGLE) and g.sum() >= 4
+    rows = np.unique(np.nonzero(g)[0])
+    assert np.all(np.abs(((N_RANGE - 1) - rows + 0.5) * RANGE_RES_M - 4.0) <= RANGE_RES_M)
+    pts = decode(np.where(g > 0, 10.0, -10.0))
+    assert len(pts) == g.sum() and np.allclose(np.hypot(pts[:, 0], pts[:, 1]), 4.0, atol=RANGE_RES_M)
+
+
+def test_radcloud_format_roundtrip(small_sequence, tmp_path):
+    root = radcloud_format.write(small_sequence, tmp_path / "rc", stride=10)
+    cubes, lidar = radcloud_format.read(root)
+    assert len(cubes) == len(lidar) == 6
+    assert cubes[0].shape == (4, 64, 64) and cubes[0].dtype == np.complex64
+    assert np.allclose(np.hypot(*lidar[0].T).min(), np.hypot(*(small_sequence.lidar[0] - [0.147, 0]).T).min(), atol=1e-4)
+    np.save(root / "radar" / "frame_2.npy", np.zeros((4, 64)))
+    with pytest.raises(DataError, match="frame_2.npy.*expected complex"):
+        radcloud_format.read(root)
