@@ -1,0 +1,108 @@
+"""RadarHD (Prabhakara et al. 2023) input and label encodings and its PNG on-disk format
+(reference.md s.5; facts only, the original code has no licence file).
+
+Input image: 8-bit 256 x 64 polar, range ``linspace(0, 10.8, 256)`` (rows), azimuth
+``linspace(-90, 90, 64)`` deg of a 64-point angle FFT (columns; ``|az| <= 70`` kept, the rest
+zero), per-frame min-max normalised ``10 log10`` intensity of the range-azimuth map
+(no Doppler FFT: intensity summed over chirps). The model sees the current frame and the 40
+before it: ``(41, 256, 64)``. Label: a 256 x 512 binary polar lidar image (range 0 to 10.8 m,
+azimuth -90..90 deg). On disk: ``R_<traj>_<idx>.png`` radar and ``L_<traj>_<idx>.png`` lidar.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ragnnarok.data.atomic import atomic_write_bytes
+from ragnnarok.data.errors import DataError
+
+N_R, N_AZ, N_AZ_LABEL, HISTORY = 256, 64, 512, 40
+MAX_RANGE_M = 10.8
+
+
+def encode_frame(cube: NDArray[np.complexfloating], range_res_m: float) -> NDArray[np.uint8]:
+    """``[virtual=8, sample, chirp]`` -> 8-bit ``(256, 64)`` polar image."""
+    a = np.asarray(cube)
+    if a.ndim != 3 or a.shape[0] != 8 or not np.iscomplexobj(a):
+        raise ValueError(f"RadarHD cube must be complex [virtual=8, sample, chirp], got {a.shape} {a.dtype}")
+    r = np.fft.fft(a * np.hanning(a.shape[1])[None, :, None], axis=1)  # range
+    az = np.fft.fftshift(np.fft.fft(r, n=N_AZ, axis=0), axes=0)  # (64 az, N range, L)
+    inten = 10 * np.log10((np.abs(az) ** 2).sum(2) + 1e-12)  # (64, N)
+    rng = np.arange(a.shape[1]) * range_res_m
+    rows = np.linspace(0, MAX_RANGE_M, N_R)
+    img = np.stack([np.interp(rows, rng, inten[k], right=inten[k, -1]) for k in range(N_AZ)], 1)  # (256, 64)
+    # azimuth of fftshifted bin j is asin((j - 32) / 32); RadarHD's columns are linspace(-90, 90, 64)
+    az_cols = np.linspace(-90, 90, N_AZ)
+    az_fft = np.rad2deg(np.arcsin(np.clip((np.arange(N_AZ) - N_AZ // 2) / (N_AZ / 2), -1, 1)))
+    img = np.stack([np.interp(az_cols, az_fft, row) for row in img])
+    img[:, np.abs(az_cols) > 70] = img.min()
+    lo, hi = img.min(), img.max()
+    return np.round(255 * (img - lo) / max(hi - lo, 1e-9)).astype(np.uint8)
+
+
+def stack_history(frames: list[NDArray[np.uint8]], i: int) -> NDArray[np.uint8]:
+    """``(41, 256, 64)``: frame ``i`` and the 40 before it (the first frame repeated at the start)."""
+    idx = np.clip(np.arange(i - HISTORY, i + 1), 0, None)
+    return np.stack([frames[k] for k in idx])
+
+
+def encode_lidar(points_radar: NDArray[np.floating]) -> NDArray[np.uint8]:
+    """Lidar points in the radar frame -> binary ``(256, 512)`` polar image (0 / 255)."""
+    p = np.asarray(points_radar, float).reshape(-1, 2)
+    r = np.hypot(p[:, 0], p[:, 1])
+    az = np.rad2deg(np.arctan2(p[:, 1], p[:, 0]))
+    ok = (r <= MAX_RANGE_M) & (np.abs(az) <= 90)
+    ri = np.round(r[ok] / MAX_RANGE_M * (N_R - 1)).astype(int)
+    ai = np.round((az[ok] + 90) / 180 * (N_AZ_LABEL - 1)).astype(int)
+    img = np.zeros((N_R, N_AZ_LABEL), np.uint8)
+    img[ri, ai] = 255
+    return img
+
+
+def decode(image: NDArray[np.integer], threshold: int = 2) -> NDArray[np.float32]:
+    """RadarHD output image (uint8, ``(256, 512)``) -> points: value >= threshold (RadarHD's own
+    evaluation uses 2); ``r = 10.8 i / 255``, ``az = -90 + 180 j / 511`` deg."""
+    img = np.asarray(image)
+    if img.shape != (N_R, N_AZ_LABEL):
+        raise ValueError(f"RadarHD output must be ({N_R}, {N_AZ_LABEL}), got {img.shape}")
+    i, j = np.nonzero(img >= threshold)
+    r = MAX_RANGE_M * i / (N_R - 1)
+    az = np.deg2rad(-90 + 180 * j / (N_AZ_LABEL - 1))
+    return np.column_stack([r * np.cos(az), r * np.sin(az)]).astype(np.float32)
+
+
+def _png(img: NDArray[np.uint8]) -> bytes:
+    import io
+
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(img).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def write_pair(root: str | Path, traj: str, idx: int, radar_img: NDArray[np.uint8], lidar_img: NDArray[np.uint8]) -> None:
+    if radar_img.shape != (N_R, N_AZ) or lidar_img.shape != (N_R, N_AZ_LABEL):
+        raise ValueError(f"expected radar {(N_R, N_AZ)} and lidar {(N_R, N_AZ_LABEL)} images, got "
+                         f"{radar_img.shape} and {lidar_img.shape}")
+    atomic_write_bytes(Path(root) / f"R_{traj}_{idx}.png", _png(radar_img))
+    atomic_write_bytes(Path(root) / f"L_{traj}_{idx}.png", _png(lidar_img))
+
+
+def read_pair(root: str | Path, traj: str, idx: int) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
+    from PIL import Image
+
+    out = []
+    for kind, shape in (("R", (N_R, N_AZ)), ("L", (N_R, N_AZ_LABEL))):
+        f = Path(root) / f"{kind}_{traj}_{idx}.png"
+        try:
+            img = np.asarray(Image.open(f).convert("L"))
+        except (OSError, ValueError) as exc:
+            raise DataError(f"unreadable image ({exc})", source=f) from exc
+        if img.shape != shape:
+            raise DataError(f"image of size {img.shape}, expected {shape}", source=f)
+        out.append(img)
+    return out[0], out[1]
