@@ -124,7 +124,10 @@ def train(
                                                           "'train' and 'val' splits: environment 2 only)."),
     out: Path = typer.Option(..., help="Output folder: model.pth (best validation loss), training_log.csv, "
                                       "train_config.yaml, summary.json."),
-    model: str = typer.Option("gnn", help="'gnn' (RaGNNarok). 'radcloud' and 'radarhd' come with issue 5."),
+    model: str = typer.Option("gnn", help="'gnn' (RaGNNarok) or 'radcloud' (CPU budget: see --budget-s). "
+                                          "'radarhd' is not available yet."),
+    budget_s: float = typer.Option(840.0, help="radcloud: wall-time budget in seconds."),
+    stride: int = typer.Option(4, help="radcloud: use every n-th frame of the trials."),
     epochs: int = typer.Option(50, help="Epochs (authors' later code: 50; paper era: 13)."),
     seed: int = typer.Option(0, help="Seed for shuffling, augmentation and initialisation."),
     graph_mode: str = typer.Option("knn", help="'knn' (nearest 32 within 10 m) or 'full' radius graph."),
@@ -134,8 +137,15 @@ def train(
     from ragnnarok.models.train_gnn import TrainConfig, train as train_gnn
     from ragnnarok.sim.dataset import load_dataset
 
+    if model == "radcloud":
+        from ragnnarok.models.train_radcloud import RadCloudTrainConfig, train as train_rc
+
+        summary = train_rc(load_dataset(dataset, split="train"), load_dataset(dataset, split="val"), out,
+                           RadCloudTrainConfig(epochs=epochs, seed=seed, budget_s=budget_s, stride=stride))
+        typer.echo(json.dumps(summary, indent=1))
+        return
     if model != "gnn":
-        raise typer.BadParameter(f"--model {model!r} is not available yet; allowed: 'gnn'")
+        raise typer.BadParameter(f"--model {model!r} is not available yet; allowed: 'gnn', 'radcloud'")
     sets, agree = {}, LabelAgreement()
     for split in ("train", "val"):
         gs = GraphSet()
@@ -405,6 +415,17 @@ def localize_log(
                                   "diagnostics": res.diagnostics}, indent=1))
     typer.echo(f"{seq.meta.name}: EKF[{icp}] ATE {s.ate_tr_mean:.3f} m (p90 {s.ate_tr_p90:.3f}), "
                f"heading {s.ate_hd_mean_deg:.2f} deg; {res.diagnostics}")
+
+
+@app.command("bench-latency")
+def bench_latency(out: Path = typer.Option(Path("results/table1_latency.md"), help="Markdown output.")) -> None:
+    """Per-frame inference time of RaGNNarok and RadCloud (the paper's Table I), one and all threads."""
+    from bench.latency import measure, report
+    from ragnnarok.data.atomic import atomic_write_text
+
+    text = report(measure())
+    atomic_write_text(out, text + "\n")
+    typer.echo(text)
 
 
 @app.command("frontends")

@@ -58,3 +58,35 @@ def test_radcloud_format_roundtrip(small_sequence, tmp_path):
     np.save(root / "radar" / "frame_2.npy", np.zeros((4, 64)))
     with pytest.raises(DataError, match="frame_2.npy.*expected complex"):
         radcloud_format.read(root)
+
+
+def test_radcloud_frontend_runs_and_rejects_bad_input(small_sequence, tmp_path):
+    from ragnnarok.frontends import create_frontend, run_frontend
+    from ragnnarok.models.gnn import RaGNNarokGNN
+
+    torch.manual_seed(0)
+    torch.save(RadCloudUNet().state_dict(), tmp_path / "rc.pth")
+    fe = create_frontend("radcloud", {"checkpoint": str(tmp_path / "rc.pth"), "threshold": 0.3})
+    run = run_frontend(fe, small_sequence)
+    assert run.clouds.n_frames == small_sequence.n_frames
+    pts = run.clouds.values
+    if len(pts):  # the front radar only sees ahead of the robot (within +/-48 deg of its boresight)
+        ang = np.arctan2(pts[:, 1], pts[:, 0] - 0.147)
+        assert np.abs(ang).max() <= np.deg2rad(48.3)
+    torch.save(RaGNNarokGNN().state_dict(), tmp_path / "gnn.pth")
+    with pytest.raises(ValueError, match="another architecture than RadCloudUNet"):
+        create_frontend("radcloud", {"checkpoint": str(tmp_path / "gnn.pth")})
+    seq_no_paths = small_sequence.radars["rear"]  # the rear radar keeps no paths
+    fe2 = create_frontend("radcloud", {"checkpoint": str(tmp_path / "rc.pth"), "radar": "rear"})
+    with pytest.raises(ValueError, match="frame 0.*propagation paths"):
+        fe2.process(small_sequence.frame(0))
+    assert seq_no_paths.paths is None
+
+
+def test_latency_report_format():
+    from bench.latency import measure, report
+
+    rows = measure(frames=5, radcloud_runs=2)
+    text = report(rows)
+    assert "RadCloud U-Net forward" in text and "RaGNNarok GNN" in text and "no GPU column" in text
+    assert all(r["median_ms"] > 0 for r in rows)

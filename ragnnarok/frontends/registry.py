@@ -51,7 +51,8 @@ def register_frontend(name: str, config_cls: type[FrontEndConfig], source: str =
 
 
 def _load_builtins() -> None:
-    import ragnnarok.frontends.builtin  # noqa: F401  (registers on import)
+    import ragnnarok.frontends.baselines  # noqa: F401  (registers on import)
+    import ragnnarok.frontends.builtin  # noqa: F401
 
 
 def load_entry_points() -> list[str]:
