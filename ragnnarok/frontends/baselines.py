@@ -15,30 +15,8 @@ from ragnnarok.data.sequence import Frame, SequenceMeta
 from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
 from ragnnarok.frontends.registry import register_frontend
 from ragnnarok.geometry import transform_points
+from ragnnarok.models.checkpoint import load_into
 from ragnnarok.models.radcloud import RadCloudUNet, decode, encode_cube
-
-
-def load_checked(model: torch.nn.Module, path: str | Path) -> torch.nn.Module:
-    """Load a weights-only state dict into ``model``; a checkpoint of another architecture is a
-    ``ValueError`` naming the missing, unexpected and mis-shaped keys."""
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"checkpoint not found: {path}")
-    try:
-        sd = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:
-        raise ValueError(f"{path}: cannot load as a weights-only checkpoint ({type(exc).__name__}: {exc})") from exc
-    want = model.state_dict()
-    missing = sorted(set(want) - set(sd))
-    extra = sorted(set(sd) - set(want))
-    wrong = [f"{k}: expected {tuple(want[k].shape)}, found {tuple(sd[k].shape)}" for k in want
-             if k in sd and tuple(sd[k].shape) != tuple(want[k].shape)]
-    if missing or extra or wrong:
-        raise ValueError(f"{path}: checkpoint is for another architecture than {type(model).__name__} "
-                         f"(missing {missing[:5]}{'...' if len(missing) > 5 else ''}, unexpected {extra[:5]}"
-                         f"{'...' if len(extra) > 5 else ''}, wrong shapes {wrong[:3]})")
-    model.load_state_dict(sd)
-    return model.eval()
 
 
 def default_radcloud_checkpoint() -> Path:
@@ -58,7 +36,7 @@ class RadCloudFrontEnd:
 
     def __init__(self, cfg: RadCloudConfig) -> None:
         self.cfg = cfg
-        self.model = load_checked(RadCloudUNet(), cfg.checkpoint or default_radcloud_checkpoint())
+        self.model = load_into(RadCloudUNet(), cfg.checkpoint or default_radcloud_checkpoint())
         self.rng = np.random.default_rng(cfg.seed)
 
     def reset(self, meta: SequenceMeta) -> None:

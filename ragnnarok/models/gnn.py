@@ -21,6 +21,8 @@ import torch
 from numpy.typing import NDArray
 from torch import nn
 
+from ragnnarok.models.checkpoint import load_state_dict, mismatches
+
 EXPECTED_SHAPES = {
     "conv1.lin_l.weight": (16, 4), "conv1.lin_l.bias": (16,), "conv1.lin_r.weight": (16, 4),
     "conv2.lin_l.weight": (16, 16), "conv2.lin_l.bias": (16,), "conv2.lin_r.weight": (16, 16),
@@ -71,32 +73,14 @@ def check_state_dict(sd: dict[str, torch.Tensor], source: str = "<state dict>") 
     """Raise ``ValueError`` naming every missing, unexpected or wrongly shaped key."""
     if not isinstance(sd, dict):
         raise ValueError(f"{source}: expected a state dict (mapping of tensors), got {type(sd).__name__}")
-    missing = sorted(set(EXPECTED_SHAPES) - set(sd))
-    extra = sorted(set(sd) - set(EXPECTED_SHAPES))
-    wrong = [f"{k}: expected {EXPECTED_SHAPES[k]}, found {tuple(sd[k].shape)}" for k in EXPECTED_SHAPES
-             if k in sd and tuple(getattr(sd[k], "shape", ())) != EXPECTED_SHAPES[k]]
-    if missing or extra or wrong:
-        parts = []
-        if missing:
-            parts.append(f"missing keys {missing}")
-        if extra:
-            parts.append(f"unexpected keys {extra}")
-        if wrong:
-            parts.append("wrong shapes: " + "; ".join(wrong))
-        raise ValueError(f"{source}: not a RaGNNarok GNN checkpoint ({', '.join(parts)})")
+    bad = mismatches(sd, EXPECTED_SHAPES)
+    if bad:
+        raise ValueError(f"{source}: not a RaGNNarok GNN checkpoint ({', '.join(bad)})")
 
 
 def load_checkpoint(path: str | Path) -> RaGNNarokGNN:
     """Load a state dict with ``weights_only=True`` (a checkpoint cannot run code)."""
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"checkpoint not found: {path}")
-    try:
-        sd = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # unpickling errors, truncated files
-        raise ValueError(f"{path}: cannot load as a weights-only checkpoint ({type(exc).__name__}: {exc})") from exc
-    if isinstance(sd, dict) and "state_dict" in sd and isinstance(sd["state_dict"], dict):
-        sd = sd["state_dict"]
+    sd = load_state_dict(path)
     check_state_dict(sd, str(path))
     model = RaGNNarokGNN()
     model.load_state_dict({k: v.float() for k, v in sd.items()})
