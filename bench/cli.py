@@ -256,6 +256,10 @@ def reproduce(
         raise typer.BadParameter("pass exactly one of --quick or --paper")
     preset = "quick" if quick else "paper"
     fes = "naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar"
+    from ragnnarok.frontends.baselines import default_radcloud_checkpoint
+
+    if quick and default_radcloud_checkpoint().exists():
+        fes += ",radcloud"  # its U-Net costs ~50 ms per frame here: quick preset only
     simulate(preset=preset, out=data, seed=0, workers=None)
     eval_pointclouds(dataset=data / preset, out=results / f"table2_{preset}", frontends=fes,
                      authors_checkpoints=DEFAULT_FIXTURES, workers=None)
