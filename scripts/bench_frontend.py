@@ -22,7 +22,6 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
-from ragnnarok.data import store  # noqa: E402
 from ragnnarok.frontends import create_frontend  # noqa: E402
 from ragnnarok.frontends.builtin import default_checkpoint_path  # noqa: E402
 from ragnnarok.sim.dataset import load_dataset  # noqa: E402

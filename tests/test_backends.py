@@ -13,7 +13,7 @@ from localizers.icp import ICPConfig, make_matcher
 from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
 from localizers.tools.map_server import load_map, save_map
 from ragnnarok.data.sequence import Ragged, Sequence, SequenceMeta
-from ragnnarok.geometry import compose, integrate_unicycle, invert, transform_points
+from ragnnarok.geometry import compose, invert
 from ragnnarok.sim.raycast import cast_rays
 
 ROOM = np.array([[[0, 0], [12, 0]], [[12, 0], [12, 8]], [[12, 8], [0, 8]], [[0, 8], [0, 0]],
@@ -118,7 +118,6 @@ def test_ekf_time_gap_and_perturbed_start_and_lost():
 
 def test_degenerate_corridor_does_not_corrupt_the_filter():
     corridor = np.array([[[-50, 0], [50, 0]], [[-50, 2], [50, 2]]], float)
-    rng = np.random.default_rng(3)
     n = 400
     t = np.arange(n) * 0.05
     gt = np.column_stack([np.linspace(0, 0.3 * 0.05 * n, n), np.full(n, 1.0), np.zeros(n)])

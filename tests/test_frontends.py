@@ -8,7 +8,7 @@ import pytest
 from pydantic import ValidationError
 
 from conftest import fixture_path
-from ragnnarok.data.sequence import Frame, Ragged, RadarStream, Sequence, SequenceMeta
+from ragnnarok.data.sequence import Ragged, RadarStream, Sequence, SequenceMeta
 from ragnnarok.eval.pointcloud import detection_counts, frame_metrics, summarise
 from ragnnarok.frontends import FrontEnd, available_frontends, create_frontend, load_frontend_yaml, run_frontend
 from ragnnarok.frontends import registry

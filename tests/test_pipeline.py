@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from ragnnarok.data.sequence import DetectionLabel, Frame, RadarFrame
-from ragnnarok.geometry import compose, invert, transform_points
+from ragnnarok.geometry import invert, transform_points
 from ragnnarok.pipeline.grid import OccupancyHistory
 from ragnnarok.pipeline.history import DetectionHistory
 from ragnnarok.pipeline.odometry import DeadReckoning

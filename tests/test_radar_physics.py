@@ -4,8 +4,7 @@ import numpy as np
 import pytest
 
 from ragnnarok.data.sequence import DetectionLabel
-from ragnnarok.geometry import transform_points
-from ragnnarok.sim.environment import Environment, Layout, Material
+from ragnnarok.sim.environment import Layout, Material
 from ragnnarok.sim.radar import RadarConfig, RadarModel, StaticScatterers
 from ragnnarok.sim.raycast import cast_rays, segments_blocked
 
