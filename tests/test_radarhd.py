@@ -42,3 +42,16 @@ def test_lidar_label_decode_and_png_roundtrip(tmp_path):
         read_pair(tmp_path, "t0", 8)
     with pytest.raises(ValueError, match=r"\(256, 512\)"):
         decode(np.zeros((256, 64), np.uint8))
+
+
+def test_write_dataset_from_a_sequence(small_sequence, tmp_path):
+    from ragnnarok.models.radarhd import write_dataset
+
+    root = write_dataset(small_sequence, tmp_path / "rhd", stride=20)
+    names = sorted(p.name for p in root.iterdir())
+    traj = small_sequence.meta.name
+    assert names == sorted([f"{k}_{traj}_{i}.png" for k in ("L", "R") for i in range(3)])
+    radar, lidar = read_pair(root, traj, 1)
+    assert radar.max() == 255 and lidar.max() == 255  # a scene, and walls in the lidar label
+    with pytest.raises(DataError, match="propagation paths"):
+        write_dataset(small_sequence, tmp_path / "x", radar="rear")

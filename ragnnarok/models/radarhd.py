@@ -106,3 +106,26 @@ def read_pair(root: str | Path, traj: str, idx: int) -> tuple[NDArray[np.uint8],
             raise DataError(f"image of size {img.shape}, expected {shape}", source=f)
         out.append(img)
     return out[0], out[1]
+
+
+def write_dataset(seq, root: str | Path, radar: str = "front", seed: int = 0, stride: int = 1) -> Path:
+    """Render the ``radar``'s paths with the RadarHD capture and write ``R_<traj>_<idx>.png`` /
+    ``L_<traj>_<idx>.png`` pairs (lidar in that radar's frame) for every ``stride``-th frame.
+
+    The trajectory name is the sequence name; indices count the written frames from 0.
+    """
+    from ragnnarok.adc.render import RADARHD, render_cube
+    from ragnnarok.geometry import invert, transform_points
+
+    r = seq.radars.get(radar)
+    if r is None or r.paths is None:
+        raise DataError(f"no stored propagation paths for radar '{radar}'", source=seq.meta.name,
+                        field=f"radar/{radar}/paths")
+    root = Path(root)
+    root.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(seed)
+    T = invert(r.T_base_radar)
+    for k, i in enumerate(range(0, seq.n_frames, stride)):
+        img = encode_frame(render_cube(r.paths[i], RADARHD, rng), RADARHD.range_res_m)
+        write_pair(root, seq.meta.name, k, img, encode_lidar(transform_points(T, seq.lidar[i])))
+    return root
