@@ -85,6 +85,8 @@ def report(rows: list[dict]) -> str:
         base = next(x for x in rows if x["threads"] == r["threads"] and x["model"].endswith("(numpy fast path)"))
         lines.append(f"| {r['model']} | {r['threads']} | {r['median_ms']:.3f} | {r['p90_ms']:.3f} | "
                      f"{r['median_ms'] / base['median_ms']:.1f}x |")
-    lines += ["", "The paper (Table I): Raspberry Pi 5: RaGNNarok 7.3 ms, RadCloud 178.5 ms, RadarHD 290.7 ms; "
-              "desktop GPU (T1000): 1.3, 8.2, 33.3 ms. No GPU was lent to this task, so there is no GPU column."]
+    pi = ", ".join(f"{k} {v[0]} ms" for k, v in PAPER_TABLE1.items())
+    gpu = ", ".join(f"{k} {v[1]} ms" for k, v in PAPER_TABLE1.items())
+    lines += ["", f"The paper (Table I): Raspberry Pi 5: {pi}; desktop GPU (T1000): {gpu}. "
+              "No GPU was lent to this task, so there is no GPU column."]
     return "\n".join(lines)

@@ -27,7 +27,7 @@ from localizers.icp import ICPConfig
 from localizers.tools.tum import write_tum
 from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.eval.table2 import FrontEndEntry
+from ragnnarok.eval.table2 import FrontEndEntry, fmt_number
 from ragnnarok.frontends.registry import create_frontend
 from ragnnarok.frontends.run import run_frontend
 
@@ -91,10 +91,6 @@ def evaluate(dataset: str | Path, entries: list[FrontEndEntry], out: str | Path,
     return pd.DataFrame(rows), results
 
 
-def _fmt(v: float, nd: int) -> str:
-    return "-" if not np.isfinite(v) else f"{v:.{nd}f}"
-
-
 def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dict[str, Any], maps_dir: str | Path = "maps") -> Path:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -106,9 +102,9 @@ def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dic
              "one mapping trial per environment).", "", CONVENTIONS, "", "## Ours", "", head, "|" + "---|" * 9]
     for _, r in table.iterrows():
         lines.append(f"| {r['frontend']} | {r['backend']} | {r['group']} ({r['environments']}) | "
-                     f"{_fmt(r['ate_tr_mean'], 3)} / {_fmt(r['ate_tr_p90'], 3)} / {_fmt(r['ate_tr_rmse'], 3)} | "
-                     f"{_fmt(r['ate_hd_mean_deg'], 2)} / {_fmt(r['ate_hd_p90_deg'], 2)} | {_fmt(r['rte_tr_mean'], 4)} | "
-                     f"{_fmt(r['rte_hd_mean_deg'], 3)} | {r['lost_share']:.1%} | "
+                     f"{fmt_number(r['ate_tr_mean'], 3)} / {fmt_number(r['ate_tr_p90'], 3)} / {fmt_number(r['ate_tr_rmse'], 3)} | "
+                     f"{fmt_number(r['ate_hd_mean_deg'], 2)} / {fmt_number(r['ate_hd_p90_deg'], 2)} | {fmt_number(r['rte_tr_mean'], 4)} | "
+                     f"{fmt_number(r['rte_hd_mean_deg'], 3)} | {r['lost_share']:.1%} | "
                      f"{'-' if not np.isfinite(r['gated_share']) else format(r['gated_share'], '.1%')} |")
     lines += ["", "## The paper (real data, Table III)", "", "| method | ATE trans m | ATE rot deg | RTE trans m | RTE rot deg |",
               "|---|---|---|---|---|"]
@@ -121,8 +117,8 @@ def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dic
     for _, r in table.iterrows():
         name = str(r["frontend"]).replace("_", r"\_")
         backend = str(r["backend"]).replace("_", r"\_")
-        tex.append(f"{name} & {backend} & {r['group']} & {_fmt(r['ate_tr_mean'], 3)} & "
-                   f"{_fmt(r['ate_hd_mean_deg'], 2)} & {_fmt(r['rte_tr_mean'], 4)} & {_fmt(r['rte_hd_mean_deg'], 3)} \\\\")
+        tex.append(f"{name} & {backend} & {r['group']} & {fmt_number(r['ate_tr_mean'], 3)} & "
+                   f"{fmt_number(r['ate_hd_mean_deg'], 2)} & {fmt_number(r['rte_tr_mean'], 4)} & {fmt_number(r['rte_hd_mean_deg'], 3)} \\\\")
     tex.append("\\hline")
     for k, v in PAPER_TABLE3.items():
         tex.append(f"Paper: {k} & & & {v[0]} & {v[1]} & {v[2]} & {v[3]} \\\\")

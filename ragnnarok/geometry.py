@@ -20,13 +20,6 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
     return np.where(wrapped == -np.pi, np.pi, wrapped)
 
 
-def rot2(yaw: float | ArrayLike) -> FloatArray:
-    """Rotation matrix (2x2, or Nx2x2 for an array of yaws)."""
-    yaw = np.asarray(yaw, dtype=float)
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
-
-
 def transform_points(T_a_b: ArrayLike, points_b: ArrayLike) -> FloatArray:
     """Map ``(N, 2+)`` points from frame b into frame a; extra columns pass through."""
     T = np.asarray(T_a_b, dtype=float)
@@ -38,13 +31,6 @@ def transform_points(T_a_b: ArrayLike, points_b: ArrayLike) -> FloatArray:
     out[:, 0] = c * pts[:, 0] - s * pts[:, 1] + T[0]
     out[:, 1] = s * pts[:, 0] + c * pts[:, 1] + T[1]
     return out
-
-
-def rotate_vectors(yaw: float, vectors: ArrayLike) -> FloatArray:
-    """Rotate ``(N, 2)`` vectors by ``yaw`` (no translation)."""
-    v = np.asarray(vectors, dtype=float)
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], -1)
 
 
 def compose(T_a_b: ArrayLike, T_b_c: ArrayLike) -> FloatArray:

@@ -136,7 +136,7 @@ class EKFLocalizer:
                 dt = float(seq.t[i] - seq.t[i - 1])
                 v = float(fr.odom[0])  # type: ignore[index]
                 w = frame_yaw_rate(fr, cfg.yaw_rate_source)
-                xk, yk, yaw, bg, k = ekf.x
+                _, _, yaw, bg, k = ekf.x
                 wc = w - bg
                 mid = yaw + 0.5 * wc * dt
                 F = np.eye(5)

@@ -87,8 +87,14 @@ def _mat_to_se2(M: NDArray[np.floating]) -> NDArray[np.float64]:
     return np.array([M[0, 3], M[1, 3], np.arctan2(M[1, 0], M[0, 0])])
 
 
-def score(points_world: NDArray[np.float64], tree, max_corr: float) -> tuple[int, float, float]:
-    """Pairs within ``max_corr``, their share, and RMSE (for engines that do not report them)."""
+def score(points_base: NDArray[np.float64], T_world_base: NDArray[np.float64], tree,
+          max_corr: float) -> tuple[int, float, float]:
+    """Pairs within ``max_corr`` of the scan placed at ``T_world_base``, their share, and RMSE
+    (for engines that do not report them)."""
+    c, s = np.cos(T_world_base[2]), np.sin(T_world_base[2])
+    p = points_base
+    points_world = np.column_stack([c * p[:, 0] - s * p[:, 1] + T_world_base[0],
+                                    s * p[:, 0] + c * p[:, 1] + T_world_base[1]])
     if len(points_world) == 0:
         return 0, 0.0, float("inf")
     d, _ = tree.query(points_world, distance_upper_bound=max_corr)

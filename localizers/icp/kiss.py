@@ -37,7 +37,5 @@ class KissICPMatcher:
                                          max_correspondance_distance=cfg.max_correspondence_m,
                                          kernel=cfg.max_correspondence_m / 3)
         T = _mat_to_se2(M)
-        c, s = np.cos(T[2]), np.sin(T[2])
-        pw = np.column_stack([c * p[:, 0] - s * p[:, 1] + T[0], s * p[:, 0] + c * p[:, 1] + T[1]])
-        n, fit, rmse = score(pw, self.tree, cfg.max_correspondence_m)
+        n, fit, rmse = score(p, T, self.tree, cfg.max_correspondence_m)
         return ICPResult(T, n >= cfg.min_pairs, n, fit, rmse, cfg.max_iterations, True)

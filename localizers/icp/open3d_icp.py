@@ -36,7 +36,5 @@ class Open3DMatcher:
             o3d.pipelines.registration.TransformationEstimationPointToPoint(),
             o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=cfg.max_iterations))
         T = _mat_to_se2(np.asarray(r.transformation))
-        c, s = np.cos(T[2]), np.sin(T[2])
-        n, fit, rmse = score(np.column_stack([c * p[:, 0] - s * p[:, 1] + T[0], s * p[:, 0] + c * p[:, 1] + T[1]]),
-                             self.tree, cfg.max_correspondence_m)
+        n, fit, rmse = score(p, T, self.tree, cfg.max_correspondence_m)
         return ICPResult(T, n >= cfg.min_pairs, n, fit, rmse, cfg.max_iterations, True)

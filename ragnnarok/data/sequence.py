@@ -89,19 +89,6 @@ class Ragged:
         """Frame index that owns value row ``row``."""
         return int(np.searchsorted(self.offsets, row, side="right") - 1)
 
-    def select_frames(self, keep: NDArray[np.bool_]) -> "Ragged":
-        """A new ragged array with only the frames where ``keep`` is true."""
-        counts = self.counts()[keep]
-        starts = self.offsets[:-1][keep]
-        idx = np.concatenate([np.arange(s, s + c) for s, c in zip(starts, counts)]) if counts.sum() else np.zeros(0, np.int64)
-        return Ragged(np.asarray(self.values)[idx], np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
-
-    def select_rows(self, keep_rows: NDArray[np.bool_]) -> "Ragged":
-        """A new ragged array keeping only value rows where ``keep_rows`` is true."""
-        frame = np.repeat(np.arange(self.n_frames), self.counts())
-        counts = np.bincount(frame[keep_rows], minlength=self.n_frames)
-        return Ragged(np.asarray(self.values)[keep_rows], np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
-
 
 #: Column layout of stored propagation paths (one row per path, radar frame).
 PATH_COLUMNS = ("range_m", "v_radial_mps", "aod_rad", "aoa_rad", "amp_re", "amp_im", "source", "bounces")

@@ -149,8 +149,3 @@ def load(path: str | Path, mmap: bool = True) -> Sequence:
 def is_sequence_dir(path: str | Path) -> bool:
     p = Path(path)
     return (p / "meta.json").exists() and p.is_dir()
-
-
-def list_sequences(root: str | Path) -> list[Path]:
-    """All native sequence folders directly under ``root`` (sorted)."""
-    return sorted(p for p in Path(root).glob(f"*{SUFFIX}") if is_sequence_dir(p))

@@ -93,7 +93,8 @@ def evaluate(dataset: str | Path, entries: list[FrontEndEntry], workers: int | N
     return pd.DataFrame(rows), pd.DataFrame(per_seq)
 
 
-def _fmt(v: Any, nd: int = 2) -> str:
+def fmt_number(v: Any, nd: int = 2) -> str:
+    """A table cell: floats to ``nd`` decimals, ``-`` for NaN/inf, anything else as text."""
     if isinstance(v, float):
         return "-" if not np.isfinite(v) else f"{v:.{nd}f}"
     return str(v)
@@ -115,8 +116,8 @@ def write_reports(table: pd.DataFrame, per_seq: pd.DataFrame, out: str | Path, m
              "## Ours", "", head, "|" + "---|" * 12]
     for _, r in table.iterrows():
         lines.append(f"| {r['frontend']} | {r['group']} ({r['environments']}) | {r['avg_points']:.0f} | "
-                     + " | ".join(_fmt(r[c]) for c in cols[1:]) + " | "
-                     + " | ".join(_fmt(r.get(c, float('nan'))) for c in ("det_precision", "det_recall", "det_f1",
+                     + " | ".join(fmt_number(r[c]) for c in cols[1:]) + " | "
+                     + " | ".join(fmt_number(r.get(c, float('nan'))) for c in ("det_precision", "det_recall", "det_f1",
                                                                         "ghosts_removed"))
                      + f" | {int(r['empty_frames'])} |")
     lines += ["", "## The paper (real data, Table II)", "",
@@ -130,7 +131,7 @@ def write_reports(table: pd.DataFrame, per_seq: pd.DataFrame, out: str | Path, m
     for _, r in table.iterrows():
         name = str(r["frontend"]).replace("_", r"\_")
         tex.append(f"{name} & {r['group']} & {r['avg_points']:.0f} & "
-                   + " & ".join(_fmt(r[c]) for c in cols[1:]) + " \\\\")
+                   + " & ".join(fmt_number(r[c]) for c in cols[1:]) + " \\\\")
     tex.append("\\hline")
     for k, v in PAPER_TABLE2.items():
         tex.append(f"Paper: {k} & & {v[0]} & " + " & ".join(f"{x:.2f}" for x in v[1:]) + " \\\\")

@@ -47,10 +47,7 @@ class Roadmap:
     map_res: float
 
     def clearance_at(self, p: NDArray[np.float64]) -> NDArray[np.float64]:
-        h, w = self.clear_map.shape
-        ix = np.clip(np.round((p[..., 0] - self.map_origin[0]) / self.map_res).astype(int), 0, w - 1)
-        iy = np.clip(np.round((p[..., 1] - self.map_origin[1]) / self.map_res).astype(int), 0, h - 1)
-        return self.clear_map[iy, ix]
+        return clearance_lookup(self.clear_map, self.map_origin, self.map_res, p)
 
     def line_clear(self, a: NDArray[np.float64], b: NDArray[np.float64], clearance: float) -> bool:
         n = int(np.ceil(np.linalg.norm(b - a) / (0.5 * self.map_res))) + 2
@@ -65,6 +62,15 @@ class Roadmap:
                 return [a]
             out.append(p)
         return out[::-1]
+
+
+def clearance_lookup(dist: NDArray[np.float64], origin: NDArray[np.float64], res: float,
+                     p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Clearance (m) at world points ``p (..., 2)`` from a :func:`clearance_map` raster."""
+    h, w = dist.shape
+    ix = np.clip(np.round((p[..., 0] - origin[0]) / res).astype(int), 0, w - 1)
+    iy = np.clip(np.round((p[..., 1] - origin[1]) / res).astype(int), 0, h - 1)
+    return dist[iy, ix]
 
 
 def clearance_map(layout: Layout, res: float = 0.05, margin: float = 0.5) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -99,12 +105,7 @@ def build_roadmap(layout: Layout, spacing: float = 0.4, node_clearance: float = 
     gx, gy = np.meshgrid(xs, ys)
     pts = np.column_stack([gx.ravel(), gy.ravel()])
 
-    def clear_at(p: NDArray[np.float64]) -> NDArray[np.float64]:
-        ix = np.clip(np.round((p[..., 0] - origin[0]) / res).astype(int), 0, w - 1)
-        iy = np.clip(np.round((p[..., 1] - origin[1]) / res).astype(int), 0, h - 1)
-        return dist[iy, ix]
-
-    c = clear_at(pts)
+    c = clearance_lookup(dist, origin, res, pts)
     keep = c >= node_clearance
     nodes, clr = pts[keep], c[keep]
     # 8-neighbour edges with clearance along them
@@ -114,7 +115,7 @@ def build_roadmap(layout: Layout, spacing: float = 0.4, node_clearance: float = 
     pairs = tree.query_pairs(spacing * 1.5, output_type="ndarray")
     s = np.linspace(0, 1, 7)
     mid = nodes[pairs[:, 0], None] + s[None, :, None] * (nodes[pairs[:, 1]] - nodes[pairs[:, 0]])[:, None]
-    ok = clear_at(mid).min(1) >= edge_clearance
+    ok = clearance_lookup(dist, origin, res, mid).min(1) >= edge_clearance
     pairs = pairs[ok]
     lengths = np.linalg.norm(nodes[pairs[:, 0]] - nodes[pairs[:, 1]], axis=1)
     n = len(nodes)

@@ -29,7 +29,7 @@ processing, so ``20 log10 |A|`` is a per-element SNR (dB).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -160,7 +160,6 @@ class RadarFrameOutput:
     labels: NDArray[np.int8]
     bounces: NDArray[np.int8]
     paths: NDArray[np.float32]  # (Q, 8) see ragnnarok.data.sequence.PATH_COLUMNS
-    timing: dict[str, float] = field(default_factory=dict)
 
 
 def _bistatic_rcs_db(spec_db, diff_db, normal, a, b, lobe_rad: float = np.deg2rad(4.0)):
