@@ -142,6 +142,11 @@ def train(
 
         summary = train_rc(load_dataset(dataset, split="train"), load_dataset(dataset, split="val"), out,
                            RadCloudTrainConfig(epochs=epochs, seed=seed, budget_s=budget_s, stride=stride))
+        summary["command"] = (f"ragnnarok train --model radcloud --dataset {dataset} --out {out} --epochs {epochs} "
+                              f"--budget-s {budget_s:g} --stride {stride} --seed {seed}")
+        from ragnnarok.data.atomic import atomic_write_text
+
+        atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
         typer.echo(json.dumps(summary, indent=1))
         return
     if model != "gnn":
@@ -241,30 +246,69 @@ def eval_gnn(
     typer.echo("\n".join(md))
 
 
+def _run_matrix(cfg, executor: str, workers: Optional[int], address: Optional[str], progress: bool = True,
+                run_name: Optional[str] = None):
+    from bench.executors import make_executor
+    from bench.runner import Runner
+
+    summary = Runner(cfg, make_executor(executor, workers, address), run_name=run_name, progress=progress).run()
+    typer.echo(summary.line())
+    for s in summary.skipped:
+        typer.echo(f"skipped: {s}")
+    if summary.failed:
+        typer.echo(f"{summary.failed} cells failed; errors in {summary.run_dir}/cells/*.json and report.md", err=True)
+        raise typer.Exit(1)
+    return summary
+
+
+@app.command("bench")
+def bench_cmd(
+    matrix: str = typer.Argument(..., help="A matrix YAML file, or a shipped matrix by name: 'quick' (CI and demo), "
+                                           "'paper' (the paper's tables), 'real' (the real laser logs)."),
+    executor: str = typer.Option("local", help="'local' (processes on this machine) or 'ray' (a Ray cluster)."),
+    workers: Optional[int] = typer.Option(None, help="Local: parallel processes (default: all cores); "
+                                                     "ray: CPUs of a Ray instance started here."),
+    address: Optional[str] = typer.Option(None, help="Ray: cluster address ('auto', 'host:6379', "
+                                                     "'ray://host:10001'); default: start a local instance."),
+    run_name: Optional[str] = typer.Option(None, help="Results go to <results_dir>/<run-name>/ (default: the matrix name)."),
+    cache_dir: Optional[Path] = typer.Option(None, help="Override the matrix's cache folder."),
+    results_dir: Optional[Path] = typer.Option(None, help="Override the matrix's results folder."),
+    check: bool = typer.Option(False, "--check", help="Validate and expand the matrix, print it, run nothing."),
+) -> None:
+    """Run a benchmark matrix: datasets x front ends x back ends, cached and resumable; writes
+    results/<run>/ (tidy CSV/Parquet per cell, Tables I-III in Markdown/CSV/LaTeX next to the
+    paper's, figures, report.md). An unchanged rerun does no work; a killed run resumes."""
+    from bench.config import ConfigError, dump_resolved, load_matrix
+
+    try:
+        cfg = load_matrix(matrix)
+        over = {k: str(v) for k, v in (("cache_dir", cache_dir), ("results_dir", results_dir)) if v is not None}
+        cfg = cfg.model_copy(update=over)
+        if check:
+            typer.echo(dump_resolved(cfg))
+            return
+    except ConfigError as e:
+        typer.echo(str(e), err=True)
+        raise typer.Exit(2)
+    _run_matrix(cfg, executor, workers, address, run_name=run_name)
+
+
 @app.command()
 def reproduce(
-    quick: bool = typer.Option(False, "--quick", help="The quick preset (CI and demo, a few minutes)."),
-    paper: bool = typer.Option(False, "--paper", help="The paper preset (57,641 frames; see README for wall time)."),
-    data: Path = typer.Option(Path("data"), help="Where datasets live."),
-    results: Path = typer.Option(Path("results"), help="Where reports go."),
+    quick: bool = typer.Option(False, "--quick", help="The quick matrix (bench/quick.yaml; CI and demo, a few minutes)."),
+    paper: bool = typer.Option(False, "--paper", help="The paper matrix (bench/paper.yaml; 57,641 frames; the "
+                                                      "README gives the expected wall time)."),
+    executor: str = typer.Option("local", help="'local' or 'ray'."),
+    workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
 ) -> None:
-    """Run the chain built so far: simulate, load the shipped GNN checkpoint, point-cloud quality
-    (Table II), reference maps, EKF + ICP localization of every front end and dead reckoning
-    (Table III, ATE histogram, trajectories). The RadarHD/RadCloud baselines and Table I join with
-    issue 5, the cached benchmark runner with issue 6."""
+    """Reproduce the paper's tables end to end: simulate, load the shipped checkpoints, evaluate
+    point clouds, localize, map, and write results/<quick|paper>/report.md (cached: a rerun
+    is almost instant; a killed run resumes)."""
     if quick == paper:
         raise typer.BadParameter("pass exactly one of --quick or --paper")
-    preset = "quick" if quick else "paper"
-    fes = "naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar"
-    from ragnnarok.frontends.baselines import default_radcloud_checkpoint
+    from bench.config import load_matrix
 
-    if quick and default_radcloud_checkpoint().exists():
-        fes += ",radcloud"  # its U-Net costs ~50 ms per frame here: quick preset only
-    simulate(preset=preset, out=data, seed=0, workers=None)
-    eval_pointclouds(dataset=data / preset, out=results / f"table2_{preset}", frontends=fes,
-                     authors_checkpoints=DEFAULT_FIXTURES, workers=None)
-    eval_trajectories(dataset=data / preset, out=results / f"table3_{preset}", frontends=fes, icp="p2p",
-                      maps=Path("maps"), authors_checkpoints=DEFAULT_FIXTURES, workers=None)
+    _run_matrix(load_matrix("quick" if quick else "paper"), executor, workers, None)
 
 
 @app.command("build-maps")

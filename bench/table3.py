@@ -1,35 +1,26 @@
-"""The paper's Table III (trajectory errors) and Figures 4 and 5 for front ends x back ends.
+"""The paper's Table III (trajectory errors) and Figures 4 and 5 from trajectory records.
 
-Each cell runs one front end over one sequence, then one back end: ``ekf`` (EKF + ICP
-against the environment's reference map, ``maps/<env>.yaml``; engine by name) or
-``dead_reckoning`` (the floor). Errors are the paper's per-frame ATE/RTE without
-alignment (known map frame, start at the first ground-truth pose), pooled over the
-frames of each group (seen = the training environment's validation trials, unseen = the
-test environments). Trajectories are written as TUM files for evo.
+A record is one front end + one back end on one sequence (computed by the benchmark
+runner, :mod:`bench.runner`). Errors are the paper's per-frame ATE/RTE without alignment
+(known map frame, start at the first ground-truth pose), pooled over the frames of each
+group (seen = the training environment's validation trials, unseen = the test
+environments). Trajectories are written as TUM files for evo.
 """
 
 from __future__ import annotations
 
-import json
-import os
-from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
-from tqdm import tqdm
 
 from bench.maps import reference_map
-from localizers.backends import EKFConfig, EKFLocalizer, dead_reckoning
-from localizers.core.metrics import PerFrameErrors, per_frame_errors, summarise
-from localizers.icp import ICPConfig
+from localizers.core.metrics import PerFrameErrors, summarise
 from localizers.tools.tum import write_tum
-from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.eval.table2 import FrontEndEntry, fmt_number
-from ragnnarok.frontends.registry import create_frontend
-from ragnnarok.frontends.run import run_frontend
+from ragnnarok.eval.table2 import fmt_number, group_order
 
 #: The paper's Table III: ATE trans (m), ATE rot (deg), RTE trans (m), RTE rot (deg).
 PAPER_TABLE3 = {
@@ -42,56 +33,51 @@ CONVENTIONS = ("Per-frame errors without alignment (localization in a known map 
                "headings wrapped to (-pi, pi]; pooled over all frames of a group; mean, 90th percentile, RMSE.")
 
 
-def _cell(entry: FrontEndEntry, backend: str, engine: str, seq_path: str, maps_dir: str, out: str):
-    seq = store.load(seq_path)
-    if backend == "dead_reckoning":
-        res = dead_reckoning(seq)
-    else:
-        run = run_frontend(create_frontend(entry.name, entry.params), seq)
-        m = reference_map(seq.meta.environment, maps_dir)
-        res = EKFLocalizer(EKFConfig(icp=ICPConfig(engine=engine)), m.occupied_points()).run(seq, run.clouds)
-    err = per_frame_errors(res.poses, seq.pose_gt)
-    label = entry.label if backend != "dead_reckoning" else "odometry"
-    tdir = Path(out) / "trajectories" / f"{label}__{backend}{'_' + engine if backend == 'ekf' else ''}"
-    write_tum(tdir / f"{seq.meta.name}.tum", seq.t, res.poses)
-    write_tum(Path(out) / "trajectories" / "ground_truth" / f"{seq.meta.name}.tum", seq.t, seq.pose_gt)
-    return label, backend, engine, seq.meta.name, seq.meta.environment, err, res.diagnostics, res.lost, res.poses
+@dataclass(frozen=True)
+class TrajectoryRecord:
+    """One front end + back end on one sequence: per-frame errors and the estimated poses."""
+
+    label: str  # front end ('odometry' for dead reckoning)
+    backend: str  # back-end label, e.g. 'ekf[p2p]'
+    sequence: str
+    environment: str
+    group: str
+    errors: PerFrameErrors
+    poses: np.ndarray  # (N, 3) T_world_base
+    lost: np.ndarray
+    diagnostics: dict[str, Any]
 
 
-def evaluate(dataset: str | Path, entries: list[FrontEndEntry], out: str | Path, maps_dir: str | Path = "maps",
-             engines: tuple[str, ...] = ("p2p",), workers: int | None = None, progress: bool = True):
-    index = json.loads((Path(dataset) / "dataset.json").read_text())
-    groups = {t["name"]: ("seen" if t["split"] == "val" else "unseen") for t in index["trials"]
-              if t["split"] in ("val", "test")}
-    paths = {n: str(Path(dataset) / f"{n}{store.SUFFIX}") for n in groups}
-    jobs = [(e, "ekf", eng, p) for e in entries for eng in engines for p in paths.values()]
-    jobs += [(FrontEndEntry("odometry", "naive"), "dead_reckoning", "-", p) for p in paths.values()]
-    workers = workers or min(len(jobs), os.cpu_count() or 1)
-    results = []
-    with ProcessPoolExecutor(workers) as ex:
-        futs = [ex.submit(_cell, e, b, g, p, str(maps_dir), str(out)) for e, b, g, p in jobs]
-        for f in tqdm(futs, desc="localize", disable=not progress):
-            results.append(f.result())
+def aggregate(records: list[TrajectoryRecord], labels: list[str] | None = None) -> pd.DataFrame:
+    """Pool frames per (front end, back end, group) into the table's rows."""
+    labels = labels or list(dict.fromkeys(r.label for r in records))
+    labels = labels + sorted({r.label for r in records} - set(labels))
     rows = []
-    keys = sorted({(r[0], r[1], r[2]) for r in results}, key=lambda k: [e.label for e in entries + [FrontEndEntry("odometry", "")]].index(k[0]))
-    for label, backend, engine in keys:
-        for g in ("seen", "unseen"):
-            mine = [r for r in results if (r[0], r[1], r[2]) == (label, backend, engine) and groups[r[3]] == g]
-            if not mine:
-                continue
-            pooled = PerFrameErrors(*(np.concatenate([getattr(r[5], f) for r in mine])
-                                      for f in ("ate_tr", "ate_hd", "rte_tr", "rte_hd")))
-            s = summarise(pooled).to_dict()
-            diag = [r[6] for r in mine]
-            rows.append({"frontend": label, "backend": backend if backend != "ekf" else f"ekf[{engine}]", "group": g,
-                         "environments": ",".join(sorted({r[4] for r in mine})), "sequences": len(mine), **s,
-                         "lost_share": float(np.concatenate([r[7] for r in mine]).mean()),
-                         "gated_share": float(np.nanmean([d.get("gated_share", np.nan) for d in diag])) if backend == "ekf" else float("nan"),
-                         "icp_ms_per_frame": float(np.mean([d.get("icp_ms_per_frame", np.nan) for d in diag])) if backend == "ekf" else float("nan")})
-    return pd.DataFrame(rows), results
+    for label in labels:
+        for backend in dict.fromkeys(r.backend for r in records if r.label == label):
+            for g in group_order([r.group for r in records]):
+                mine = [r for r in records if (r.label, r.backend, r.group) == (label, backend, g)]
+                if not mine:
+                    continue
+                pooled = PerFrameErrors(*(np.concatenate([getattr(r.errors, f) for r in mine])
+                                          for f in ("ate_tr", "ate_hd", "rte_tr", "rte_hd")))
+
+                def diag_mean(k: str) -> float:
+                    v = [r.diagnostics.get(k, np.nan) for r in mine]
+                    return float(np.nanmean(v)) if np.isfinite(v).any() else float("nan")
+
+                rows.append({"frontend": label, "backend": backend, "group": g,
+                             "environments": ",".join(sorted({r.environment for r in mine})), "sequences": len(mine),
+                             **summarise(pooled).to_dict(),
+                             "lost_share": float(np.concatenate([r.lost for r in mine]).mean()),
+                             "gated_share": diag_mean("gated_share"), "icp_ms_per_frame": diag_mean("icp_ms_per_frame")})
+    return pd.DataFrame(rows)
 
 
-def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dict[str, Any], maps_dir: str | Path = "maps") -> Path:
+def write_reports(table: pd.DataFrame, results: list[TrajectoryRecord], out: str | Path, meta: dict[str, Any],
+                  maps_dir: str | Path = "maps", gt_of: dict[str, np.ndarray] | None = None,
+                  map_of: dict[str, Any] | None = None, figures: bool = True) -> Path:
+    """``table3.{md,csv,tex}`` and (with ``gt_of``, the ground truth per sequence) the figures."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out / "table3.csv", table.to_csv(index=False))
@@ -111,7 +97,8 @@ def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dic
     for k, v in PAPER_TABLE3.items():
         lines.append(f"| {k} | {v[0]} | {v[1]} | {v[2]} | {v[3]} |")
     lines += ["", "## Ordering checks", ""] + [f"- {c}" for c in ordering_checks(table)]
-    lines += ["", "Figures: `ate_histogram.png` (the paper's Figure 5), `trajectories.png` (Figure 4)."]
+    lines += ["", "Figures: `ate_histogram.png` (the paper's Figure 5), `trajectories.png` (Figure 4). "
+              "Trajectories (TUM, for evo): `trajectories/<front end>__<back end>/<sequence>.tum`."]
     atomic_write_text(out / "table3.md", "\n".join(lines) + "\n")
     tex = ["\\begin{tabular}{lllrrrr}", "\\hline", "Front end & Back end & Group & ATE m & ATE deg & RTE m & RTE deg \\\\", "\\hline"]
     for _, r in table.iterrows():
@@ -124,7 +111,8 @@ def write_reports(table: pd.DataFrame, results: list, out: str | Path, meta: dic
         tex.append(f"Paper: {k} & & & {v[0]} & {v[1]} & {v[2]} & {v[3]} \\\\")
     tex += ["\\hline", "\\end{tabular}"]
     atomic_write_text(out / "table3.tex", "\n".join(tex) + "\n")
-    _figures(results, out, maps_dir)
+    if figures and gt_of is not None and results:
+        _figures(results, gt_of, out, maps_dir, map_of)
     return out
 
 
@@ -146,43 +134,51 @@ def ordering_checks(table: pd.DataFrame) -> list[str]:
     return out
 
 
-def _figures(results: list, out: Path, maps_dir: str | Path) -> None:
+def write_trajectories(results: list[TrajectoryRecord], t_of: dict[str, np.ndarray], gt_of: dict[str, np.ndarray],
+                       out: Path) -> None:
+    """TUM files for evo: ``trajectories/<front end>__<back end>/<seq>.tum`` and ``ground_truth/``."""
+    for r in results:
+        name = f"{r.label}__{r.backend}".replace("/", "_")
+        write_tum(out / "trajectories" / name / f"{r.sequence}.tum", t_of[r.sequence], r.poses)
+    for seq, gt in gt_of.items():
+        write_tum(out / "trajectories" / "ground_truth" / f"{seq}.tum", t_of[seq], gt)
+
+
+def _figures(results: list[TrajectoryRecord], gt_of: dict[str, np.ndarray], out: Path, maps_dir: str | Path,
+             map_of: dict[str, Any] | None = None) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    labels = sorted({(r[0], r[2]) for r in results if r[1] == "ekf"})
     bins = np.linspace(0, 1.0, 41)
-    for label, eng in labels:
-        e = np.concatenate([r[5].ate_tr for r in results if (r[0], r[2]) == (label, eng) and r[1] == "ekf"])
-        ax.hist(np.clip(e, 0, 1.0), bins=bins, histtype="step", density=True, label=f"{label} (p90 {np.percentile(e, 90):.2f} m)")
+    for label, backend in dict.fromkeys((r.label, r.backend) for r in results):
+        e = np.concatenate([r.errors.ate_tr for r in results if (r.label, r.backend) == (label, backend)])
+        ax.hist(np.clip(e, 0, 1.0), bins=bins, histtype="step", density=True,
+                label=f"{label} {backend} (p90 {np.percentile(e, 90):.2f} m)")
     ax.set_xlabel("ATE translation per frame (m), clipped at 1 m")
     ax.set_ylabel("density")
-    ax.set_title("ATE histogram, EKF + ICP, all evaluated frames")
+    ax.set_title("ATE histogram, all evaluated frames")
     ax.legend(fontsize=7)
     fig.savefig(out / "ate_histogram.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
-    # trajectories of the first unseen sequence over its map
-    names = sorted({r[3] for r in results})
-    if not names:
+    # trajectories of the first unseen (else first) sequence over its map
+    order = sorted({(r.group != "unseen", r.sequence) for r in results})
+    if not order:
         return
-    name = names[0]
-    mine = [r for r in results if r[3] == name]
-    env = mine[0][4]
-    m = reference_map(env, maps_dir)
+    name = order[0][1]
+    mine = [r for r in results if r.sequence == name]
+    m = (map_of or {}).get(name) or reference_map(mine[0].environment, maps_dir)
     fig, ax = plt.subplots(figsize=(8, 6))
     occ = m.occupied_points()
     ax.scatter(occ[:, 0], occ[:, 1], s=0.5, c="0.5")
-    from localizers.tools.tum import read_tum
-
-    _, gt = read_tum(out / "trajectories" / "ground_truth" / f"{name}.tum")
+    gt = gt_of[name]
     ax.plot(gt[:, 0], gt[:, 1], "k-", lw=2, label="ground truth")
     for r in mine:
-        ax.plot(r[8][:, 0], r[8][:, 1], lw=1, label=f"{r[0]} {r[1]}{'[' + r[2] + ']' if r[1] == 'ekf' else ''}")
+        ax.plot(r.poses[:, 0], r.poses[:, 1], lw=1, label=f"{r.label} {r.backend}")
     ax.set_aspect("equal")
-    ax.set_title(f"{name}: trajectories over the reference map")
+    ax.set_title(f"{name}: trajectories over the map")
     ax.legend(fontsize=7)
     fig.savefig(out / "trajectories.png", dpi=120, bbox_inches="tight")
     plt.close(fig)

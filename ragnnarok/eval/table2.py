@@ -20,7 +20,7 @@ from tqdm import tqdm
 
 from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.eval.pointcloud import DetectionCounts, detection_counts, frame_metrics, summarise
+from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics, detection_counts, frame_metrics, summarise
 from ragnnarok.frontends.registry import create_frontend
 from ragnnarok.frontends.run import run_frontend
 
@@ -70,26 +70,51 @@ def evaluate(dataset: str | Path, entries: list[FrontEndEntry], workers: int | N
         futs = [ex.submit(_job, e, p) for e, p in jobs]
         for f in tqdm(futs, desc="eval point clouds", disable=not progress):
             results.append(f.result())
+    return aggregate([PointCloudRecord(r[0], r[1], group_of[r[1]], r[1].split("_t")[0], r[3], r[4],
+                                       r[2]["latency_median_ms"]) for r in results], [e.label for e in entries])
+
+
+@dataclass(frozen=True)
+class PointCloudRecord:
+    """One front end on one sequence: per-frame metrics, detection counts (or None), latency."""
+
+    label: str
+    sequence: str
+    group: str
+    environment: str
+    frames: FrameMetrics
+    counts: DetectionCounts | None
+    latency_median_ms: float
+
+
+def group_order(groups: list[str]) -> list[str]:
+    """'seen', 'unseen' first, then other groups in order of appearance."""
+    rest = [g for g in dict.fromkeys(groups) if g not in ("seen", "unseen")]
+    return [g for g in ("seen", "unseen") if g in groups] + rest
+
+
+def aggregate(records: list[PointCloudRecord], labels: list[str] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Pool frames per (front end, group): the table rows, and one row per sequence."""
+    labels = labels or list(dict.fromkeys(r.label for r in records))
     per_seq, rows = [], []
-    for e in entries:
-        for g in ("seen", "unseen"):
-            mine = [r for r in results if r[0] == e.label and group_of[r[1]] == g]
+    for label in labels:
+        for g in group_order([r.group for r in records]):
+            mine = [r for r in records if r.label == label and r.group == g]
             if not mine:
                 continue
-            s = summarise([r[3] for r in mine])
-            counts = DetectionCounts()
-            have = False
+            s = summarise([r.frames for r in mine])
+            counts, have = DetectionCounts(), False
             for r in mine:
-                if r[4] is not None:
+                if r.counts is not None:
                     have = True
                     for k in counts.__dataclass_fields__:
-                        setattr(counts, k, getattr(counts, k) + getattr(r[4], k))
+                        setattr(counts, k, getattr(counts, k) + getattr(r.counts, k))
             s.update(counts.summary() if have else {})
-            s["latency_median_ms"] = float(np.median([r[2]["latency_median_ms"] for r in mine]))
-            rows.append({"frontend": e.label, "group": g, "environments": ",".join(sorted({r[1].split("_t")[0] for r in mine})),
+            s["latency_median_ms"] = float(np.median([r.latency_median_ms for r in mine]))
+            rows.append({"frontend": label, "group": g, "environments": ",".join(sorted({r.environment for r in mine})),
                          **s})
             for r in mine:
-                per_seq.append({"frontend": e.label, "group": g, "sequence": r[1], **summarise([r[3]])})
+                per_seq.append({"frontend": label, "group": g, "sequence": r.sequence, **summarise([r.frames])})
     return pd.DataFrame(rows), pd.DataFrame(per_seq)
 
 

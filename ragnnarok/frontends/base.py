@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
@@ -46,3 +47,14 @@ class FrontEnd(Protocol):
     def reset(self, meta: SequenceMeta) -> None: ...
 
     def process(self, frame: Frame) -> FrontEndOutput: ...
+
+
+@runtime_checkable
+class UsesFiles(Protocol):
+    """A front end whose output depends on files besides its config (e.g. a checkpoint).
+
+    Benchmark caching fingerprints the files' contents, so retraining a checkpoint in
+    place reruns what depends on it.
+    """
+
+    def artifact_paths(self) -> list[Path]: ...

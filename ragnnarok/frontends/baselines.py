@@ -36,8 +36,12 @@ class RadCloudFrontEnd:
 
     def __init__(self, cfg: RadCloudConfig) -> None:
         self.cfg = cfg
-        self.model = load_into(RadCloudUNet(), cfg.checkpoint or default_radcloud_checkpoint())
+        self.checkpoint_path = Path(cfg.checkpoint) if cfg.checkpoint else default_radcloud_checkpoint()
+        self.model = load_into(RadCloudUNet(), self.checkpoint_path)
         self.rng = np.random.default_rng(cfg.seed)
+
+    def artifact_paths(self) -> list[Path]:
+        return [self.checkpoint_path]
 
     def reset(self, meta: SequenceMeta) -> None:
         self.rng = np.random.default_rng([self.cfg.seed, meta.trial, meta.seed or 0])

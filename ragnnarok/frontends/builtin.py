@@ -149,6 +149,9 @@ class RaGNNarok:
 
                 self._infer = infer
 
+    def artifact_paths(self) -> list[Path]:
+        return [self.checkpoint_path] if self.cfg.stage == "gnn" else []
+
     def reset(self, meta: SequenceMeta) -> None:
         self.dr.reset()
         self.grid.reset()

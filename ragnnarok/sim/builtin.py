@@ -47,6 +47,10 @@ def _split_frames(total: int, n: int) -> list[int]:
     return [base + (1 if i < total - base * n else 0) for i in range(n)]
 
 
+#: The simulator presets :func:`make_preset` builds.
+PRESETS = ("quick", "paper")
+
+
 def make_preset(name: str, seed: int = 0) -> Preset:
     """``quick``: 4 short trials (CI and demo). ``paper``: 33 trials, 57,641 frames.
 
@@ -73,5 +77,5 @@ def make_preset(name: str, seed: int = 0) -> Preset:
                 sp = split or ("train" if i < 3 else "val")
                 specs.append(TrialSpec(env, i, n, trial_seed(seed, env, i), 1 + (i % 3), sp))
     else:
-        raise ValueError(f"unknown preset {name!r}; allowed: 'quick', 'paper'")
+        raise ValueError(f"unknown preset {name!r}; allowed: {list(PRESETS)}")
     return Preset(name, tuple(specs), desc)

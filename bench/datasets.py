@@ -1,0 +1,127 @@
+"""The dataset stage: every matrix dataset becomes native sequences with a content digest.
+
+Simulator presets are simulated (resumably) into ``data_root/<preset>/``; folders of native
+sequences are used where they are; the authors' layout, CARMEN logs and ROS bags are
+converted once into the cache (keyed by the source's content digest and the conversion
+options), optionally with seeded odometry drift for logs whose odometry is already
+corrected. Downstream keys use each sequence's content digest, so regenerating a dataset
+with other content reruns exactly what depends on it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from bench.cache import STAGE_VERSIONS, Cache, file_digest, key_of
+from bench.config import DatasetConfig, DatasetKind, MatrixConfig
+from ragnnarok.data import store
+from ragnnarok.data.atomic import atomic_write_text
+from ragnnarok.data.errors import DataError
+from ragnnarok.data.sequence import Sequence
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class SequenceRef:
+    """A native sequence of a matrix dataset, ready for the front-end stage."""
+
+    dataset: str
+    name: str
+    path: str  # a native .rseq folder
+    environment: str
+    group: str  # report group: seen / unseen / real / ...
+    digest: str  # SHA-256 of the sequence folder's content
+    map_mode: str  # 'reference' or 'ground_truth'
+    map_resolution_m: float
+    has_ground_truth: bool
+
+
+def _refs_from_folder(ds: DatasetConfig, folder: Path, cache: Cache, groups: dict[str, str] | None) -> list[SequenceRef]:
+    index_file = folder / "dataset.json"
+    if store.is_sequence_dir(folder):
+        entries = [(folder, ds.group)]
+    elif groups is not None and index_file.exists():
+        index = json.loads(index_file.read_text())
+        entries = [(folder / f"{t['name']}{store.SUFFIX}", groups[t["split"]]) for t in index["trials"]
+                   if t["split"] in groups]
+    else:
+        entries = [(p, ds.group) for p in sorted(folder.glob(f"*{store.SUFFIX}"))]
+    if not entries:
+        raise DataError("no native sequences (*.rseq) found", source=folder)
+    out = []
+    for path, group in entries:
+        seq = store.load(path)
+        out.append(SequenceRef(ds.name, seq.meta.name, str(path), seq.meta.environment, group,
+                               file_digest(path, cache.root), ds.map, ds.map_resolution_m, seq.pose_gt is not None))
+    return out
+
+
+def _with_drift(seq: Sequence, ds: DatasetConfig) -> Sequence:
+    """Re-integrate the odometry with seeded drift; wheel (v, w) from the drifted increments."""
+    from localizers.backends.slam import drifted_odometry
+    from ragnnarok.geometry import compose, invert
+
+    d = ds.odometry_drift
+    if seq.odom_pose is None:
+        raise DataError("odometry_drift needs odometry poses, the source has none", source=ds.path)
+    odo = drifted_odometry(seq.odom_pose, np.random.default_rng(d.seed), d.scale_error, d.yaw_drift_rad_per_m)
+    inc = compose(invert(odo[:-1]), odo[1:])
+    dt = np.maximum(np.diff(seq.t), 1e-6)
+    v = np.r_[0.0, np.hypot(inc[:, 0], inc[:, 1]) * np.sign(inc[:, 0] + 1e-12) / dt]
+    w = np.r_[0.0, inc[:, 2] / dt]
+    meta = dataclasses.replace(seq.meta, extra={**seq.meta.extra, "odometry_drift": d.model_dump()})
+    return dataclasses.replace(seq, meta=meta, odom=np.column_stack([v, w]), odom_pose=odo)
+
+
+def _convert(ds: DatasetConfig, cache: Cache) -> Path:
+    """Convert a non-native source into native sequences under the cache; returns the folder."""
+    from ragnnarok.data.loaders import load_any
+
+    src = Path(ds.path)
+    if not src.exists():
+        raise DataError("dataset path not found", source=src)
+    calib = file_digest(ds.calibration) if ds.calibration else None
+    key = key_of("dataset", STAGE_VERSIONS["dataset"], ds.kind.value, file_digest(src, cache.root), calib,
+                 ds.odometry_drift)
+    folder = cache.root / "datasets" / f"{ds.name}-{key[:16]}"
+    done = folder / "complete.json"
+    if done.exists():
+        return folder
+    if ds.kind == DatasetKind.CPSL and not (src / "radar_combined").is_dir():
+        sources = sorted(p for p in src.iterdir() if (p / "radar_combined").is_dir())
+        if not sources:
+            raise DataError("neither a trial in the authors' layout nor a folder of such trials", source=src)
+    else:
+        sources = [src]
+    for s in sources:
+        seq = load_any(s, calibration=ds.calibration)
+        if ds.odometry_drift is not None:
+            seq = _with_drift(seq, ds)
+        store.save(seq, folder / f"{seq.meta.name}{store.SUFFIX}")
+    atomic_write_text(done, json.dumps({"source": str(src), "key": key, "sequences": len(sources)}))
+    return folder
+
+
+def prepare_dataset(ds: DatasetConfig, cfg: MatrixConfig, cache: Cache, workers: int | None = None,
+                    progress: bool = True) -> list[SequenceRef]:
+    """Run the dataset stage for one dataset; returns its sequences to evaluate."""
+    if ds.kind == DatasetKind.PRESET:
+        from ragnnarok.sim.builtin import make_preset
+        from ragnnarok.sim.dataset import generate
+
+        root = Path(cfg.data_root) / ds.preset
+        generate(make_preset(ds.preset, ds.seed), root, workers, progress=progress)
+        return _refs_from_folder(ds, root, cache, ds.groups)
+    if ds.kind == DatasetKind.NATIVE:
+        root = Path(ds.path)
+        if not root.exists():
+            raise DataError("dataset path not found", source=root)
+        return _refs_from_folder(ds, root, cache, ds.groups)
+    return _refs_from_folder(ds, _convert(ds, cache), cache, None)

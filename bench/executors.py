@@ -1,0 +1,91 @@
+"""Executors: where tasks run. Local processes (default) or a Ray cluster.
+
+Both take a picklable function and a list of tasks and yield ``(index, result, error)`` as
+tasks finish, in completion order; ``error`` is the text of an exception that escaped the
+function (a crashed worker, say), else None. The runner turns such errors into failed cells.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from enum import Enum
+from typing import Any, Callable, Iterator, Protocol, Sequence
+
+
+class ExecutorKind(str, Enum):
+    LOCAL = "local"
+    RAY = "ray"
+
+
+class Executor(Protocol):
+    name: str
+
+    def map_unordered(self, fn: Callable[[Any], Any], tasks: Sequence[Any]) -> Iterator[tuple[int, Any, str | None]]: ...
+
+
+class LocalExecutor:
+    """A process pool over this machine's cores; ``workers=1`` runs in this process (debugging)."""
+
+    name = "local"
+
+    def __init__(self, workers: int | None = None) -> None:
+        self.workers = workers or os.cpu_count() or 1
+
+    def map_unordered(self, fn, tasks):
+        if not tasks:
+            return
+        if self.workers == 1:
+            for i, t in enumerate(tasks):
+                try:
+                    yield i, fn(t), None
+                except Exception as e:  # noqa: BLE001  (reported as failed cells)
+                    yield i, None, f"{type(e).__name__}: {e}"
+            return
+        with ProcessPoolExecutor(min(self.workers, len(tasks))) as ex:
+            futs = {ex.submit(fn, t): i for i, t in enumerate(tasks)}
+            for f in as_completed(futs):
+                try:
+                    yield futs[f], f.result(), None
+                except Exception as e:  # noqa: BLE001
+                    yield futs[f], None, f"{type(e).__name__}: {e}"
+
+
+class RayExecutor:
+    """Ray tasks (one CPU each). ``address``: a running cluster (``ray://host:10001`` or
+    ``host:6379``), ``"auto"`` for the local cluster, or None to start a local Ray instance."""
+
+    name = "ray"
+
+    def __init__(self, address: str | None = None, num_cpus: int | None = None) -> None:
+        try:
+            import ray
+        except ImportError as e:  # pragma: no cover  (ray is a declared dependency)
+            raise RuntimeError("the Ray executor needs ray: pip install 'ray>=2.9'") from e
+        self.ray = ray
+        if not ray.is_initialized():
+            kw: dict[str, Any] = {"address": address} if address else {"num_cpus": num_cpus}
+            ray.init(include_dashboard=False, log_to_driver=False, **kw)
+
+    def map_unordered(self, fn, tasks):
+        ray = self.ray
+        if not tasks:
+            return
+        remote = ray.remote(num_cpus=1, max_retries=0)(fn)
+        refs = {remote.remote(t): i for i, t in enumerate(tasks)}
+        pending = list(refs)
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            for r in done:
+                try:
+                    yield refs[r], ray.get(r), None
+                except Exception as e:  # noqa: BLE001
+                    yield refs[r], None, f"{type(e).__name__}: {e}"
+
+
+def make_executor(kind: ExecutorKind | str = ExecutorKind.LOCAL, workers: int | None = None,
+                  address: str | None = None) -> Executor:
+    kind = ExecutorKind(kind)
+    if kind == ExecutorKind.RAY:
+        return RayExecutor(address, workers)
+    return LocalExecutor(workers)

@@ -1,0 +1,42 @@
+# The quick matrix: CI and demo (the README's main job via `ragnnarok reproduce --quick`).
+# 4 simulated trials of 300 frames; the 3 evaluated ones (env2 val = seen; env1, env3 test = unseen).
+name: quick
+description: >-
+  Quick matrix on the simulator's `quick` preset (seed 0): every built-in front end (and the
+  authors' checkpoints and RadCloud where present) x EKF + ICP, dead reckoning, pose-graph SLAM
+  and occupancy mapping; Table I on this machine.
+seed: 0
+datasets:
+  - name: quick
+    kind: preset
+    preset: quick
+    seed: 0
+frontends:
+  - name: naive
+  - name: ragnnarok_velocity
+  - name: ragnnarok_grid
+  - name: ragnnarok
+  - name: ragnnarok
+    label: ragnnarok[authors_final]
+    params: {checkpoint: ../shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth}
+    optional: true
+  - name: ragnnarok
+    label: ragnnarok[authors_paper_era]
+    params: {checkpoint: ../shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth}
+    optional: true
+  - name: radcloud      # its 31 MB weights are not in git: skipped (with a note) until trained
+    optional: true
+  - name: lidar
+backends:
+  - kind: ekf
+    params: {icp: {engine: p2p}}
+  - kind: dead_reckoning
+  - kind: slam
+    params: {keyframe_dist_m: 0.3, submap_keyframes: 10, loop_min_gap: 60}
+    sequences: ["env1_office_t00"]
+  - kind: mapping
+    sequences: ["env1_office_t00"]
+latency:
+  enabled: true
+  frames: 200
+  radcloud_runs: 10

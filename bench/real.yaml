@@ -1,0 +1,46 @@
+# Real data in ../shared/fixtures: the Radish CARMEN laser logs (lidar front end; their ODOM lines
+# are already corrected, so seeded drift is re-integrated and reported) and the real TI radar bag
+# (radar only, no ground truth: point counts and front-end latency only).
+name: real
+description: >-
+  Real laser logs (Radish, corrected poses as reference): GTSAM pose-graph SLAM from drifted
+  odometry, EKF + ICP in the map built from the corrected poses, and the drifted odometry itself;
+  the real TI mmWave ROS bag through the naive radar front end.
+seed: 0
+datasets:
+  - {name: intel, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
+     odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
+     frontends: [lidar], optional: true}
+  - {name: aces, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
+     odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
+     frontends: [lidar], optional: true}
+  - {name: csail, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
+     odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
+     frontends: [lidar], optional: true}
+  - {name: fhw, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
+     odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
+     frontends: [lidar], optional: true}
+  - {name: freiburg079, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz,
+     group: real, odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
+     frontends: [lidar], optional: true}
+  - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
+     calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
+     frontends: [naive], backends: [], optional: true}
+frontends:
+  - name: lidar
+  - name: naive
+backends:
+  - kind: slam
+    params: {mode: isam2, robust: huber}
+  - kind: ekf
+    label: ekf[p2p]
+    # one scan every ~3 s: motion-proportional process noise, more ICP iterations, odometry increments
+    params:
+      icp: {engine: p2p, max_correspondence_m: 0.5, trim_ratio: 0.8, min_pairs: 20, max_iterations: 20}
+      yaw_rate_source: wheel
+      q_motion: [0.2, 0.2]
+      r_sigma: [0.1, 0.1, 0.05]
+      motion_model: odometry_increment
+  - kind: dead_reckoning
+    label: drifted_odometry
+    params: {source: odom_pose}

@@ -1,0 +1,335 @@
+"""A run's report: per dataset Table II, Table III, map comparison and figures; Table I;
+one ``report.md`` that links everything and states what a reader must know to trust it
+(training and test environments, each model's training budget, metric conventions,
+seeds, and every place our ordering differs from the paper's)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+from tqdm import tqdm
+
+from bench.cache import STAGE_VERSIONS, Cache, key_of
+from bench.cells import ODOMETRY, POINTCLOUD
+from bench.config import MatrixConfig, resolve
+from bench.datasets import SequenceRef
+from bench.table3 import CONVENTIONS as TRAJ_CONVENTIONS
+from bench.table3 import TrajectoryRecord, aggregate as aggregate_trajectories, write_reports as write_table3
+from bench.table3 import write_trajectories
+from localizers.core.metrics import PerFrameErrors
+from localizers.mapping.occupancy import OccupancyMap
+from ragnnarok.data import store
+from ragnnarok.data.atomic import atomic_write_text
+from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
+from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
+from ragnnarok.eval.table2 import PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
+from ragnnarok.eval.table2 import write_reports as write_table2
+
+TRAJECTORY_KINDS = ("ekf", "dead_reckoning", "slam")
+BASELINES = ("naive", "radcloud", "radarhd")
+
+
+def pointcloud_records(records: list[dict[str, Any]], cache: Cache) -> list[PointCloudRecord]:
+    out = []
+    for r in records:
+        if r.get("status") != "ok" or r["backend"] != POINTCLOUD:
+            continue
+        a = cache.get_arrays("cells", r["key"])
+        counts = DetectionCounts(**r["detection_counts"]) if r.get("detection_counts") else None
+        out.append(PointCloudRecord(r["frontend"], r["sequence"], r["group"], r["environment"],
+                                    FrameMetrics(a["n_points"], a["chamfer"], a["hausdorff"]), counts,
+                                    r["metrics"]["latency_median_ms"]))
+    return out
+
+
+def trajectory_records(records: list[dict[str, Any]], cache: Cache) -> list[TrajectoryRecord]:
+    out = []
+    for r in records:
+        if r.get("status") != "ok" or r["backend_kind"] not in TRAJECTORY_KINDS:
+            continue
+        a = cache.get_arrays("cells", r["key"])
+        out.append(TrajectoryRecord(r["frontend"], r["backend"], r["sequence"], r["environment"], r["group"],
+                                    PerFrameErrors(a["ate_tr"], a["ate_hd"], a["rte_tr"], a["rte_hd"]), a["poses"],
+                                    a["lost"], r.get("diagnostics") or {}))
+    return out
+
+
+def _map_from(a: dict[str, np.ndarray]) -> OccupancyMap:
+    return OccupancyMap(a["map_log_odds"], float(a["map_resolution"]), a["map_origin"])
+
+
+def _reference_map(ref: SequenceRef, maps_dir: str) -> OccupancyMap:
+    from localizers.mapping.occupancy import MapperConfig, build_map
+    from localizers.tools.map_server import load_map
+
+    if ref.map_mode == "ground_truth":
+        seq = store.load(ref.path)
+        return build_map(seq.pose_gt, [seq.lidar[i] for i in range(seq.n_frames)], MapperConfig(resolution=ref.map_resolution_m))
+    return load_map(Path(maps_dir) / f"{ref.environment}.yaml")
+
+
+def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg: MatrixConfig, cache: Cache,
+                  out: Path, figures: bool) -> list[str]:
+    """Radar maps (slam poses / ground-truth poses) vs the reference map: table and figure."""
+    from bench.maps_eval import _figure
+    from localizers.tools.map_server import save_map
+
+    rows = [r for r in recs if r.get("status") == "ok" and r["backend_kind"] in ("slam", "mapping")]
+    if not rows:
+        return []
+    df = pd.DataFrame([{"frontend": r["frontend"], "backend": r["backend"], "sequence": r["sequence"],
+                        "group": r["group"], "ate_tr_mean": r["metrics"].get("ate_tr_mean", float("nan")),
+                        **{k[4:]: v for k, v in r["metrics"].items() if k.startswith("map_")}} for r in rows])
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "maps.csv", df.to_csv(index=False))
+    lines = ["| front end | back end | sequence | ATE m | precision | recall | F1 | Chamfer m |", "|---|---|---|---|---|---|---|---|"]
+    for _, r in df.iterrows():
+        lines.append(f"| {r['frontend']} | {r['backend']} | {r['sequence']} | {fmt_number(r['ate_tr_mean'], 3)} | "
+                     f"{fmt_number(r['precision'], 3)} | {fmt_number(r['recall'], 3)} | {fmt_number(r['f1'], 3)} | "
+                     f"{fmt_number(r['chamfer_m'], 3)} |")
+    seq = sorted({(refs[r["sequence"]].group != "unseen", r["sequence"]) for r in rows})[0][1]
+    panels = []
+    for r in rows:
+        if r["sequence"] == seq:
+            m = _map_from(cache.get_arrays("cells", r["key"]))
+            save_map(m, out / "maps" / f"{seq}_{r['frontend']}_{r['backend']}.yaml".replace("/", "_"))
+            panels.append((f"{r['frontend']} / {r['backend']}", m))
+    if figures and panels:
+        _figure(_reference_map(refs[seq], cfg.maps_dir), panels, out / "maps.png")
+    return lines + ["", f"Figure (`{seq}`: the reference map, then each front end's map): ![maps](maps.png). "
+                        "Maps as ROS map_server files: `maps/`."]
+
+
+def _pointcloud_figure(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cache: Cache, out: Path) -> str | None:
+    """One frame of one (unseen, if any) sequence: each front end's cloud over the lidar scan."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    pcs = [r for r in recs if r.get("status") == "ok" and r["backend"] == POINTCLOUD and r.get("frontend_key")]
+    if not pcs:
+        return None
+    seq_name = sorted({(refs[r["sequence"]].group != "unseen", r["sequence"]) for r in pcs})[0][1]
+    mine = [r for r in pcs if r["sequence"] == seq_name]
+    seq = store.load(refs[seq_name].path)
+    i = seq.n_frames // 2
+    lidar = np.asarray(seq.lidar[i])
+    cols = min(len(mine), 4)
+    rows = int(np.ceil(len(mine) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)
+    for ax, r in zip(axes.ravel(), mine):
+        a = cache.get_arrays("frontend", r["frontend_key"])
+        pts = a["values"][a["offsets"][i]:a["offsets"][i + 1]]
+        ax.scatter(lidar[:, 0], lidar[:, 1], s=1, c="0.6", label="lidar")
+        ax.scatter(pts[:, 0], pts[:, 1], s=5, c="tab:red", label=r["frontend"])
+        ax.plot(0, 0, "k^")
+        ax.set_title(f"{r['frontend']} ({len(pts)} points)", fontsize=9)
+        ax.set_xlim(-10, 10)
+        ax.set_ylim(-10, 10)
+        ax.set_aspect("equal")
+    for ax in axes.ravel()[len(mine):]:
+        ax.axis("off")
+    fig.suptitle(f"{seq_name}, frame {i}: clouds in the base frame (m) over the lidar scan", fontsize=10)
+    fig.savefig(out / "pointclouds.png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return f"![point clouds](pointclouds.png) (`{seq_name}`, frame {i})"
+
+
+def _table_body(md_file: Path) -> list[str]:
+    """Our rows and the paper's rows of a table file, headings demoted for the report."""
+    md = md_file.read_text().splitlines()
+    body = md[md.index("## Ours") + 2:md.index("## Ordering checks")]
+    return [("#### " + x[3:]) if x.startswith("## ") else x for x in body]
+
+
+def _rel(p: Path | str) -> str:
+    try:
+        return str(Path(p).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(p)
+
+
+def training_notes(cfg: MatrixConfig) -> list[str]:
+    """Where each model front end's weights come from: training environments and budget."""
+    from ragnnarok.frontends.base import UsesFiles
+    from ragnnarok.frontends.registry import create_frontend
+
+    fes, _ = resolve(cfg)
+    notes = []
+    for fe in fes:
+        try:
+            inst = create_frontend(fe.name, fe.params)
+        except FileNotFoundError:
+            continue
+        if not isinstance(inst, UsesFiles):
+            continue
+        for p in inst.artifact_paths():
+            d = Path(p).parent
+            tc = d / "train_config.yaml"
+            sj = d / "summary.json"
+            info = yaml.safe_load(tc.read_text()) if tc.exists() else {}
+            summ = json.loads(sj.read_text()) if sj.exists() else info.get("summary", {})
+            if not info and not summ:
+                notes.append(f"- `{fe.label}`: `{_rel(p)}`: no training record beside it (the authors' checkpoints were "
+                             "trained by the authors on their real dataset, not on this simulator).")
+                continue
+            envs = info.get("train_environments") or sorted({t.split("_t")[0] for t in summ.get("train_trials", [])})
+            epochs = summ.get("epochs_run", summ.get("epochs"))
+            plateau = summ.get("budget_note") or ("best epoch = last epoch: validation loss still falling"
+                                                  if summ.get("best_epoch") == epochs else "stopped after the best epoch")
+            cmd = info.get("command") or summ.get("command") or "not recorded"
+            notes.append(f"- `{fe.label}`: `{_rel(p)}`; trained on {', '.join(envs) or '?'}; {epochs} epochs, "
+                         f"{summ.get('wall_s', float('nan')):.0f} s wall, "
+                         f"{summ.get('train_graphs', summ.get('train_samples', '?'))} training samples; {plateau}. "
+                         f"Command: `{cmd}`.")
+    return notes
+
+
+def _ordering(t2: pd.DataFrame | None, t3: pd.DataFrame | None) -> list[str]:
+    """Every baseline row that beats RaGNNarok, said plainly (the paper has RaGNNarok best)."""
+    out = []
+    for name, t, col in (("Table II Chamfer", t2, "chamfer_mean"), ("Table III ATE", t3, "ate_tr_mean")):
+        if t is None or t.empty:
+            continue
+        keys = ["group", "backend"] if "backend" in t.columns else ["group"]
+        for key, sub in t.groupby(keys):
+            rg = sub[sub.frontend == "ragnnarok"]
+            if rg.empty:
+                continue
+            mine = float(rg[col].iloc[0])
+            where = ", ".join(key) if isinstance(key, tuple) else str(key)
+            for _, r in sub[sub.frontend.isin(BASELINES)].iterrows():
+                if np.isfinite(r[col]) and r[col] < mine:
+                    out.append(f"{name} ({where}): baseline **{r['frontend']}** {r[col]:.3f} is below RaGNNarok's "
+                               f"{mine:.3f}; the paper has RaGNNarok best.")
+    return out
+
+
+def latency_table(cfg: MatrixConfig, cache: Cache, out: Path) -> list[str]:
+    """Table I, measured once per machine and software versions (cached under that key)."""
+    import platform
+
+    from bench.latency import measure, report
+    from bench.runner import environment_info
+
+    env = environment_info()
+    key = key_of("latency", STAGE_VERSIONS["latency"], platform.node(), env["machine"], env["packages"],
+                 cfg.latency.model_dump())
+    got = cache.get_json("latency", key)
+    if got is None:
+        got = {"rows": measure(cfg.latency.frames, cfg.latency.radcloud_runs)}
+        cache.put_json("latency", key, got)
+    rows = got["rows"]
+    text = report(rows)
+    atomic_write_text(out / "table1.md", text + "\n")
+    atomic_write_text(out / "table1.csv", pd.DataFrame(rows).to_csv(index=False))
+    tex = ["\\begin{tabular}{lrrr}", "\\hline", "Model & Threads & Median ms & p90 ms \\\\", "\\hline"]
+    tex += [f"{r['model'].replace('_', chr(92) + '_')} & {r['threads']} & {r['median_ms']:.3f} & {r['p90_ms']:.3f} \\\\"
+            for r in rows]
+    tex += ["\\hline", "\\end{tabular}"]
+    atomic_write_text(out / "table1.tex", "\n".join(tex) + "\n")
+    return text.splitlines()[2:]
+
+
+def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]], refs: list[SequenceRef],
+                 cache: Cache, summary: Any, progress: bool = True) -> Path:
+    run_dir = Path(run_dir)
+    env = json.loads((run_dir / "environment.json").read_text())
+    by_name = {r.name: r for r in refs}
+    lines = [f"# Benchmark report: `{cfg.name}`", "", cfg.description, "",
+             f"Config: [`config.yaml`](config.yaml) (expanded, every default filled in). Versions and machine: "
+             f"[`environment.json`](environment.json); git commit `{env['git'].get('commit')}`"
+             f"{' (with uncommitted changes)' if env['git'].get('dirty') else ''}. Per-cell results: "
+             "[`cells.csv`](cells.csv) / `cells.parquet` (one row per cell), [`metrics.csv`](metrics.csv) / "
+             "`metrics.parquet` (tidy: one row per cell and metric), `cells/*.json`.", "",
+             f"Cells: {summary.cells} ({summary.computed} computed in this run, {summary.cached} from the cache, "
+             f"{summary.failed} failed).", ""]
+    failed = [r for r in records if r.get("status") != "ok"]
+    if failed:
+        lines += ["## Failed cells", ""] + [f"- `{r['cell_id']}`: {r.get('error')}" for r in failed] + [""]
+    if summary.skipped:
+        lines += ["## Skipped", ""] + [f"- {s}" for s in summary.skipped] + [""]
+    datasets = [d for d in cfg.datasets if any(r.get("dataset") == d.name for r in records)]
+    differences: list[str] = []
+    agreements: list[str] = []
+    steps = tqdm(datasets, desc="report", disable=not progress)
+    for ds in steps:
+        recs = [r for r in records if r.get("dataset") == ds.name]
+        out = run_dir / ds.name
+        out.mkdir(parents=True, exist_ok=True)
+        mine = [r for r in refs if r.dataset == ds.name]
+        groups = {}
+        for r in mine:
+            groups.setdefault(r.group, set()).add(r.environment)
+        lines += [f"## Dataset `{ds.name}` ({ds.kind.value}{': ' + ds.preset if ds.preset else ''}"
+                  f"{': ' + str(ds.path) if ds.path else ''})", "",
+                  "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} "
+                                                   f"({sum(r.group == g for r in mine)} sequences)"
+                                                   for g, e in groups.items()) + ".", ""]
+        pcr = pointcloud_records(recs, cache)
+        t2 = None
+        if pcr and any(r.frames.n_points.size for r in pcr):
+            t2, per_seq = aggregate_pointclouds(pcr)
+            write_table2(t2, per_seq, out, {"dataset": ds.name, "command": f"ragnnarok bench {cfg.name}",
+                                            "train_environments": "see 'Models' below"})
+            lines += [f"### Point-cloud quality (Table II): [`md`]({ds.name}/table2.md), [`csv`]({ds.name}/table2.csv), "
+                      f"[`tex`]({ds.name}/table2.tex)", ""] + _table_body(out / "table2.md")
+            fig = _pointcloud_figure(recs, by_name, cache, out) if cfg.figures else None
+            if fig:
+                lines += [fig.replace("(pointclouds.png)", f"({ds.name}/pointclouds.png)"), ""]
+        trs = trajectory_records(recs, cache)
+        t3 = None
+        if trs:
+            t3 = aggregate_trajectories(trs)
+            gt_of, t_of = {}, {}
+            for name in {r.sequence for r in trs}:
+                s = store.load(by_name[name].path)
+                gt_of[name], t_of[name] = np.asarray(s.pose_gt), np.asarray(s.t)
+            map_of = {}
+            if any(by_name[n].map_mode == "ground_truth" for n in gt_of):
+                first = sorted({(r.group != "unseen", r.sequence) for r in trs})[0][1]
+                map_of = {first: _reference_map(by_name[first], cfg.maps_dir)}
+            write_table3(t3, trs, out, {"dataset": ds.name, "command": f"ragnnarok bench {cfg.name}"}, cfg.maps_dir,
+                         gt_of, map_of, cfg.figures)
+            write_trajectories(trs, t_of, gt_of, out)
+            lines += [f"### Trajectory errors (Table III): [`md`]({ds.name}/table3.md), [`csv`]({ds.name}/table3.csv), "
+                      f"[`tex`]({ds.name}/table3.tex); TUM trajectories for evo: `{ds.name}/trajectories/`", ""]
+            lines += _table_body(out / "table3.md")
+            if cfg.figures:
+                lines += [f"![ATE histogram]({ds.name}/ate_histogram.png) ![trajectories]({ds.name}/trajectories.png)", ""]
+        ml = _maps_section(recs, by_name, cfg, cache, out, cfg.figures)
+        if ml:
+            lines += ["### Maps from front-end clouds vs the reference map (Figure 7)", "",
+                      "`slam[...]`: GTSAM pose graph on the front end's own clouds and the odometry (no map given), "
+                      "map at the SLAM poses; `mapping`: map at the ground-truth poses. Occupied cells matched "
+                      "within 0.2 m; Chamfer = mean of both one-way means between occupied cell centres.", ""]
+            lines += [x.replace("(maps.png)", f"({ds.name}/maps.png)").replace("`maps/`", f"`{ds.name}/maps/`") for x in ml] + [""]
+        differences += [f"- `{ds.name}`: {o}" for o in _ordering(t2, t3)]
+        from bench.table3 import ordering_checks as t3_checks
+        from ragnnarok.eval.table2 import ordering_checks as t2_checks
+
+        for c in (t2_checks(t2) if t2 is not None else []) + (t3_checks(t3) if t3 is not None else []):
+            (differences if "NOT" in c else agreements).append(f"- `{ds.name}`: {c}")
+    if cfg.latency.enabled:
+        lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
+        lines += latency_table(cfg, cache, run_dir) + [""]
+    seeds = [f"matrix seed {cfg.seed}"] + [f"dataset `{d.name}` seed {d.seed}" for d in cfg.datasets]
+    lines += ["## What to know before citing these numbers", "",
+              "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(cfg) or ["- none"])
+    lines += ["", "**Tested on**: the groups listed per dataset above. Models never see test sequences in training; "
+              "simulator presets split by environment as the paper does (train and validate on env2_basement; "
+              "test on env1_office and env3_hall). Nothing was tuned on test sequences.", "",
+              "**Metric conventions**:", "", f"- Point clouds: {PC_CONVENTIONS}", f"- Trajectories: {TRAJ_CONVENTIONS}",
+              "", f"**Seeds**: {'; '.join(seeds)}; every front end's own seed is in `config.yaml`.", "",
+              "**Where our ordering differs from the paper's** (no row is hidden):", ""] + differences
+    lines += ["", "**Where it agrees**, and the seen-to-unseen gaps:", ""] + (agreements or ["- none"])
+    lines += ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
+              "named above. Side-by-side paper rows are in each table's file."]
+    atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
+    return run_dir / "report.md"

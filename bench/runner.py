@@ -1,0 +1,259 @@
+"""The benchmark runner: a thin orchestrator over the stages.
+
+``Runner(cfg).run()``: dataset stage (simulate / convert, digest) -> reference maps ->
+plan the cells (content-addressed keys) -> run the tasks whose cells are not cached on
+an executor -> write each cell's record atomically into ``results/<run>/cells/`` -> tidy
+tables (CSV + Parquet) -> report (Tables I-III, figures, ``report.md``). Rerunning an
+unchanged matrix finds every cell in the cache; a changed front-end parameter changes
+that front end's key and so reruns only its cells.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import logging
+import os
+import platform
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+from tqdm import tqdm
+
+import ragnnarok
+from bench.cache import STAGE_VERSIONS, Cache, file_digest, key_of
+from bench.cells import POINTCLOUD, CellSpec, Task, run_task
+from bench.config import BackendKind, MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, resolve
+from bench.datasets import SequenceRef, prepare_dataset
+from bench.executors import Executor, LocalExecutor
+from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text
+
+log = logging.getLogger(__name__)
+
+VERSIONED_PACKAGES = ("numpy", "scipy", "pandas", "torch", "torch-geometric", "gtsam", "kiss-icp", "filterpy",
+                      "open3d", "ray", "pydantic", "matplotlib")
+
+
+@dataclass
+class RunSummary:
+    """What a run did. ``computed``: cells computed now; ``cached``: found in the cache."""
+
+    run_dir: str
+    cells: int = 0
+    computed: int = 0
+    cached: int = 0
+    failed: int = 0
+    skipped: list[str] = field(default_factory=list)
+    wall_s: float = 0.0
+    executor: str = "local"
+    report: str | None = None
+
+    def line(self) -> str:
+        skipped = f", {len(self.skipped)} skipped" if self.skipped else ""
+        return (f"{self.cells} cells: {self.computed} computed, {self.cached} cached, {self.failed} failed{skipped}; "
+                f"{self.wall_s:.1f} s on {self.executor}; report: {self.report}")
+
+
+def environment_info() -> dict[str, Any]:
+    """Versions, git commit and machine, written next to every run's results."""
+    vers = {}
+    for p in VERSIONED_PACKAGES:
+        try:
+            vers[p] = metadata.version(p)
+        except metadata.PackageNotFoundError:
+            vers[p] = None
+    git: dict[str, Any] = {}
+    try:
+        root = Path(__file__).resolve().parents[1]
+        git["commit"] = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
+                                       check=True).stdout.strip()
+        git["dirty"] = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                                           capture_output=True, text=True, check=True).stdout.strip())
+    except (OSError, subprocess.CalledProcessError):
+        git = {"commit": None, "dirty": None}
+    return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
+            "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
+                        "cpus": os.cpu_count()}}
+
+
+def _safe(s: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_.=,[]" else "_" for c in s)
+
+
+def _map_digest(maps_dir: str, env: str) -> str:
+    p = Path(maps_dir) / f"{env}.yaml"
+    image = yaml.safe_load(p.read_text()).get("image")
+    return key_of(file_digest(p), file_digest(p.parent / image) if image else None)
+
+
+class Runner:
+    """Plans and runs a matrix. ``progress=False`` silences the bars (tests)."""
+
+    def __init__(self, cfg: MatrixConfig, executor: Executor | None = None, run_name: str | None = None,
+                 progress: bool = True) -> None:
+        self.cfg = cfg
+        self.executor = executor or LocalExecutor()
+        self.run_dir = Path(cfg.results_dir) / (run_name or cfg.name)
+        self.cache = Cache(cfg.cache_dir)
+        self.progress = progress
+
+    # ------------------------------------------------------------------ planning
+    def _frontend_artifacts(self, fe: ResolvedFrontEnd) -> list[str]:
+        from ragnnarok.frontends.base import UsesFiles
+        from ragnnarok.frontends.registry import create_frontend
+
+        inst = create_frontend(fe.name, fe.params)
+        return [file_digest(p, self.cache.root) for p in inst.artifact_paths()] if isinstance(inst, UsesFiles) else []
+
+    def plan(self, summary: RunSummary) -> tuple[list[Task], list[dict[str, Any]], list[SequenceRef]]:
+        """Tasks still to run, records of cells found in the cache, and every sequence."""
+        cfg = self.cfg
+        fes, bes = resolve(cfg)
+        artifacts: dict[str, list[str]] = {}
+        for fe in fes:
+            try:
+                artifacts[fe.label] = self._frontend_artifacts(fe)
+            except FileNotFoundError as e:
+                if not fe.optional:
+                    raise
+                summary.skipped.append(f"front end {fe.label}: {e}")
+        fes = [f for f in fes if f.label in artifacts]
+        refs: list[SequenceRef] = []
+        for ds in cfg.datasets:
+            try:
+                got = prepare_dataset(ds, cfg, self.cache, progress=self.progress)
+            except Exception as e:
+                if not (ds.optional and ds.path and not Path(ds.path).exists()):
+                    raise
+                summary.skipped.append(f"dataset {ds.name}: {e}")
+                continue
+            refs += got
+        map_digest: dict[str, str] = {}
+        ref_envs = sorted({r.environment for r in refs if r.map_mode == "reference"})
+        if ref_envs:
+            from bench.maps import build_reference_maps
+            from ragnnarok.sim.builtin import BUILTIN
+
+            build_reference_maps(cfg.maps_dir, cfg.seed, envs=tuple(e for e in ref_envs if e in BUILTIN))
+            for env in ref_envs:
+                if (Path(cfg.maps_dir) / f"{env}.yaml").exists():
+                    map_digest[env] = _map_digest(cfg.maps_dir, env)
+        tasks, cached = [], []
+        by_ds = {d.name: d for d in cfg.datasets}
+        for ref in refs:
+            ds = by_ds[ref.dataset]
+            map_id = (key_of("ground_truth", ref.digest, ref.map_resolution_m) if ref.map_mode == "ground_truth"
+                      else map_digest.get(ref.environment))
+            mine_be = [b for b in bes if (ds.backends is None or b.family in ds.backends) and b.applies_to(ref.name)]
+            for fe in fes:
+                if ds.frontends is not None and fe.label not in ds.frontends:
+                    continue
+                fe_key = key_of("frontend", STAGE_VERSIONS["frontend"], ragnnarok.__version__, ref.digest, fe.name,
+                                fe.params, artifacts[fe.label])
+                cells = [CellSpec(f"{ref.dataset}/{ref.name}/{fe.label}/{POINTCLOUD}",
+                                  key_of(POINTCLOUD, STAGE_VERSIONS[POINTCLOUD], fe_key), None)]
+                for be in mine_be:
+                    if be.kind == BackendKind.DEAD_RECKONING:
+                        continue
+                    cells.append(CellSpec(f"{ref.dataset}/{ref.name}/{fe.label}/{be.label}",
+                                          key_of(be.kind.value, STAGE_VERSIONS[be.kind.value], fe_key, be.config, map_id), be))
+                self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.root), cfg.maps_dir))
+            dr = [CellSpec(f"{ref.dataset}/{ref.name}/odometry/{be.label}",
+                           key_of(be.kind.value, STAGE_VERSIONS[be.kind.value], ref.digest, be.config), be)
+                  for be in mine_be if be.kind == BackendKind.DEAD_RECKONING]
+            if dr:
+                self._add_task(tasks, cached, Task(ref, None, None, tuple(dr), str(self.cache.root), cfg.maps_dir))
+        return tasks, cached, refs
+
+    def _add_task(self, tasks: list[Task], cached: list[dict[str, Any]], task: Task) -> None:
+        todo = []
+        for c in task.cells:
+            rec = self.cache.get_json("cells", c.key)
+            if rec is not None:
+                cached.append({**rec, "cell_id": c.cell_id, "cached": True})
+            else:
+                todo.append(c)
+        if todo:
+            tasks.append(Task(task.seq, task.frontend, task.frontend_key, tuple(todo), task.cache_dir, task.maps_dir))
+
+    # ------------------------------------------------------------------ running
+    def _write_cell(self, rec: dict[str, Any]) -> None:
+        atomic_write_text(self.run_dir / "cells" / f"{_safe(rec['cell_id'])}.json",
+                          json.dumps(rec, indent=1, default=str))
+
+    def run(self) -> RunSummary:
+        t0 = time.perf_counter()
+        summary = RunSummary(str(self.run_dir), executor=self.executor.name)
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(self.run_dir / "config.yaml", dump_resolved(self.cfg))
+        atomic_write_text(self.run_dir / "environment.json", json.dumps(environment_info(), indent=1))
+        tasks, records, refs = self.plan(summary)
+        for rec in records:
+            self._write_cell(rec)
+        n_todo = sum(len(t.cells) for t in tasks)
+        summary.cells = len(records) + n_todo
+        summary.cached = len(records)
+        bar_all = tqdm(total=summary.cells, initial=summary.cached, desc="cells", position=0, disable=not self.progress)
+        bar_fe = tqdm(total=sum(t.frontend is not None for t in tasks), desc="front ends", position=1, leave=False,
+                      disable=not self.progress)
+        bar_be = tqdm(total=sum(c.backend is not None for t in tasks for c in t.cells), desc="back ends", position=2,
+                      leave=False, disable=not self.progress)
+        for i, result, error in self.executor.map_unordered(run_task, tasks):
+            if error is not None:  # the worker itself died: every cell of the task failed
+                result = [{"cell_id": c.cell_id, "key": c.key, "dataset": tasks[i].seq.dataset,
+                           "sequence": tasks[i].seq.name, "status": "failed", "error": error} for c in tasks[i].cells]
+            for rec in result:
+                rec["cached"] = False
+                self._write_cell(rec)
+                records.append(rec)
+                summary.failed += rec["status"] != "ok"
+                summary.computed += rec["status"] == "ok"
+            bar_fe.update(tasks[i].frontend is not None)
+            bar_be.update(sum(c.backend is not None for c in tasks[i].cells))
+            bar_all.update(len(result))
+        for b in (bar_be, bar_fe, bar_all):
+            b.close()
+        self._write_tables(records)
+        from bench.report import write_report
+
+        report_key = key_of("report", sorted(r["key"] for r in records if r.get("status") == "ok"),
+                            self.cfg.model_dump(mode="json"), [asdict(r) for r in refs])
+        state_file = self.run_dir / "run.json"
+        old = json.loads(state_file.read_text()) if state_file.exists() else {}
+        report = self.run_dir / "report.md"
+        if old.get("report_key") != report_key or not report.exists() or summary.failed:
+            write_report(self.run_dir, self.cfg, records, refs, self.cache, summary, progress=self.progress)
+        summary.report = str(report)
+        summary.wall_s = time.perf_counter() - t0
+        atomic_write_text(state_file, json.dumps({"report_key": report_key, "summary": asdict(summary)}, indent=1))
+        return summary
+
+    def _write_tables(self, records: list[dict[str, Any]]) -> None:
+        """``cells.csv/.parquet`` (one row per cell) and ``metrics.csv/.parquet`` (tidy: one row per
+        cell and metric)."""
+        base = ["cell_id", "dataset", "sequence", "environment", "group", "frontend", "backend", "backend_kind",
+                "status", "cached", "wall_s", "error"]
+        wide = []
+        for r in sorted(records, key=lambda r: r["cell_id"]):
+            wide.append({**{k: r.get(k) for k in base}, **(r.get("metrics") or {})})
+        df = pd.DataFrame(wide)
+        tidy = df.melt(id_vars=[c for c in base if c in df.columns], var_name="metric", value_name="value")
+        tidy = tidy[tidy["value"].notna()].copy()
+        tidy["value"] = tidy["value"].astype(float)
+        for name, frame in (("cells", df), ("metrics", tidy)):
+            atomic_write_text(self.run_dir / f"{name}.csv", frame.to_csv(index=False))
+            buf = io.BytesIO()
+            frame.astype({c: "string" for c in ("error",) if c in frame.columns}).to_parquet(buf, index=False)
+            atomic_write_bytes(self.run_dir / f"{name}.parquet", buf.getvalue())
+
+
+def load_cells(run_dir: str | Path) -> pd.DataFrame:
+    """A run's per-cell table (the inverse of what the runner writes), from its Parquet file."""
+    return pd.read_parquet(Path(run_dir) / "cells.parquet")

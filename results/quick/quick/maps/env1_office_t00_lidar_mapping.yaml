@@ -1,0 +1,10 @@
+image: env1_office_t00_lidar_mapping.pgm
+resolution: 0.1
+origin:
+- -1.0869165319789564
+- -1.0686959018377031
+- 0.0
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

@@ -1,0 +1,10 @@
+image: env1_office_t00_naive_mapping.pgm
+resolution: 0.1
+origin:
+- -3.91950695858122
+- 1.0459677914029974
+- 0.0
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

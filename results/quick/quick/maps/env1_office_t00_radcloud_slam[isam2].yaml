@@ -1,0 +1,10 @@
+image: env1_office_t00_radcloud_slam[isam2].pgm
+resolution: 0.1
+origin:
+- 2.9006725830425855
+- 7.570178196930739
+- 0.0
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary
