@@ -182,6 +182,19 @@ def _authors_checkpoints(folder: Path) -> dict[str, Path]:
     return {k: folder / v for k, v in AUTHORS_CHECKPOINTS.items() if (folder / v).exists()}
 
 
+def _dataset_matrix(name: str, dataset: Path, frontends: str, authors_checkpoints: Path, backends: list[dict],
+                    out: Path, figures: bool = False):
+    """A one-dataset matrix over a simulated dataset folder (val = seen, test = unseen)."""
+    from bench.config import parse_matrix
+
+    fes: list[dict] = [{"name": n} for n in frontends.split(",") if n]
+    fes += [{"name": "ragnnarok", "label": f"ragnnarok[{label}]", "params": {"checkpoint": str(path)}}
+            for label, path in _authors_checkpoints(authors_checkpoints).items()]
+    return parse_matrix({"name": name, "results_dir": str(out), "figures": figures,
+                         "datasets": [{"name": dataset.name, "kind": "native", "path": str(dataset)}],
+                         "frontends": fes, "backends": backends}, f"ragnnarok {name}")
+
+
 @app.command("eval-pointclouds")
 def eval_pointclouds(
     dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder (its 'val' trials are 'seen', "
@@ -193,14 +206,15 @@ def eval_pointclouds(
                                              "each found adds a 'ragnnarok' row with it. Missing: skipped."),
     workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
 ) -> None:
-    """Point-cloud quality per front end, seen vs unseen environments (the paper's Table II)."""
-    from ragnnarok.eval.table2 import FrontEndEntry, evaluate, write_reports
+    """Point-cloud quality per front end, seen vs unseen environments (the paper's Table II).
+    Runs through the benchmark runner (cached; the run's cells and report go to OUT/run/)."""
+    from bench.report import pointcloud_records
+    from ragnnarok.eval.table2 import aggregate, write_reports
     from ragnnarok.frontends.builtin import default_checkpoint_path
 
-    entries = [FrontEndEntry(n, n) for n in frontends.split(",") if n]
-    for label, path in _authors_checkpoints(authors_checkpoints).items():
-        entries.append(FrontEndEntry(f"ragnnarok[{label}]", "ragnnarok", {"checkpoint": str(path)}))
-    table, per_seq = evaluate(dataset, entries, workers)
+    cfg = _dataset_matrix("eval-pointclouds", dataset, frontends, authors_checkpoints, [], out)
+    summary, runner = _run_matrix(cfg, "local", workers, None, run_name="run")
+    table, per_seq = aggregate(pointcloud_records(runner.records, runner.cache), [f.label or f.name for f in cfg.frontends])
     cmd = f"ragnnarok eval-pointclouds --dataset {dataset} --out {out}"
     info_file = default_checkpoint_path().parent / "train_config.yaml"
     train_envs = "?"
@@ -251,14 +265,15 @@ def _run_matrix(cfg, executor: str, workers: Optional[int], address: Optional[st
     from bench.executors import make_executor
     from bench.runner import Runner
 
-    summary = Runner(cfg, make_executor(executor, workers, address), run_name=run_name, progress=progress).run()
+    runner = Runner(cfg, make_executor(executor, workers, address), run_name=run_name, progress=progress)
+    summary = runner.run()
     typer.echo(summary.line())
     for s in summary.skipped:
         typer.echo(f"skipped: {s}")
     if summary.failed:
         typer.echo(f"{summary.failed} cells failed; errors in {summary.run_dir}/cells/*.json and report.md", err=True)
         raise typer.Exit(1)
-    return summary
+    return summary, runner
 
 
 @app.command("bench")
@@ -336,19 +351,27 @@ def eval_trajectories(
     workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
 ) -> None:
     """EKF + ICP localization of every front end in the reference maps, plus dead reckoning:
-    the paper's Table III, ATE histogram (Figure 5) and trajectory plot (Figure 4)."""
-    from bench.maps import build_reference_maps
-    from bench.table3 import evaluate, write_reports
-    from ragnnarok.eval.table2 import FrontEndEntry
+    the paper's Table III, ATE histogram (Figure 5) and trajectory plot (Figure 4). Runs through
+    the benchmark runner (cached; the run's cells and report go to OUT/run/)."""
+    import numpy as np
 
-    build_reference_maps(maps)
-    entries = [FrontEndEntry(n, n) for n in frontends.split(",") if n]
-    for label, path in _authors_checkpoints(authors_checkpoints).items():
-        entries.append(FrontEndEntry(f"ragnnarok[{label}]", "ragnnarok", {"checkpoint": str(path)}))
-    table, results = evaluate(dataset, entries, out, maps, tuple(e for e in icp.split(",") if e), workers)
-    write_reports(table, results, out, {"dataset": str(dataset),
-                                        "command": f"ragnnarok eval-trajectories --dataset {dataset} --out {out} --icp {icp}"},
-                  maps)
+    from bench.report import trajectory_records
+    from bench.table3 import aggregate, write_reports, write_trajectories
+    from ragnnarok.data import store
+
+    backends = [{"kind": "ekf", "params": {"icp": {"engine": e}}} for e in icp.split(",") if e]
+    backends.append({"kind": "dead_reckoning"})
+    cfg = _dataset_matrix("eval-trajectories", dataset, frontends, authors_checkpoints, backends, out)
+    cfg = cfg.model_copy(update={"maps_dir": str(maps)})
+    summary, runner = _run_matrix(cfg, "local", workers, None, run_name="run")
+    recs = trajectory_records(runner.records, runner.cache)
+    table = aggregate(recs, [f.label or f.name for f in cfg.frontends])
+    seqs = {r.sequence: store.load(next(x.path for x in runner.refs if x.name == r.sequence)) for r in recs}
+    gt_of = {n: np.asarray(s.pose_gt) for n, s in seqs.items()}
+    write_reports(table, recs, out, {"dataset": str(dataset),
+                                     "command": f"ragnnarok eval-trajectories --dataset {dataset} --out {out} --icp {icp}"},
+                  maps, gt_of)
+    write_trajectories(recs, {n: np.asarray(s.t) for n, s in seqs.items()}, gt_of, out)
     typer.echo((out / "table3.md").read_text())
 
 

@@ -78,7 +78,7 @@ class DatasetConfig(_Model):
 
         if self.kind == DatasetKind.PRESET:
             if self.preset not in PRESETS:
-                raise ValueError(f"preset: {self.preset!r} is not a preset; allowed: {sorted(PRESETS)}")
+                raise ValueError(f"preset: {self.preset!r} is not a preset; allowed: {list(PRESETS)}")
         elif not self.path:
             raise ValueError(f"path: required for kind {self.kind.value!r}")
         return self
@@ -146,7 +146,12 @@ def _format_errors(src: str, err: ValidationError) -> str:
         msg = e["msg"]
         if e["type"] == "extra_forbidden":
             msg = "unknown key"
-        lines.append(f"  {loc}: {msg} (got {e.get('input')!r})" if e["type"] != "missing" else f"  {loc}: required")
+        if e["type"] == "missing":
+            lines.append(f"  {loc}: required")
+        elif e["type"] == "value_error":
+            lines.append(f"  {loc}: {msg.removeprefix('Value error, ')}")
+        else:
+            lines.append(f"  {loc}: {msg} (got {e.get('input')!r})")
     return "\n".join(lines)
 
 

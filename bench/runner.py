@@ -103,6 +103,8 @@ class Runner:
         self.run_dir = Path(cfg.results_dir) / (run_name or cfg.name)
         self.cache = Cache(cfg.cache_dir)
         self.progress = progress
+        self.records: list[dict[str, Any]] = []  # every cell's record after run()
+        self.refs: list[SequenceRef] = []  # every evaluated sequence after run()
 
     # ------------------------------------------------------------------ planning
     def _frontend_artifacts(self, fe: ResolvedFrontEnd) -> list[str]:
@@ -231,6 +233,7 @@ class Runner:
         if old.get("report_key") != report_key or not report.exists() or summary.failed:
             write_report(self.run_dir, self.cfg, records, refs, self.cache, summary, progress=self.progress)
         summary.report = str(report)
+        self.records, self.refs = records, refs
         summary.wall_s = time.perf_counter() - t0
         atomic_write_text(state_file, json.dumps({"report_key": report_key, "summary": asdict(summary)}, indent=1))
         return summary

@@ -30,3 +30,16 @@ def small_sequence():
 @pytest.fixture
 def rng():
     return np.random.default_rng(0)
+
+
+@pytest.fixture(scope="session")
+def tiny_dataset(tmp_path_factory):
+    """The quick preset shortened to 40 frames per trial, simulated into a dataset folder."""
+    import ragnnarok.sim.builtin as b
+    from ragnnarok.sim.dataset import generate
+
+    root = tmp_path_factory.mktemp("tiny") / "quick"
+    p = b.make_preset("quick", 0)
+    tiny = b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": 40}) for t in p.trials), "tiny")
+    generate(tiny, root, workers=1, progress=False)
+    return root

@@ -9,23 +9,6 @@ from typer.testing import CliRunner
 from bench.cli import app
 
 
-@pytest.fixture(scope="module")
-def tiny_dataset(tmp_path_factory):
-    import ragnnarok.sim.builtin as b
-
-    root = tmp_path_factory.mktemp("tiny")
-    real = b.make_preset
-    p = real("quick", 0)
-    tiny = b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": 40}) for t in p.trials), "tiny")
-    b.make_preset = lambda name, seed=0: tiny
-    try:
-        res = CliRunner().invoke(app, ["simulate", "--preset", "quick", "--out", str(root), "--workers", "1"])
-    finally:
-        b.make_preset = real
-    assert res.exit_code == 0, res.output
-    return root / "quick"
-
-
 def test_train_writes_checkpoint_log_and_config(tiny_dataset, tmp_path):
     out = tmp_path / "ck"
     res = CliRunner().invoke(app, ["train", "--dataset", str(tiny_dataset), "--out", str(out), "--epochs", "2"])

@@ -1,28 +1,22 @@
-"""The paper's Table II (point-cloud quality) for any set of registered front ends.
+"""The paper's Table II (point-cloud quality) from per-sequence point-cloud records.
 
 Groups: ``seen`` = the training environment's validation trials (same environment,
 never trained on); ``unseen`` = the test trials (environments 1 and 3), as the paper
-reports them separately. Work is spread over processes per (front end, sequence).
+reports them separately. The records come from the benchmark runner (``bench``).
 """
 
 from __future__ import annotations
 
 import json
-import os
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
-from tqdm import tqdm
 
-from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics, detection_counts, frame_metrics, summarise
-from ragnnarok.frontends.registry import create_frontend
-from ragnnarok.frontends.run import run_frontend
+from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics, summarise
 
 CONVENTIONS = ("One-way Chamfer = mean nearest-neighbour distance (m) from each output point to the current "
                "lidar scan (authors' code; the paper's equation has a 1/(2|S|) factor and a squared norm); "
@@ -38,40 +32,6 @@ PAPER_TABLE2 = {
     "RaGNNarok (seen)": (109, 0.28, 0.41, 1.41, 2.13),
     "RaGNNarok (unseen)": (108, 0.30, 0.44, 1.11, 2.40),
 }
-
-
-@dataclass(frozen=True)
-class FrontEndEntry:
-    label: str
-    name: str
-    params: dict[str, Any] = field(default_factory=dict)
-
-
-def _job(entry: FrontEndEntry, seq_path: str) -> tuple[str, str, dict[str, Any], Any, Any]:
-    seq = store.load(seq_path)
-    run = run_frontend(create_frontend(entry.name, entry.params), seq)
-    fm = frame_metrics(run, seq)
-    dc = detection_counts(run, seq)
-    return entry.label, seq.meta.name, {"latency_median_ms": 1e3 * float(np.median(run.latency_s))}, fm, dc
-
-
-def evaluate(dataset: str | Path, entries: list[FrontEndEntry], workers: int | None = None,
-             progress: bool = True) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Returns (table rows per front end and group, per-sequence rows)."""
-    index = json.loads((Path(dataset) / "dataset.json").read_text())
-    groups = {"seen": [t for t in index["trials"] if t["split"] == "val"],
-              "unseen": [t for t in index["trials"] if t["split"] == "test"]}
-    paths = {t["name"]: str(Path(dataset) / f"{t['name']}{store.SUFFIX}") for g in groups.values() for t in g}
-    group_of = {t["name"]: g for g, ts in groups.items() for t in ts}
-    jobs = [(e, paths[name]) for e in entries for name in paths]
-    results = []
-    workers = workers or min(len(jobs), os.cpu_count() or 1)
-    with ProcessPoolExecutor(workers) as ex:
-        futs = [ex.submit(_job, e, p) for e, p in jobs]
-        for f in tqdm(futs, desc="eval point clouds", disable=not progress):
-            results.append(f.result())
-    return aggregate([PointCloudRecord(r[0], r[1], group_of[r[1]], r[1].split("_t")[0], r[3], r[4],
-                                       r[2]["latency_median_ms"]) for r in results], [e.label for e in entries])
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,215 @@
+"""The benchmark runner: matrix validation, caching, resume after a kill, failures, Ray = local."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from bench.config import ConfigError, builtin_matrices, load_matrix, parse_matrix, resolve
+from bench.executors import LocalExecutor
+from bench.runner import Runner, load_cells
+from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
+from ragnnarok.frontends.registry import register_frontend
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def matrix(tiny_dataset: Path, tmp: Path, frontends=None, backends=None, **kw) -> dict:
+    return {"name": "t", "cache_dir": str(tmp / "cache"), "results_dir": str(tmp / "results"),
+            "maps_dir": str(ROOT / "maps"),
+            "datasets": [{"name": "tiny", "kind": "native", "path": str(tiny_dataset)}],
+            "frontends": frontends or [{"name": "naive"}, {"name": "ragnnarok_grid"}],
+            "backends": backends if backends is not None else [{"kind": "ekf"}, {"kind": "dead_reckoning"}], **kw}
+
+
+# ------------------------------------------------------------------------------ validation
+
+@pytest.mark.parametrize("patch, expected", [
+    ({"colour": 1}, "colour: unknown key"),
+    ({"datasets": [{"name": "a", "kind": "tape"}]}, "datasets.0.kind"),
+    ({"datasets": [{"name": "a", "kind": "preset", "preset": "huge"}]}, "allowed: ['quick', 'paper']"),
+    ({"datasets": [{"name": "a", "kind": "carmen"}]}, "path: required"),
+    ({"frontends": [{"name": "nope"}]}, "unknown front end 'nope'; allowed: ["),
+    ({"frontends": [{"name": "ragnnarok", "params": {"treshold": 0.4}}]}, "treshold: unknown key"),
+    ({"backends": [{"kind": "ekf", "params": {"icp": {"engine": "magic"}}}]},
+     "backends.0.params.icp.engine: 'magic' is not allowed; allowed: ['p2p', 'kiss', 'open3d']"),
+    ({"backends": [{"kind": "ekf", "params": {"gate": 0.9}}]}, "backends.0.params.gate: unknown key for EKFConfig"),
+    ({"backends": [{"kind": "teleport"}]}, "backends.0.kind"),
+    ({"frontends": [{"name": "naive"}, {"name": "naive"}]}, "repeated: ['naive']"),
+])
+def test_validation_errors_name_the_key_and_allowed_values(tiny_dataset, tmp_path, patch, expected):
+    doc = {**matrix(tiny_dataset, tmp_path), **patch}
+    with pytest.raises(ConfigError) as e:
+        cfg = parse_matrix(doc, "m.yaml")
+        resolve(cfg)
+    assert expected in str(e.value), str(e.value)
+
+
+def test_dataset_filters_must_name_matrix_entries(tiny_dataset, tmp_path):
+    doc = matrix(tiny_dataset, tmp_path)
+    doc["datasets"][0]["frontends"] = ["lidar"]
+    with pytest.raises(ConfigError, match=r"datasets.0.frontends: 'lidar' is not in the matrix; allowed: \['naive'"):
+        parse_matrix(doc, "m.yaml")
+
+
+def test_sweeps_expand_into_labelled_variants(tiny_dataset, tmp_path):
+    doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "ragnnarok_grid", "sweep": {"grid_threshold": [0.3, 0.6]}}],
+                 backends=[{"kind": "ekf", "sweep": {"gate_probability": [0.9, 0.99]}}])
+    fes, bes = resolve(parse_matrix(doc))
+    assert [f.label for f in fes] == ["ragnnarok_grid[grid_threshold=0.3]", "ragnnarok_grid[grid_threshold=0.6]"]
+    assert [f.params["grid_threshold"] for f in fes] == [0.3, 0.6]
+    assert [b.label for b in bes] == ["ekf[p2p][gate_probability=0.9]", "ekf[p2p][gate_probability=0.99]"]
+    assert bes[1].config.gate_probability == 0.99
+
+
+@pytest.mark.parametrize("name", ["quick", "paper", "real"])
+def test_shipped_matrices_load_and_expand(name):
+    assert name in builtin_matrices()
+    cfg = load_matrix(name)
+    fes, bes = resolve(cfg)
+    assert fes and cfg.datasets
+    if name == "real":
+        assert {d.kind.value for d in cfg.datasets} == {"carmen", "rosbag"}
+        assert next(b for b in bes if b.kind.value == "ekf").config.motion_model == "odometry_increment"
+
+
+def test_yaml_errors_name_the_file(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text("name: [unclosed\n")
+    with pytest.raises(ConfigError, match="bad.yaml: not valid YAML"):
+        load_matrix(p)
+    with pytest.raises(ConfigError, match="not a shipped matrix; shipped:"):
+        load_matrix("no_such_matrix")
+
+
+# ------------------------------------------------------------------------------ running and caching
+
+def _metrics(run_dir: Path) -> pd.DataFrame:
+    df = load_cells(run_dir)
+    keep = ["cell_id", "status", "avg_points", "chamfer_mean", "ate_tr_mean", "ate_hd_mean_deg", "rte_tr_mean"]
+    return df[[c for c in keep if c in df.columns]].sort_values("cell_id").reset_index(drop=True)
+
+
+def test_run_caches_and_reruns_only_what_a_parameter_change_touches(tiny_dataset, tmp_path):
+    doc = matrix(tiny_dataset, tmp_path)
+    s1 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    # 3 evaluated sequences x (2 front ends x (point cloud + EKF) + dead reckoning)
+    assert (s1.cells, s1.computed, s1.cached, s1.failed) == (15, 15, 0, 0)
+    run_dir = tmp_path / "results" / "t"
+    cells = load_cells(run_dir)
+    assert set(cells["group"]) == {"seen", "unseen"} and (cells["status"] == "ok").all()
+    pd.testing.assert_frame_equal(cells.drop(columns=["error"]),
+                                  pd.read_csv(run_dir / "cells.csv").drop(columns=["error"]), check_dtype=False)
+    tidy = pd.read_parquet(run_dir / "metrics.parquet")
+    assert {"cell_id", "metric", "value"} <= set(tidy.columns) and tidy["value"].notna().all()
+    report = (run_dir / "report.md").read_text()
+    for needle in ("Point-cloud quality (Table II)", "Trajectory errors (Table III)", "RaGNNarok (unseen)",
+                   "without alignment", "One-way Chamfer", "Where our ordering differs", "Seeds"):
+        assert needle in report, needle
+    assert (run_dir / "tiny" / "table3.tex").exists() and (run_dir / "tiny" / "ate_histogram.png").stat().st_size > 5000
+    cfg_dump = yaml.safe_load((run_dir / "config.yaml").read_text())
+    assert cfg_dump["expanded"]["backends"][0]["config"]["gate_probability"] == 0.95
+    env = json.loads((run_dir / "environment.json").read_text())
+    assert env["packages"]["gtsam"] and "commit" in env["git"]
+    before = _metrics(run_dir)
+
+    s2 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    assert (s2.computed, s2.cached) == (0, 15)
+    pd.testing.assert_frame_equal(before, _metrics(run_dir))
+
+    # one front end's parameter changes: only its point-cloud and EKF cells rerun
+    doc["frontends"][1] = {"name": "ragnnarok_grid", "params": {"grid_threshold": 0.7}}
+    s3 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    assert (s3.computed, s3.cached) == (6, 9)
+    after = _metrics(run_dir)
+    naive = after.cell_id.str.contains("/naive/")
+    pd.testing.assert_frame_equal(before[naive.values].reset_index(drop=True), after[naive].reset_index(drop=True))
+    grid = after[after.cell_id.str.endswith("/ragnnarok_grid/pointcloud")]
+    assert not np.allclose(grid["avg_points"].values,
+                           before[before.cell_id.str.endswith("/ragnnarok_grid/pointcloud")]["avg_points"].values)
+
+
+class FailsAtFrameConfig(FrontEndConfig):
+    fail_at: int = 5
+
+
+@register_frontend("test_fails_at_frame", FailsAtFrameConfig)
+class FailsAtFrame:
+    """A front end that raises on one frame: its cells fail, nothing else does."""
+
+    name = "test_fails_at_frame"
+
+    def __init__(self, cfg: FailsAtFrameConfig) -> None:
+        self.cfg = cfg
+
+    def reset(self, meta) -> None:
+        pass
+
+    def process(self, frame) -> FrontEndOutput:
+        if frame.index == self.cfg.fail_at:
+            raise RuntimeError(f"deliberate failure at frame {frame.index}")
+        return FrontEndOutput(np.zeros((0, 2), np.float32))
+
+
+def test_failing_cells_are_recorded_and_do_not_stop_the_others(tiny_dataset, tmp_path):
+    doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "test_fails_at_frame"}],
+                 backends=[{"kind": "ekf"}])
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()  # in-process: the test's registry
+    assert s.failed == 6 and s.computed == 6
+    cells = load_cells(tmp_path / "results" / "t")
+    bad = cells[cells.frontend == "test_fails_at_frame"]
+    assert (bad.status == "failed").all() and bad.error.str.contains("deliberate failure at frame 5").all()
+    assert (cells[cells.frontend == "naive"].status == "ok").all()
+    assert "deliberate failure at frame 5" in (tmp_path / "results" / "t" / "report.md").read_text()
+    s2 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    assert (s2.cached, s2.failed) == (6, 6)  # failures are not cached: they are retried
+
+
+def test_killed_run_resumes_and_matches_an_uninterrupted_one(tiny_dataset, tmp_path):
+    doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "ragnnarok_velocity"},
+                                                    {"name": "ragnnarok_grid"}, {"name": "lidar"}])
+    m = tmp_path / "m.yaml"
+    m.write_text(yaml.safe_dump(doc))
+    cells_dir = tmp_path / "cache" / "cells"
+    proc = subprocess.Popen([sys.executable, "-m", "bench.cli", "bench", str(m), "--workers", "1"], cwd=ROOT,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    t0 = time.time()
+    while time.time() - t0 < 120 and not (cells_dir.exists() and list(cells_dir.rglob("*.json"))):
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done_before = len(list(cells_dir.rglob("*.json")))
+    assert 1 <= done_before < 27, "the run was not interrupted midway"
+    assert not (tmp_path / "results" / "t" / "report.md").exists()
+    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    assert s.failed == 0 and s.cells == 27 and s.cached >= done_before and s.computed == 27 - s.cached
+    resumed = _metrics(tmp_path / "results" / "t")
+    doc2 = {**doc, "cache_dir": str(tmp_path / "cache2"), "results_dir": str(tmp_path / "results2")}
+    Runner(parse_matrix(doc2), LocalExecutor(2), progress=False).run()
+    pd.testing.assert_frame_equal(resumed, _metrics(tmp_path / "results2" / "t"))
+
+
+@pytest.mark.slow
+def test_ray_executor_gives_the_local_numbers(tiny_dataset, tmp_path):
+    ray = pytest.importorskip("ray")
+    from bench.executors import RayExecutor
+
+    doc = matrix(tiny_dataset, tmp_path)
+    Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    doc_ray = {**doc, "cache_dir": str(tmp_path / "cache_ray"), "results_dir": str(tmp_path / "results_ray")}
+    try:
+        s = Runner(parse_matrix(doc_ray), RayExecutor(num_cpus=2), progress=False).run()
+    finally:
+        ray.shutdown()
+    assert s.executor == "ray" and (s.computed, s.failed) == (15, 0)
+    pd.testing.assert_frame_equal(_metrics(tmp_path / "results" / "t"), _metrics(tmp_path / "results_ray" / "t"))
