@@ -319,7 +319,9 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
     if cfg.latency.enabled:
         lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
         lines += latency_table(cfg, cache, run_dir) + [""]
-    seeds = [f"matrix seed {cfg.seed}"] + [f"dataset `{d.name}` seed {d.seed}" for d in cfg.datasets]
+    seeds = [f"matrix seed {cfg.seed}"] + [f"dataset `{d.name}` simulated with seed {d.seed}" for d in cfg.datasets
+                                           if d.preset] + [f"dataset `{d.name}` odometry drift seed {d.odometry_drift.seed}"
+                                                           for d in cfg.datasets if d.odometry_drift]
     lines += ["## What to know before citing these numbers", "",
               "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(cfg) or ["- none"])
     lines += ["", "**Tested on**: the groups listed per dataset above. Models never see test sequences in training; "
@@ -327,7 +329,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
               "test on env1_office and env3_hall). Nothing was tuned on test sequences.", "",
               "**Metric conventions**:", "", f"- Point clouds: {PC_CONVENTIONS}", f"- Trajectories: {TRAJ_CONVENTIONS}",
               "", f"**Seeds**: {'; '.join(seeds)}; every front end's own seed is in `config.yaml`.", "",
-              "**Where our ordering differs from the paper's** (no row is hidden):", ""] + differences
+              "**Where our ordering differs from the paper's** (no row is hidden):", ""] + (differences or ["- none found"])
     lines += ["", "**Where it agrees**, and the seen-to-unseen gaps:", ""] + (agreements or ["- none"])
     lines += ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
               "named above. Side-by-side paper rows are in each table's file."]
