@@ -124,10 +124,11 @@ def train(
                                                           "'train' and 'val' splits: environment 2 only)."),
     out: Path = typer.Option(..., help="Output folder: model.pth (best validation loss), training_log.csv, "
                                       "train_config.yaml, summary.json."),
-    model: str = typer.Option("gnn", help="'gnn' (RaGNNarok) or 'radcloud' (CPU budget: see --budget-s). "
-                                          "'radarhd' is not available yet."),
-    budget_s: float = typer.Option(840.0, help="radcloud: wall-time budget in seconds."),
-    stride: int = typer.Option(4, help="radcloud: use every n-th frame of the trials."),
+    model: str = typer.Option("gnn", help="'gnn' (RaGNNarok), 'radcloud' or 'radarhd' (the baselines, within "
+                                          "a CPU wall-time budget: see --budget-s)."),
+    budget_s: float = typer.Option(840.0, help="radcloud/radarhd: wall-time budget in seconds."),
+    stride: int = typer.Option(4, help="radcloud/radarhd: use every n-th frame of the trials (radarhd: 20 "
+                                       "is a sensible choice)."),
     epochs: int = typer.Option(50, help="Epochs (authors' later code: 50; paper era: 13)."),
     seed: int = typer.Option(0, help="Seed for shuffling, augmentation and initialisation."),
     graph_mode: str = typer.Option("knn", help="'knn' (nearest 32 within 10 m) or 'full' radius graph."),
@@ -137,20 +138,22 @@ def train(
     from ragnnarok.models.train_gnn import TrainConfig, train as train_gnn
     from ragnnarok.sim.dataset import load_dataset
 
-    if model == "radcloud":
-        from ragnnarok.models.train_radcloud import RadCloudTrainConfig, train as train_rc
-
-        summary = train_rc(load_dataset(dataset, split="train"), load_dataset(dataset, split="val"), out,
-                           RadCloudTrainConfig(epochs=epochs, seed=seed, budget_s=budget_s, stride=stride))
-        summary["command"] = (f"ragnnarok train --model radcloud --dataset {dataset} --out {out} --epochs {epochs} "
-                              f"--budget-s {budget_s:g} --stride {stride} --seed {seed}")
+    if model in ("radcloud", "radarhd"):
         from ragnnarok.data.atomic import atomic_write_text
 
+        if model == "radcloud":
+            from ragnnarok.models.train_radcloud import RadCloudTrainConfig as Cfg, train as train_img
+        else:
+            from ragnnarok.models.train_radarhd import RadarHDTrainConfig as Cfg, train as train_img
+        summary = train_img(load_dataset(dataset, split="train"), load_dataset(dataset, split="val"), out,
+                            Cfg(epochs=epochs, seed=seed, budget_s=budget_s, stride=stride))
+        summary["command"] = (f"ragnnarok train --model {model} --dataset {dataset} --out {out} --epochs {epochs} "
+                              f"--budget-s {budget_s:g} --stride {stride} --seed {seed}")
         atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
         typer.echo(json.dumps(summary, indent=1))
         return
     if model != "gnn":
-        raise typer.BadParameter(f"--model {model!r} is not available yet; allowed: 'gnn', 'radcloud'")
+        raise typer.BadParameter(f"--model {model!r} is not available; allowed: 'gnn', 'radcloud', 'radarhd'")
     sets, agree = {}, LabelAgreement()
     for split in ("train", "val"):
         gs = GraphSet()

@@ -71,6 +71,9 @@ class DatasetConfig(_Model):
     frontends: list[str] | None = None  # labels of the matrix's front ends to run here (default: all)
     backends: list[str] | None = None  # labels of the matrix's back ends to run here (default: all)
     optional: bool = False  # skip with a note, instead of failing, where the path is absent
+    # evaluate only the first N frames of every sequence (for costly front ends; every front
+    # end of the matrix sees the same frames)
+    max_frames: int | None = Field(default=None, gt=1)
 
     @model_validator(mode="after")
     def _check(self) -> "DatasetConfig":
@@ -118,6 +121,7 @@ class LatencyConfig(_Model):
     enabled: bool = True
     frames: int = 200
     radcloud_runs: int = 30
+    radarhd_runs: int = 5
 
 
 class MatrixConfig(_Model):

@@ -58,8 +58,20 @@ def _refs_from_folder(ds: DatasetConfig, folder: Path, cache: Cache, groups: dic
     out = []
     for path, group in entries:
         seq = store.load(path)
+        if ds.max_frames is not None and seq.n_frames > ds.max_frames:
+            path = _head(seq, Path(path), ds.max_frames, cache)
+            seq = store.load(path)
         out.append(SequenceRef(ds.name, seq.meta.name, str(path), seq.meta.environment, group,
                                file_digest(path, cache.root), ds.map, ds.map_resolution_m, seq.pose_gt is not None))
+    return out
+
+
+def _head(seq: Sequence, path: Path, n: int, cache: Cache) -> Path:
+    """The first ``n`` frames of a sequence, stored once in the cache."""
+    key = key_of("head", STAGE_VERSIONS["dataset"], file_digest(path, cache.root), n)
+    out = cache.root / "datasets" / f"head-{key[:16]}" / path.name
+    if not store.is_sequence_dir(out):
+        store.save(seq.frames(0, n), out)
     return out
 
 

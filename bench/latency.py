@@ -4,7 +4,8 @@ Measured here on this machine's CPU, one thread and all threads, in one process:
 RaGNNarok's GNN on a typical graph (our numpy fast path and torch_geometric's SAGEConv),
 RaGNNarok's whole front end per frame, RadCloud's U-Net on its (40, 64, 48) input (model
 forward only, and with the input encoding). Inference time does not depend on the weights.
-RadarHD's network is not built yet (issue 5), so its row is missing, not estimated.
+RadarHD's UNet1 on its (41, 256, 64) input (forward only, and with the encoding of the
+new frame's cube; the 40 older images are kept from earlier frames).
 """
 
 from __future__ import annotations
@@ -28,9 +29,10 @@ def _time(fn, n: int, warm: int = 3) -> np.ndarray:
     return 1e3 * np.array(out)
 
 
-def measure(frames: int = 200, radcloud_runs: int = 30) -> list[dict]:
-    from ragnnarok.adc.render import RADCLOUD, render_cube
+def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -> list[dict]:
+    from ragnnarok.adc.render import RADARHD, RADCLOUD, render_cube
     from ragnnarok.models.gnn import DenseGNN, RaGNNarokGNN, pyg_forward, pyg_layers
+    from ragnnarok.models.radarhd import RadarHDUNet, encode_frame
     from ragnnarok.models.radcloud import RadCloudUNet, encode_cube
     from ragnnarok.pipeline.graph import edge_index_from_matrix, neighbor_matrix
 
@@ -46,6 +48,9 @@ def measure(frames: int = 200, radcloud_runs: int = 30) -> list[dict]:
                              rng.normal(0, 10, (160, 2)), np.zeros((160, 2))])
     cube = render_cube(paths, RADCLOUD, rng)
     xin = torch.from_numpy(np.ascontiguousarray(encode_cube(cube).transpose(2, 0, 1)[None]))
+    hd = RadarHDUNet().eval()
+    hd_cube = render_cube(paths, RADARHD, rng)
+    hd_hist = np.stack([encode_frame(hd_cube, RADARHD.range_res_m)] * 41).astype(np.float32)
     rows = []
     for threads in (1, torch.get_num_threads()):
         torch.set_num_threads(threads)
@@ -66,20 +71,31 @@ def measure(frames: int = 200, radcloud_runs: int = 30) -> list[dict]:
             with torch.no_grad():
                 unet(t)
 
+        def hd_model():
+            with torch.no_grad():
+                hd(torch.from_numpy(hd_hist[None] / 255.0))
+
+        def hd_full():
+            hd_hist[-1] = encode_frame(hd_cube, RADARHD.range_res_m)
+            with torch.no_grad():
+                hd(torch.from_numpy(hd_hist[None] / 255.0))
+
         for name, fn, n in (("RaGNNarok GNN + graph (numpy fast path)", gnn_np, frames),
                             ("RaGNNarok GNN + graph (torch_geometric)", gnn_pyg, frames),
                             ("RadCloud U-Net forward", rc_model, radcloud_runs),
-                            ("RadCloud encoding + U-Net", rc_full, radcloud_runs)):
-            t = _time(fn, n)
+                            ("RadCloud encoding + U-Net", rc_full, radcloud_runs),
+                            ("RadarHD UNet1 forward", hd_model, radarhd_runs),
+                            ("RadarHD encoding + UNet1", hd_full, radarhd_runs)):
+            t = _time(fn, n, warm=1 if n < 10 else 3)
             rows.append({"model": name, "threads": threads, "median_ms": float(np.median(t)),
                          "p90_ms": float(np.percentile(t, 90))})
     return rows
 
 
-def report(rows: list[dict]) -> str:
+def report(rows: list[dict], command: str = ".venv/bin/ragnnarok bench-latency") -> str:
     lines = ["# Inference time (the paper's Table I), measured on this machine's CPU", "",
-             "Command: `.venv/bin/ragnnarok bench-latency`. One process, one run; median and 90th percentile "
-             "per frame. RadarHD: network not built yet, no row.", "",
+             f"Command: `{command}`. One process, one run; median and 90th percentile "
+             "per frame.", "",
              "| model | threads | median ms | p90 ms | ratio to RaGNNarok (numpy), same threads |", "|---|---|---|---|---|"]
     for r in rows:
         base = next(x for x in rows if x["threads"] == r["threads"] and x["model"].endswith("(numpy fast path)"))

@@ -43,3 +43,4 @@ latency:
   enabled: true
   frames: 200
   radcloud_runs: 30
+  radarhd_runs: 5

@@ -40,3 +40,4 @@ latency:
   enabled: true
   frames: 200
   radcloud_runs: 10
+  radarhd_runs: 3

@@ -223,10 +223,10 @@ def latency_table(cfg: MatrixConfig, cache: Cache, out: Path) -> list[str]:
                  cfg.latency.model_dump())
     got = cache.get_json("latency", key)
     if got is None:
-        got = {"rows": measure(cfg.latency.frames, cfg.latency.radcloud_runs)}
+        got = {"rows": measure(cfg.latency.frames, cfg.latency.radcloud_runs, cfg.latency.radarhd_runs)}
         cache.put_json("latency", key, got)
     rows = got["rows"]
-    text = report(rows)
+    text = report(rows, f"ragnnarok bench {cfg.name} (latency stage)")
     atomic_write_text(out / "table1.md", text + "\n")
     atomic_write_text(out / "table1.csv", pd.DataFrame(rows).to_csv(index=False))
     tex = ["\\begin{tabular}{lrrr}", "\\hline", "Model & Threads & Median ms & p90 ms \\\\", "\\hline"]

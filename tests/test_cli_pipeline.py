@@ -21,7 +21,7 @@ def test_train_writes_checkpoint_log_and_config(tiny_dataset, tmp_path):
     load_checkpoint(out / "model.pth")
     cfg = (out / "train_config.yaml").read_text()
     assert "ragnnarok train --dataset" in cfg and "label_agreement_with_truth" in cfg
-    res = CliRunner().invoke(app, ["train", "--dataset", str(tiny_dataset), "--out", str(out), "--model", "radarhd"])
+    res = CliRunner().invoke(app, ["train", "--dataset", str(tiny_dataset), "--out", str(out), "--model", "resnet"])
     assert res.exit_code != 0 and "allowed" in res.output
 
 

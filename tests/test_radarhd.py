@@ -55,3 +55,44 @@ def test_write_dataset_from_a_sequence(small_sequence, tmp_path):
     assert radar.max() == 255 and lidar.max() == 255  # a scene, and walls in the lidar label
     with pytest.raises(DataError, match="propagation paths"):
         write_dataset(small_sequence, tmp_path / "x", radar="rear")
+
+
+def test_unet1_parameter_count_shape_and_bad_input():
+    import torch
+
+    from ragnnarok.models.radarhd import RadarHDUNet, to_image
+
+    m = RadarHDUNet().eval()
+    assert sum(p.numel() for p in m.parameters()) == 17_511_617  # RadarHD's published count
+    torch.manual_seed(0)
+    with torch.no_grad():
+        y = m(torch.rand(1, 41, 256, 64))
+    assert y.shape == (1, 1, 256, 512)
+    img = to_image(y[0, 0])
+    assert img.shape == (256, 512) and img.dtype == np.uint8
+    with pytest.raises(ValueError, match=r"expected \(B, 41, H, W\).*got \(1, 40, 256, 64\)"):
+        m(torch.zeros(1, 40, 256, 64))
+
+
+def test_radarhd_frontend_and_training(small_sequence, tmp_path):
+    import torch
+
+    from ragnnarok.frontends import create_frontend, run_frontend
+    from ragnnarok.models.radcloud import RadCloudUNet
+    from ragnnarok.models.train_radarhd import RadarHDTrainConfig, train
+
+    short = small_sequence.frames(0, 44)
+    summary = train([short], [short], tmp_path / "hd", RadarHDTrainConfig(epochs=1, stride=40, budget_s=60),
+                    progress=False)
+    assert summary["train_samples"] == 1 and summary["epochs_run"] == 1 and not summary["plateaued"]
+    assert "NOT plateaued" in summary["budget_note"]
+    assert (tmp_path / "hd" / "training_log.csv").read_text().startswith("epoch,samples_seen,train_loss,val_loss")
+    fe = create_frontend("radarhd", {"checkpoint": str(tmp_path / "hd" / "model.pth"), "threshold": 128})
+    run = run_frontend(fe, short.frames(0, 2))
+    assert run.clouds.n_frames == 2
+    pts = run.clouds.values
+    if len(pts):  # the front radar's image spans +/-90 deg about its boresight, 10.8 m
+        assert (np.hypot(pts[:, 0] - 0.147, pts[:, 1]) <= 10.8 + 1e-3).all() and (pts[:, 0] >= 0.147 - 1e-3).all()
+    torch.save(RadCloudUNet().state_dict(), tmp_path / "rc.pth")
+    with pytest.raises(ValueError, match="another architecture than RadarHDUNet"):
+        create_frontend("radarhd", {"checkpoint": str(tmp_path / "rc.pth")})

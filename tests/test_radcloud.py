@@ -86,7 +86,8 @@ def test_radcloud_frontend_runs_and_rejects_bad_input(small_sequence, tmp_path):
 def test_latency_report_format():
     from bench.latency import measure, report
 
-    rows = measure(frames=5, radcloud_runs=2)
+    rows = measure(frames=5, radcloud_runs=2, radarhd_runs=1)
     text = report(rows)
     assert "RadCloud U-Net forward" in text and "RaGNNarok GNN" in text and "no GPU column" in text
+    assert "RadarHD UNet1 forward" in text and "RadarHD encoding + UNet1" in text
     assert all(r["median_ms"] > 0 for r in rows)

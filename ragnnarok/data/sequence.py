@@ -18,6 +18,8 @@ base frame; ground truth ``T_world_base = (x, y, yaw)``; people
 
 from __future__ import annotations
 
+import dataclasses
+
 import enum
 import logging
 from dataclasses import asdict, dataclass, field
@@ -81,6 +83,11 @@ class Ragged:
         if not 0 <= i < self.n_frames:
             raise IndexError(f"frame {i} out of range for {self.n_frames} frames")
         return self.values[self.offsets[i]:self.offsets[i + 1]]
+
+    def slice(self, start: int, stop: int) -> "Ragged":
+        """Frames ``start`` to ``stop - 1`` as a new Ragged (offsets rebased to 0)."""
+        a, b = int(self.offsets[start]), int(self.offsets[stop])
+        return Ragged(self.values[a:b], (self.offsets[start:stop + 1] - a).astype(np.int64))
 
     def counts(self) -> NDArray[np.int64]:
         return np.diff(self.offsets)
@@ -238,6 +245,27 @@ class Sequence:
 
     def __getitem__(self, i: int) -> Frame:
         return self.frame(i)
+
+    def frames(self, start: int, stop: int) -> "Sequence":
+        """Frames ``start`` to ``stop - 1`` as a new sequence (same metadata; every stream sliced)."""
+        stop = min(stop, self.n_frames)
+        if not 0 <= start < stop:
+            raise IndexError(f"{self.meta.name}: frames [{start}, {stop}) out of range for {self.n_frames} frames")
+
+        def rows(a: NDArray[Any] | None) -> NDArray[Any] | None:
+            return None if a is None else np.asarray(a[start:stop])
+
+        radars = {}
+        for name, r in self.radars.items():
+            a, b = int(r.detections.offsets[start]), int(r.detections.offsets[stop])
+            radars[name] = dataclasses.replace(
+                r, detections=r.detections.slice(start, stop),
+                labels=None if r.labels is None else np.asarray(r.labels[a:b]),
+                bounces=None if r.bounces is None else np.asarray(r.bounces[a:b]),
+                paths=None if r.paths is None else r.paths.slice(start, stop))
+        return Sequence(self.meta, np.asarray(self.t[start:stop]), rows(self.odom), self.imu.slice(start, stop),
+                        self.lidar.slice(start, stop), radars, rows(self.pose_gt),
+                        None if self.people is None else self.people.slice(start, stop), rows(self.odom_pose))
 
     def path_length_m(self) -> float:
         """Ground-truth distance travelled (m); 0 without ground truth."""

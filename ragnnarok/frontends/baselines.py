@@ -1,16 +1,21 @@
-"""Deep-learning baseline front ends. ``radcloud``: the front radar's propagation paths are
-rendered into a RadCloud raw cube, encoded, segmented by the U-Net and decoded into points
-(front radar only, as the original work). Needs simulated data with stored paths."""
+"""Deep-learning baseline front ends (front radar only, as the original works; they need
+simulated data with stored propagation paths, from which raw ADC cubes are rendered).
+
+``radcloud``: a RadCloud raw cube, encoded, segmented by the U-Net, decoded into points.
+``radarhd``: a RadarHD raw cube per frame, encoded to an 8-bit polar image; the current image
+and the 40 before it (the first repeated at a sequence start) go through UNet1; its output
+image is thresholded (RadarHD's own evaluation: value >= 2) and decoded into points."""
 
 from __future__ import annotations
 
+from collections import deque
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from ragnnarok.adc.render import RADCLOUD, render_cube
+from ragnnarok.adc.render import RADARHD, RADCLOUD, render_cube
 from ragnnarok.data.sequence import Frame, SequenceMeta
 from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
 from ragnnarok.frontends.registry import register_frontend
@@ -19,8 +24,24 @@ from ragnnarok.models.checkpoint import load_into
 from ragnnarok.models.radcloud import RadCloudUNet, decode, encode_cube
 
 
+def _shipped(folder: str) -> Path:
+    return Path(str(resources.files("ragnnarok.models") / "checkpoints" / folder / "model.pth"))
+
+
 def default_radcloud_checkpoint() -> Path:
-    return Path(str(resources.files("ragnnarok.models") / "checkpoints" / "radcloud_sim_paper" / "model.pth"))
+    return _shipped("radcloud_sim_paper")
+
+
+def default_radarhd_checkpoint() -> Path:
+    return _shipped("radarhd_sim_paper")
+
+
+def _paths(frame: Frame, radar: str, who: str):
+    r = frame.radars.get(radar)
+    if r is None or r.paths is None:
+        raise ValueError(f"frame {frame.index}: {who} needs the '{radar}' radar's propagation paths "
+                         "(simulated data) to render raw ADC cubes")
+    return r
 
 
 class RadCloudConfig(FrontEndConfig):
@@ -47,12 +68,50 @@ class RadCloudFrontEnd:
         self.rng = np.random.default_rng([self.cfg.seed, meta.trial, meta.seed or 0])
 
     def process(self, frame: Frame) -> FrontEndOutput:
-        r = frame.radars.get(self.cfg.radar)
-        if r is None or r.paths is None:
-            raise ValueError(f"frame {frame.index}: radcloud needs the '{self.cfg.radar}' radar's propagation "
-                             "paths (simulated data) to render raw ADC cubes")
+        r = _paths(frame, self.cfg.radar, "radcloud")
         x = encode_cube(render_cube(r.paths, RADCLOUD, self.rng)).transpose(2, 0, 1)[None]
         with torch.no_grad():
             logits = self.model(torch.from_numpy(np.ascontiguousarray(x)))[0, 0].numpy()
         pts = decode(logits, self.cfg.threshold)
+        return FrontEndOutput(transform_points(r.T_base_radar, pts).astype(np.float32))
+
+
+class RadarHDConfig(FrontEndConfig):
+    checkpoint: str | None = None
+    threshold: int = 2  # on the uint8 output image (RadarHD's evaluation uses 2)
+    radar: str = "front"
+    seed: int = 0
+
+
+@register_frontend("radarhd", RadarHDConfig)
+class RadarHDFrontEnd:
+    name = "radarhd"
+
+    def __init__(self, cfg: RadarHDConfig) -> None:
+        from ragnnarok.models.radarhd import HISTORY, RadarHDUNet
+
+        self.cfg = cfg
+        self.checkpoint_path = Path(cfg.checkpoint) if cfg.checkpoint else default_radarhd_checkpoint()
+        self.model = load_into(RadarHDUNet(), self.checkpoint_path)
+        self.history: deque = deque(maxlen=HISTORY + 1)
+        self.rng = np.random.default_rng(cfg.seed)
+
+    def artifact_paths(self) -> list[Path]:
+        return [self.checkpoint_path]
+
+    def reset(self, meta: SequenceMeta) -> None:
+        self.history.clear()
+        self.rng = np.random.default_rng([self.cfg.seed, meta.trial, meta.seed or 0])
+
+    def process(self, frame: Frame) -> FrontEndOutput:
+        from ragnnarok.models.radarhd import decode as decode_hd
+        from ragnnarok.models.radarhd import encode_frame, to_image
+
+        r = _paths(frame, self.cfg.radar, "radarhd")
+        self.history.append(encode_frame(render_cube(r.paths, RADARHD, self.rng), RADARHD.range_res_m))
+        frames = [self.history[0]] * (self.history.maxlen - len(self.history)) + list(self.history)
+        x = torch.from_numpy(np.stack(frames).astype(np.float32)[None] / 255.0)
+        with torch.no_grad():
+            img = to_image(self.model(x)[0, 0])
+        pts = decode_hd(img, self.cfg.threshold)
         return FrontEndOutput(transform_points(r.T_base_radar, pts).astype(np.float32))

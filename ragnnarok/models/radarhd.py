@@ -129,3 +129,79 @@ def write_dataset(seq, root: str | Path, radar: str = "front", seed: int = 0, st
         img = encode_frame(render_cube(r.paths[i], RADARHD, rng), RADARHD.range_res_m)
         write_pair(root, seq.meta.name, k, img, encode_lidar(transform_points(T, seq.lidar[i])))
     return root
+
+
+# ------------------------------------------------------------------------------------ the network
+#
+# UNet1: the Pytorch-UNet layout RadarHD builds on (biased 3x3 convs + BatchNorm + ReLU, max-pool
+# down, bilinear up with the skip concatenated, mid channels = in // 2), four levels at 256 x 64,
+# then three azimuth x2 stages (bilinear upsampling along azimuth + a 64 -> 64 double conv) to
+# 256 x 512, and a 1 x 1 output conv. This layout gives exactly the published 17,511,617
+# parameters (tested); the original code was not consulted (no licence), so the order of layers
+# inside each block is the standard one, inferred from that count.
+
+import torch  # noqa: E402  (the encodings above need numpy only)
+from torch import nn  # noqa: E402
+
+
+class _DoubleConv(nn.Sequential):
+    def __init__(self, cin: int, cout: int, mid: int | None = None) -> None:
+        mid = mid or cout
+        super().__init__(nn.Conv2d(cin, mid, 3, padding=1), nn.BatchNorm2d(mid), nn.ReLU(inplace=True),
+                         nn.Conv2d(mid, cout, 3, padding=1), nn.BatchNorm2d(cout), nn.ReLU(inplace=True))
+
+
+class _Up(nn.Module):
+    def __init__(self, cin: int, cout: int) -> None:
+        super().__init__()
+        self.conv = _DoubleConv(cin, cout, cin // 2)
+
+    def forward(self, x: torch.Tensor, skip: torch.Tensor) -> torch.Tensor:
+        x = nn.functional.interpolate(x, size=skip.shape[2:], mode="bilinear", align_corners=True)
+        return self.conv(torch.cat([skip, x], 1))
+
+
+class _AzimuthUp(nn.Module):
+    """x2 along azimuth (the last axis), then a double conv."""
+
+    def __init__(self, ch: int = 64) -> None:
+        super().__init__()
+        self.conv = _DoubleConv(ch, ch)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.conv(nn.functional.interpolate(x, scale_factor=(1, 2), mode="bilinear", align_corners=True))
+
+
+class RadarHDUNet(nn.Module):
+    """``(B, 41, 256, 64)`` polar radar history -> logits ``(B, 1, 256, 512)``; 17,511,617 parameters."""
+
+    def __init__(self, in_ch: int = HISTORY + 1) -> None:
+        super().__init__()
+        self.inc = _DoubleConv(in_ch, 64)
+        self.downs = nn.ModuleList([_DoubleConv(a, b) for a, b in ((64, 128), (128, 256), (256, 512), (512, 512))])
+        self.ups = nn.ModuleList([_Up(a, b) for a, b in ((1024, 256), (512, 128), (256, 64), (128, 64))])
+        self.az_ups = nn.ModuleList([_AzimuthUp(64) for _ in range(3)])
+        self.outc = nn.Conv2d(64, 1, 1)
+        self.pool = nn.MaxPool2d(2)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        cin = self.inc[0].in_channels
+        if x.ndim != 4 or x.shape[1] != cin or x.shape[2] % 16 or x.shape[3] % 16:
+            raise ValueError(f"expected (B, {cin}, H, W) with H, W divisible by 16 (RadarHD: (B, {cin}, "
+                             f"{N_R}, {N_AZ})), got {tuple(x.shape)}")
+        skips = [self.inc(x)]
+        for d in self.downs:
+            skips.append(d(self.pool(skips[-1])))
+        y = skips.pop()
+        for up in self.ups:
+            y = up(y, skips.pop())
+        for az in self.az_ups:
+            y = az(y)
+        return self.outc(y)
+
+
+def to_image(logits: torch.Tensor | NDArray[np.floating]) -> NDArray[np.uint8]:
+    """The model's output as RadarHD stores it: ``uint8(255 * sigmoid(logits))``, ``(256, 512)``."""
+    z = np.asarray(logits.detach().numpy() if isinstance(logits, torch.Tensor) else logits, np.float64)
+    z = z.reshape(z.shape[-2:])
+    return np.round(255.0 / (1.0 + np.exp(-z))).astype(np.uint8)

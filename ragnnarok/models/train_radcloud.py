@@ -10,21 +10,18 @@ plateaued (no improvement over the last ``patience`` epochs) or not.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-import torch
-from tqdm import tqdm
 
 from ragnnarok.adc.render import RADCLOUD, render_cube
-from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text
+from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.data.sequence import Sequence
 from ragnnarok.geometry import invert, transform_points
+from ragnnarok.models.image_training import dice_bce, fit
 from ragnnarok.models.radcloud import RadCloudUNet, encode_cube, encode_lidar
 
 
@@ -54,58 +51,17 @@ def build_samples(seqs: list[Sequence], stride: int, seed: int = 0) -> tuple[np.
     return np.stack(xs).astype(np.float32), np.stack(ys).astype(np.float32)
 
 
-def _loss(logits: torch.Tensor, y: torch.Tensor, dice_w: float) -> torch.Tensor:
-    bce = torch.nn.functional.binary_cross_entropy_with_logits(logits, y)
-    p = torch.sigmoid(logits)
-    dice = 1 - (2 * (p * y).sum() + 1) / (p.sum() + y.sum() + 1)
-    return bce + dice_w * dice
-
-
 def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
           cfg: RadCloudTrainConfig = RadCloudTrainConfig(), progress: bool = True) -> dict:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    torch.manual_seed(cfg.seed)
-    rng = np.random.default_rng(cfg.seed)
     t0 = time.perf_counter()
     Xtr, Ytr = build_samples(train_seqs, cfg.stride, cfg.seed)
     Xva, Yva = build_samples(val_seqs, cfg.stride, cfg.seed + 1)
-    model = RadCloudUNet()
-    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-    log, best, best_epoch = [], np.inf, 0
-    for epoch in tqdm(range(1, cfg.epochs + 1), desc="train radcloud", disable=not progress):
-        model.train()
-        order = rng.permutation(len(Xtr))
-        tl = 0.0
-        for s in range(0, len(order), cfg.batch):
-            b = order[s:s + cfg.batch]
-            opt.zero_grad()
-            loss = _loss(model(torch.from_numpy(Xtr[b])), torch.from_numpy(Ytr[b]), cfg.dice_weight)
-            loss.backward()
-            opt.step()
-            tl += float(loss.detach()) * len(b)
-        model.eval()
-        with torch.no_grad():
-            vl = sum(float(_loss(model(torch.from_numpy(Xva[s:s + 32])), torch.from_numpy(Yva[s:s + 32]),
-                                 cfg.dice_weight)) * len(Xva[s:s + 32]) for s in range(0, len(Xva), 32)) / len(Xva)
-        log.append({"epoch": epoch, "train_loss": tl / len(Xtr), "val_loss": vl, "wall_s": time.perf_counter() - t0})
-        if vl < best:
-            best, best_epoch = vl, epoch
-            buf = io.BytesIO()
-            torch.save(model.state_dict(), buf)
-            atomic_write_bytes(out / "model.pth", buf.getvalue())
-        with open(out / "training_log.csv", "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(log[0]))
-            w.writeheader()
-            w.writerows(log)
-        if time.perf_counter() - t0 > cfg.budget_s:
-            break
-    plateau = len(log) > cfg.patience and best_epoch <= len(log) - cfg.patience
-    summary = {"config": asdict(cfg), "train_samples": len(Xtr), "val_samples": len(Xva), "epochs_run": len(log),
-               "best_epoch": best_epoch, "best_val_loss": best, "wall_s": time.perf_counter() - t0,
-               "plateaued": bool(plateau),
-               "budget_note": ("validation loss had plateaued" if plateau else
-                               "validation loss had NOT plateaued when the budget ran out: an under-trained baseline"),
+    facts = fit(RadCloudUNet(), (Xtr, Ytr), (Xva, Yva), dice_bce(1.0, cfg.dice_weight), out, epochs=cfg.epochs,
+                batch=cfg.batch, lr=cfg.lr, budget_s=cfg.budget_s, patience=cfg.patience, seed=cfg.seed,
+                desc="train radcloud", progress=progress, t0=t0)
+    summary = {"config": asdict(cfg), "train_samples": len(Xtr), "val_samples": len(Xva), **facts,
                "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
     return summary

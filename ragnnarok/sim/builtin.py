@@ -60,12 +60,15 @@ def make_preset(name: str, seed: int = 0) -> Preset:
     """
     specs: list[TrialSpec] = []
     if name == "quick":
-        plan = [("env1_office", [300], "test"), ("env2_basement", [300, 300], None), ("env3_hall", [300], "test")]
-        desc = "quick: env1 1x300, env2 2x300 (train, val), env3 1x300 frames"
-        for env, lengths, split in plan:
-            for i, n in enumerate(lengths):
-                sp = split or ("train" if i < len(lengths) - 1 else "val")
-                specs.append(TrialSpec(env, i, n, trial_seed(seed, env, i), 2, sp))
+        # trial indices as in the paper preset's splits (env2: 0 is a training trial, 3 the validation
+        # trial), so no quick trial shares its seed (furniture layout, route) with a trial the shipped
+        # models were trained on and then evaluated as "seen"
+        plan = [("env1_office", [(0, "test")]), ("env2_basement", [(0, "train"), (3, "val")]),
+                ("env3_hall", [(0, "test")])]
+        desc = "quick: env1 1x300, env2 2x300 (train t00, val t03), env3 1x300 frames"
+        for env, trials in plan:
+            for i, sp in trials:
+                specs.append(TrialSpec(env, i, 300, trial_seed(seed, env, i), 2, sp))
     elif name == "paper":
         env1 = _split_frames(24360, 14)
         env3 = _split_frames(50440 - 24360, 15)

@@ -1,0 +1,80 @@
+"""Training RadarHD's UNet1 on the simulated training environment within a CPU budget.
+
+Samples: every ``stride``-th frame of the training environment's 'train' trials (from frame
+40 on, so each has its full 40-frame history; shorter trials start earlier, padded), validation on its 'val' trial. Inputs: the
+front radar's rendered RadarHD cubes encoded as 8-bit polar images, the current one and the 40
+before it ``(41, 256, 64)``; labels: the lidar scan of the same frame as a ``(256, 512)`` polar
+image in the radar frame. RadarHD's loss (0.9 BCE + 0.1 Dice) and optimiser (Adam 1e-4,
+weight decay 5e-4, batch 6). Its published model trained 120 epochs on a GPU; on this CPU the
+budget allows a fraction of one epoch, and the summary says so.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from ragnnarok.adc.render import RADARHD, render_cube
+from ragnnarok.data.atomic import atomic_write_text
+from ragnnarok.data.sequence import Sequence
+from ragnnarok.geometry import invert, transform_points
+from ragnnarok.models.image_training import dice_bce, fit
+from ragnnarok.models.radarhd import HISTORY, RadarHDUNet, encode_frame, encode_lidar, stack_history
+
+
+@dataclass
+class RadarHDTrainConfig:
+    epochs: int = 120
+    batch: int = 6
+    lr: float = 1e-4
+    weight_decay: float = 5e-4
+    bce_weight: float = 0.9
+    dice_weight: float = 0.1
+    stride: int = 20
+    budget_s: float = 900.0  # training wall time, after the samples are built
+    patience: int = 2
+    seed: int = 0
+
+
+def build_samples(seqs: list[Sequence], stride: int, seed: int = 0, progress: bool = True
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """uint8 inputs ``(S, 41, 256, 64)`` and uint8 labels ``(S, 1, 256, 512)`` (0/255)."""
+    rng = np.random.default_rng(seed)
+    xs, ys = [], []
+    for s in seqs:
+        r = s.radars["front"]
+        if r.paths is None:
+            raise ValueError(f"{s.meta.name}: RadarHD training needs the front radar's propagation paths")
+        T = invert(r.T_base_radar)
+        picks = list(range(min(HISTORY, s.n_frames - 1), s.n_frames, stride))  # full history where possible
+        if not picks:
+            continue
+        frames = [encode_frame(render_cube(r.paths[i], RADARHD, rng), RADARHD.range_res_m)
+                  for i in tqdm(range(picks[-1] + 1), desc=f"render {s.meta.name}", disable=not progress, leave=False)]
+        for i in picks:
+            xs.append(stack_history(frames, i))
+            ys.append(encode_lidar(transform_points(T, s.lidar[i]))[None])
+    return np.stack(xs), np.stack(ys)
+
+
+def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
+          cfg: RadarHDTrainConfig = RadarHDTrainConfig(), progress: bool = True) -> dict:
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    t_build = time.perf_counter()
+    Xtr, Ytr = build_samples(train_seqs, cfg.stride, cfg.seed, progress)
+    Xva, Yva = build_samples(val_seqs, cfg.stride * 2, cfg.seed + 1, progress)
+    build_s = time.perf_counter() - t_build
+    facts = fit(RadarHDUNet(), (Xtr, Ytr), (Xva, Yva), dice_bce(cfg.bce_weight, cfg.dice_weight), out,
+                epochs=cfg.epochs, batch=cfg.batch, lr=cfg.lr, weight_decay=cfg.weight_decay, budget_s=cfg.budget_s,
+                patience=cfg.patience, seed=cfg.seed, scale=1 / 255, y_scale=1 / 255, desc="train radarhd",
+                progress=progress)
+    summary = {"config": asdict(cfg), "train_samples": len(Xtr), "val_samples": len(Xva), "sample_build_s": build_s,
+               **facts, "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
+    return summary

@@ -1,0 +1,374 @@
+name: paper
+description: 'The paper''s tables on the simulator''s `paper` preset (seed 0). Seen
+  = env2_basement''s validation trial; unseen = the 29 test trials of env1_office
+  and env3_hall. RadCloud is not in this matrix: its U-Net costs about 50 ms per frame
+  on this CPU (about 45 min for the test frames alone); it is in the quick matrix.'
+seed: 0
+data_root: data
+cache_dir: cache
+maps_dir: maps
+results_dir: results
+datasets:
+- name: paper
+  kind: preset
+  preset: paper
+  path: null
+  seed: 0
+  groups:
+    val: seen
+    test: unseen
+  group: real
+  calibration: null
+  odometry_drift: null
+  map: reference
+  map_resolution_m: 0.05
+  frontends: null
+  backends: null
+  optional: false
+frontends:
+- name: naive
+  label: null
+  params: {}
+  sweep: {}
+  optional: false
+- name: ragnnarok_velocity
+  label: null
+  params: {}
+  sweep: {}
+  optional: false
+- name: ragnnarok_grid
+  label: null
+  params: {}
+  sweep: {}
+  optional: false
+- name: ragnnarok
+  label: null
+  params: {}
+  sweep: {}
+  optional: false
+- name: ragnnarok
+  label: ragnnarok[authors_final]
+  params:
+    checkpoint: ../shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth
+  sweep: {}
+  optional: true
+- name: ragnnarok
+  label: ragnnarok[authors_paper_era]
+  params:
+    checkpoint: ../shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth
+  sweep: {}
+  optional: true
+- name: lidar
+  label: null
+  params: {}
+  sweep: {}
+  optional: false
+backends:
+- kind: ekf
+  label: null
+  params:
+    icp:
+      engine: p2p
+  sweep: {}
+  sequences: null
+- kind: ekf
+  label: null
+  params:
+    icp:
+      engine: kiss
+  sweep: {}
+  sequences: null
+- kind: dead_reckoning
+  label: null
+  params: {}
+  sweep: {}
+  sequences: null
+- kind: slam
+  label: null
+  params:
+    keyframe_dist_m: 0.3
+    submap_keyframes: 10
+    loop_min_gap: 60
+  sweep: {}
+  sequences:
+  - env1_office_t00
+- kind: mapping
+  label: null
+  params: {}
+  sweep: {}
+  sequences:
+  - env1_office_t00
+latency:
+  enabled: true
+  frames: 200
+  radcloud_runs: 30
+figures: true
+expanded:
+  frontends:
+  - label: naive
+    name: naive
+    params: {}
+    optional: false
+  - label: ragnnarok_velocity
+    name: ragnnarok_velocity
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: velocity
+      grid_threshold: 0.5
+      output_points: detections
+    optional: false
+  - label: ragnnarok_grid
+    name: ragnnarok_grid
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: grid
+      grid_threshold: 0.5
+      output_points: detections
+    optional: false
+  - label: ragnnarok
+    name: ragnnarok
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: gnn
+      grid_threshold: 0.5
+      output_points: detections
+    optional: false
+  - label: ragnnarok[authors_final]
+    name: ragnnarok
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: ../shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth
+      engine: numpy
+      stage: gnn
+      grid_threshold: 0.5
+      output_points: detections
+    optional: true
+  - label: ragnnarok[authors_paper_era]
+    name: ragnnarok
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: ../shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth
+      engine: numpy
+      stage: gnn
+      grid_threshold: 0.5
+      output_points: detections
+    optional: true
+  - label: lidar
+    name: lidar
+    params: {}
+    optional: false
+  backends:
+  - label: ekf[p2p]
+    kind: ekf
+    sequences: null
+    config:
+      icp:
+        engine: p2p
+        max_correspondence_m: 0.5
+        trim_ratio: 0.85
+        min_pairs: 7
+        max_iterations: 5
+        convergence_m: 0.001
+        convergence_rad: 0.0001
+        kiss_voxel_m: 0.1
+        nn: kdtree
+        nn_grid_m: 0.025
+      q_diag_per_s:
+      - 0.001
+      - 0.001
+      - 0.005
+      - 1.0e-05
+      - 1.0e-05
+      q_motion:
+      - 0.0
+      - 0.0
+      r_sigma:
+      - 0.5
+      - 0.5
+      - 0.25
+      gate_probability: 0.95
+      init_sigma:
+      - 0.05
+      - 0.05
+      - 0.02
+      init_perturbation:
+      - 0.0
+      - 0.0
+      - 0.0
+      lost_after_s: 5.0
+      yaw_rate_source: gyro
+      motion_model: velocity
+  - label: ekf[kiss]
+    kind: ekf
+    sequences: null
+    config:
+      icp:
+        engine: kiss
+        max_correspondence_m: 0.5
+        trim_ratio: 0.85
+        min_pairs: 7
+        max_iterations: 5
+        convergence_m: 0.001
+        convergence_rad: 0.0001
+        kiss_voxel_m: 0.1
+        nn: kdtree
+        nn_grid_m: 0.025
+      q_diag_per_s:
+      - 0.001
+      - 0.001
+      - 0.005
+      - 1.0e-05
+      - 1.0e-05
+      q_motion:
+      - 0.0
+      - 0.0
+      r_sigma:
+      - 0.5
+      - 0.5
+      - 0.25
+      gate_probability: 0.95
+      init_sigma:
+      - 0.05
+      - 0.05
+      - 0.02
+      init_perturbation:
+      - 0.0
+      - 0.0
+      - 0.0
+      lost_after_s: 5.0
+      yaw_rate_source: gyro
+      motion_model: velocity
+  - label: dead_reckoning
+    kind: dead_reckoning
+    sequences: null
+    config:
+      yaw_rate_source: gyro
+      source: integrate
+  - label: slam[isam2]
+    kind: slam
+    sequences:
+    - env1_office_t00
+    config:
+      keyframe_dist_m: 0.3
+      keyframe_rot_rad: 0.35
+      odom_sigma_base:
+      - 0.02
+      - 0.02
+      - 0.01
+      odom_sigma_per_m:
+      - 0.05
+      - 0.05
+      - 0.03
+      scan_icp:
+        engine: p2p
+        max_correspondence_m: 0.3
+        trim_ratio: 0.9
+        min_pairs: 20
+        max_iterations: 30
+        convergence_m: 0.001
+        convergence_rad: 0.0001
+        kiss_voxel_m: 0.1
+        nn: kdtree
+        nn_grid_m: 0.025
+      scan_sigma:
+      - 0.03
+      - 0.03
+      - 0.01
+      scan_min_fitness: 0.5
+      submap_keyframes: 10
+      loop_radius_m: 3.0
+      loop_min_gap: 60
+      loop_icp:
+        engine: p2p
+        max_correspondence_m: 0.4
+        trim_ratio: 0.9
+        min_pairs: 30
+        max_iterations: 40
+        convergence_m: 0.001
+        convergence_rad: 0.0001
+        kiss_voxel_m: 0.1
+        nn: kdtree
+        nn_grid_m: 0.025
+      loop_min_fitness: 0.6
+      loop_max_rmse_m: 0.12
+      loop_sigma:
+      - 0.05
+      - 0.05
+      - 0.02
+      loop_drift_per_sqrt_m:
+      - 0.1
+      - 0.1
+      - 0.05
+      loop_chi2_p: 0.999
+      loop_every: 1
+      robust: huber
+      mode: isam2
+  - label: mapping
+    kind: mapping
+    sequences:
+    - env1_office_t00
+    config:
+      resolution: 0.1
+      max_range_m: 10.0
+      tolerance_m: 0.2
