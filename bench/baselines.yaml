@@ -1,18 +1,20 @@
-# The deep-learning baselines beside RaGNNarok on the quick preset's first 100 frames per
-# evaluated trial (RadarHD's UNet1 costs about 2.4 s per frame on this CPU). RadCloud and
-# RadarHD weights are not in git (31 MB / 70 MB): train them first (README, "Baselines");
-# where they are absent their rows are skipped with a note.
+# The deep-learning baselines beside Naive and RaGNNarok on the paper preset's evaluated trials,
+# first 100 frames of each (30 trials, 3,000 frames): RadarHD's UNet1 costs about 0.65 s per
+# frame on this CPU, so the whole test set (50,440 frames) would take about 9 hours.
+# RadCloud and RadarHD weights are not in git (31 MB / 70 MB): train them first (README); where
+# they are absent their rows are skipped with a note.
 name: baselines
 description: >-
-  Naive, RaGNNarok, RadCloud and RadarHD on the simulator's `quick` preset, first 100 frames of
-  each evaluated trial (seen: env2_basement t03; unseen: env1_office t00, env3_hall t00), EKF + ICP
-  and dead reckoning. Both baselines were trained on env2_basement only, within a CPU budget
-  (see "Models" below): they are under-trained, and the report says by how much.
+  Naive, RaGNNarok, RadCloud and RadarHD on the simulator's `paper` preset (seed 0), first 100
+  frames of each evaluated trial (seen: env2_basement t03; unseen: the 29 test trials of
+  env1_office and env3_hall), EKF + ICP and dead reckoning. Both baselines were trained on
+  env2_basement only within a CPU budget (see "Models" below): they are under-trained, and the
+  report says so.
 seed: 0
 datasets:
-  - name: quick100
+  - name: paper100
     kind: preset
-    preset: quick
+    preset: paper
     seed: 0
     max_frames: 100
 frontends:

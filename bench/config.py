@@ -179,8 +179,7 @@ def load_matrix(path_or_name: str | Path) -> MatrixConfig:
         raise ConfigError(f"{p}: not valid YAML: {e}") from e
     if not isinstance(doc, dict):
         raise ConfigError(f"{p}: expected a mapping at the top level, found {type(doc).__name__}")
-    cfg = parse_matrix(doc, str(p))
-    return cfg
+    return parse_matrix(doc, str(p))
 
 
 def parse_matrix(doc: dict[str, Any], src: str = "<matrix>") -> MatrixConfig:
@@ -196,12 +195,7 @@ def parse_matrix(doc: dict[str, Any], src: str = "<matrix>") -> MatrixConfig:
             for w in wanted or []:
                 if w not in have:
                     raise ConfigError(f"{src}: datasets.{i}.{key}: {w!r} is not in the matrix; allowed: {have}")
-    for i, fe in enumerate(cfg.frontends):
-        for v in expand_frontend(fe, f"{src}: frontends.{i}"):
-            pass
-    for i, be in enumerate(cfg.backends):
-        for v in expand_backend(be, f"{src}: backends.{i}"):
-            pass
+    resolve(cfg, src)  # every front end's and back end's parameters, unique labels
     names = [d.name for d in cfg.datasets]
     if len(set(names)) != len(names):
         raise ConfigError(f"{src}: datasets: names must be unique, got {names}")
@@ -344,14 +338,14 @@ def expand_backend(be: BackendVariant, where: str = "backends") -> list[Resolved
     return out
 
 
-def resolve(cfg: MatrixConfig) -> tuple[list[ResolvedFrontEnd], list[ResolvedBackend]]:
+def resolve(cfg: MatrixConfig, src: str = "<matrix>") -> tuple[list[ResolvedFrontEnd], list[ResolvedBackend]]:
     """All front-end and back-end variants of the matrix; labels must be unique."""
-    fes = [v for i, fe in enumerate(cfg.frontends) for v in expand_frontend(fe, f"frontends.{i}")]
-    bes = [v for i, be in enumerate(cfg.backends) for v in expand_backend(be, f"backends.{i}")]
+    fes = [v for i, fe in enumerate(cfg.frontends) for v in expand_frontend(fe, f"{src}: frontends.{i}")]
+    bes = [v for i, be in enumerate(cfg.backends) for v in expand_backend(be, f"{src}: backends.{i}")]
     for kind, labels in (("front end", [f.label for f in fes]), ("back end", [b.label for b in bes])):
         dup = sorted({x for x in labels if labels.count(x) > 1})
         if dup:
-            raise ConfigError(f"{kind} labels must be unique (give each a 'label'); repeated: {dup}")
+            raise ConfigError(f"{src}: {kind} labels must be unique (give each a 'label'); repeated: {dup}")
     return fes, bes
 
 

@@ -59,11 +59,12 @@ def evaluate_maps(seq: Sequence, frontends: list[str], out: str | Path, maps_dir
                      f"{r['recall']:.3f} | {r['f1']:.3f} | {r['chamfer_m']:.3f} | {r['est_cells']} |")
     lines += ["", "Figure: `maps.png` (reference map, then each front end's maps)."]
     atomic_write_text(out / "map_comparison.md", "\n".join(lines) + "\n")
-    _figure(ref, panels, out / "maps.png")
+    map_panels_figure(ref, panels, out / "maps.png")
     return df
 
 
-def _figure(ref, panels, path: Path) -> None:
+def map_panels_figure(ref, panels, path: Path) -> None:
+    """The reference map, then one panel per ``(title, OccupancyMap)``, as a PNG."""
     import matplotlib
 
     matplotlib.use("Agg")

@@ -76,7 +76,7 @@ def _reference_map(ref: SequenceRef, maps_dir: str) -> OccupancyMap:
 def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg: MatrixConfig, cache: Cache,
                   out: Path, figures: bool) -> list[str]:
     """Radar maps (slam poses / ground-truth poses) vs the reference map: table and figure."""
-    from bench.maps_eval import _figure
+    from bench.maps_eval import map_panels_figure
     from localizers.tools.map_server import save_map
 
     rows = [r for r in recs if r.get("status") == "ok" and r["backend_kind"] in ("slam", "mapping")]
@@ -100,7 +100,7 @@ def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg:
             save_map(m, out / "maps" / f"{seq}_{r['frontend']}_{r['backend']}.yaml".replace("/", "_"))
             panels.append((f"{r['frontend']} / {r['backend']}", m))
     if figures and panels:
-        _figure(_reference_map(refs[seq], cfg.maps_dir), panels, out / "maps.png")
+        map_panels_figure(_reference_map(refs[seq], cfg.maps_dir), panels, out / "maps.png")
     return lines + ["", f"Figure (`{seq}`: the reference map, then each front end's map): ![maps](maps.png). "
                         "Maps as ROS map_server files: `maps/`."]
 

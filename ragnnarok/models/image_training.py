@@ -88,9 +88,30 @@ def fit(model: torch.nn.Module, train: tuple[np.ndarray, np.ndarray], val: tuple
             w.writerows(log)
         if time.perf_counter() - t0 > budget_s:
             break
+    plot_training_log(out / "training_log.csv", out / "training_curve.png")
     plateau = len(log) > patience and best_epoch <= len(log) - patience
     return {"epochs_run": len(log), "partial_last_epoch": bool(log and log[-1]["samples_seen"] < len(Xtr)),
             "best_epoch": best_epoch, "best_val_loss": best, "wall_s": time.perf_counter() - t0,
             "plateaued": bool(plateau),
             "budget_note": ("validation loss had plateaued" if plateau else
                             "validation loss had NOT plateaued when the budget ran out: an under-trained baseline")}
+
+
+def plot_training_log(log_csv, png) -> None:
+    """Train and validation loss per epoch from ``training_log.csv`` as a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    df = pd.read_csv(log_csv)
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    ax.plot(df["epoch"], df["train_loss"], "o-", label="train")
+    ax.plot(df["epoch"], df["val_loss"], "s-", label="validation")
+    ax.set_xlabel("epoch" + (" (last one partial)" if "samples_seen" in df and df["samples_seen"].iloc[-1]
+                             < df["samples_seen"].max() else ""))
+    ax.set_ylabel("loss")
+    ax.legend()
+    fig.savefig(png, dpi=110, bbox_inches="tight")
+    plt.close(fig)

@@ -25,6 +25,7 @@ datasets:
   frontends: null
   backends: null
   optional: false
+  max_frames: null
 frontends:
 - name: naive
   label: null
@@ -102,6 +103,7 @@ latency:
   enabled: true
   frames: 200
   radcloud_runs: 30
+  radarhd_runs: 5
 figures: true
 expanded:
   frontends:
