@@ -9,6 +9,8 @@ from typing import Optional
 
 import typer
 
+from bench.executors import ExecutorKind
+
 app = typer.Typer(help="RaGNNarok radar localization and SLAM benchmarking suite.", no_args_is_help=True,
                   add_completion=False)
 
@@ -263,7 +265,7 @@ def eval_gnn(
     typer.echo("\n".join(md))
 
 
-def _run_matrix(cfg, executor: str, workers: Optional[int], address: Optional[str], progress: bool = True,
+def _run_matrix(cfg, executor: ExecutorKind | str, workers: Optional[int], address: Optional[str], progress: bool = True,
                 run_name: Optional[str] = None):
     from bench.executors import make_executor
     from bench.runner import Runner
@@ -282,8 +284,10 @@ def _run_matrix(cfg, executor: str, workers: Optional[int], address: Optional[st
 @app.command("bench")
 def bench_cmd(
     matrix: str = typer.Argument(..., help="A matrix YAML file, or a shipped matrix by name: 'quick' (CI and demo), "
-                                           "'paper' (the paper's tables), 'real' (the real laser logs)."),
-    executor: str = typer.Option("local", help="'local' (processes on this machine) or 'ray' (a Ray cluster)."),
+                                           "'paper' (the paper's tables), 'real' (the real laser logs), "
+                                           "'baselines' (RadCloud and RadarHD beside RaGNNarok)."),
+    executor: ExecutorKind = typer.Option(ExecutorKind.LOCAL, help="'local' (processes on this machine) or 'ray' "
+                                                                   "(a Ray cluster)."),
     workers: Optional[int] = typer.Option(None, help="Local: parallel processes (default: all cores); "
                                                      "ray: CPUs of a Ray instance started here."),
     address: Optional[str] = typer.Option(None, help="Ray: cluster address ('auto', 'host:6379', "
@@ -316,7 +320,7 @@ def reproduce(
     quick: bool = typer.Option(False, "--quick", help="The quick matrix (bench/quick.yaml; CI and demo, a few minutes)."),
     paper: bool = typer.Option(False, "--paper", help="The paper matrix (bench/paper.yaml; 57,641 frames; the "
                                                       "README gives the expected wall time)."),
-    executor: str = typer.Option("local", help="'local' or 'ray'."),
+    executor: ExecutorKind = typer.Option(ExecutorKind.LOCAL, help="'local' or 'ray'."),
     workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
 ) -> None:
     """Reproduce the paper's tables end to end: simulate, load the shipped checkpoints, evaluate

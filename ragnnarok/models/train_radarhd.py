@@ -62,6 +62,34 @@ def build_samples(seqs: list[Sequence], stride: int, seed: int = 0, progress: bo
     return np.stack(xs), np.stack(ys)
 
 
+def calibrate_threshold(model, X: np.ndarray, Y: np.ndarray) -> dict:
+    """The output-image threshold (uint8, 1..255) with the best pixel F1 against the labels of
+    validation samples ``X, Y`` (never test data). RadarHD's own evaluation uses 2 for its fully
+    trained model; an under-trained model's background sits higher, so the front end can be
+    given this validation-chosen value instead (a documented deviation)."""
+    import torch
+
+    from ragnnarok.models.radarhd import to_image
+
+    model.eval()
+    hist_pos = np.zeros(256)
+    hist_neg = np.zeros(256)
+    with torch.no_grad():
+        for i in range(len(X)):
+            img = to_image(model(torch.from_numpy(X[i:i + 1].astype(np.float32) / 255.0))[0, 0])
+            pos = Y[i, 0] > 0
+            hist_pos += np.bincount(img[pos].ravel(), minlength=256)
+            hist_neg += np.bincount(img[~pos].ravel(), minlength=256)
+    tp = hist_pos[::-1].cumsum()[::-1]  # pixels >= t that are lidar
+    fp = hist_neg[::-1].cumsum()[::-1]
+    fn = hist_pos.sum() - tp
+    f1 = 2 * tp / np.maximum(2 * tp + fp + fn, 1)
+    t = int(np.argmax(f1[1:]) + 1)
+    return {"threshold": t, "val_pixel_f1": float(f1[t]), "val_pixel_f1_at_2": float(f1[2]),
+            "val_points_per_frame_at_threshold": float((tp[t] + fp[t]) / max(len(X), 1)),
+            "val_points_per_frame_at_2": float((tp[2] + fp[2]) / max(len(X), 1))}
+
+
 def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
           cfg: RadarHDTrainConfig = RadarHDTrainConfig(), progress: bool = True) -> dict:
     out = Path(out)
@@ -74,7 +102,10 @@ def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
                 epochs=cfg.epochs, batch=cfg.batch, lr=cfg.lr, weight_decay=cfg.weight_decay, budget_s=cfg.budget_s,
                 patience=cfg.patience, seed=cfg.seed, scale=1 / 255, y_scale=1 / 255, desc="train radarhd",
                 progress=progress)
+    from ragnnarok.models.checkpoint import load_into
+
+    calib = calibrate_threshold(load_into(RadarHDUNet(), out / "model.pth"), Xva, Yva)
     summary = {"config": asdict(cfg), "train_samples": len(Xtr), "val_samples": len(Xva), "sample_build_s": build_s,
-               **facts, "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
+               **facts, "validation_threshold": calib, "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
     return summary

@@ -24,6 +24,7 @@ datasets:
   frontends: null
   backends: null
   optional: false
+  max_frames: null
 frontends:
 - name: naive
   label: null
@@ -99,6 +100,7 @@ latency:
   enabled: true
   frames: 200
   radcloud_runs: 10
+  radarhd_runs: 3
 figures: true
 expanded:
   frontends:
