@@ -195,7 +195,8 @@ class Runner:
         summary = RunSummary(str(self.run_dir), executor=self.executor.name)
         self.run_dir.mkdir(parents=True, exist_ok=True)
         atomic_write_text(self.run_dir / "config.yaml", dump_resolved(self.cfg))
-        atomic_write_text(self.run_dir / "environment.json", json.dumps(environment_info(), indent=1))
+        env = environment_info()
+        atomic_write_text(self.run_dir / "environment.json", json.dumps(env, indent=1))
         tasks, records, refs = self.plan(summary)
         for rec in records:
             self._write_cell(rec)
@@ -226,7 +227,7 @@ class Runner:
         from bench.report import write_report
 
         report_key = key_of("report", sorted(r["key"] for r in records if r.get("status") == "ok"),
-                            self.cfg.model_dump(mode="json"), [asdict(r) for r in refs])
+                            self.cfg.model_dump(mode="json"), [asdict(r) for r in refs], env["git"])
         state_file = self.run_dir / "run.json"
         old = json.loads(state_file.read_text()) if state_file.exists() else {}
         report = self.run_dir / "report.md"
