@@ -74,8 +74,10 @@ def environment_info() -> dict[str, Any]:
         root = Path(__file__).resolve().parents[1]
         git["commit"] = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
                                        check=True).stdout.strip()
-        git["dirty"] = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
-                                           capture_output=True, text=True, check=True).stdout.strip())
+        # changed tracked files outside results/ (a rerun rewrites committed reports; that is not code)
+        git["dirty"] = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                            ":(exclude)results"], cwd=root, capture_output=True, text=True,
+                                           check=True).stdout.strip())
     except (OSError, subprocess.CalledProcessError):
         git = {"commit": None, "dirty": None}
     return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
