@@ -29,6 +29,7 @@ datasets:
   - lidar
   backends: null
   optional: true
+  max_frames: null
 - name: aces
   kind: carmen
   preset: null
@@ -49,6 +50,7 @@ datasets:
   - lidar
   backends: null
   optional: true
+  max_frames: null
 - name: csail
   kind: carmen
   preset: null
@@ -69,6 +71,7 @@ datasets:
   - lidar
   backends: null
   optional: true
+  max_frames: null
 - name: fhw
   kind: carmen
   preset: null
@@ -89,6 +92,7 @@ datasets:
   - lidar
   backends: null
   optional: true
+  max_frames: null
 - name: freiburg079
   kind: carmen
   preset: null
@@ -109,6 +113,7 @@ datasets:
   - lidar
   backends: null
   optional: true
+  max_frames: null
 - name: ti_radar_bag
   kind: rosbag
   preset: null
@@ -126,6 +131,7 @@ datasets:
   - naive
   backends: []
   optional: true
+  max_frames: null
 frontends:
 - name: lidar
   label: null
@@ -175,6 +181,7 @@ latency:
   enabled: false
   frames: 200
   radcloud_runs: 30
+  radarhd_runs: 5
 figures: true
 expanded:
   frontends:
