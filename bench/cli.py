@@ -317,9 +317,10 @@ def bench_cmd(
 
 @app.command()
 def reproduce(
-    quick: bool = typer.Option(False, "--quick", help="The quick matrix (bench/quick.yaml; CI and demo, a few minutes)."),
-    paper: bool = typer.Option(False, "--paper", help="The paper matrix (bench/paper.yaml; 57,641 frames; the "
-                                                      "README gives the expected wall time)."),
+    quick: bool = typer.Option(False, "--quick", help="The quick matrix (bench/quick.yaml; CI and demo; under a "
+                                                      "minute on a 2-core machine after set-up)."),
+    paper: bool = typer.Option(False, "--paper", help="The paper matrix (bench/paper.yaml; 57,641 frames; about "
+                                                      "12 minutes on a 2-core machine, 35 s when cached)."),
     executor: ExecutorKind = typer.Option(ExecutorKind.LOCAL, help="'local' or 'ray'."),
     workers: Optional[int] = typer.Option(None, help="Parallel processes (default: all cores)."),
 ) -> None:

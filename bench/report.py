@@ -15,7 +15,7 @@ import yaml
 from tqdm import tqdm
 
 from bench.cache import STAGE_VERSIONS, Cache, key_of
-from bench.cells import ODOMETRY, POINTCLOUD
+from bench.cells import POINTCLOUD
 from bench.config import MatrixConfig, resolve
 from bench.datasets import SequenceRef
 from bench.table3 import CONVENTIONS as TRAJ_CONVENTIONS

@@ -30,7 +30,7 @@ from tqdm import tqdm
 import ragnnarok
 from bench.cache import STAGE_VERSIONS, Cache, file_digest, key_of
 from bench.cells import POINTCLOUD, CellSpec, Task, run_task
-from bench.config import BackendKind, MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, resolve
+from bench.config import BackendKind, MatrixConfig, ResolvedFrontEnd, dump_resolved, resolve
 from bench.datasets import SequenceRef, prepare_dataset
 from bench.executors import Executor, LocalExecutor
 from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text

@@ -213,3 +213,34 @@ def test_ray_executor_gives_the_local_numbers(tiny_dataset, tmp_path):
         ray.shutdown()
     assert s.executor == "ray" and (s.computed, s.failed) == (15, 0)
     pd.testing.assert_frame_equal(_metrics(tmp_path / "results" / "t"), _metrics(tmp_path / "results_ray" / "t"))
+
+
+def test_authors_layout_and_carmen_datasets_run_through_the_runner(tiny_dataset, tmp_path):
+    from conftest import fixture_path
+
+    from ragnnarok.data import cpsl, store
+
+    trials = tmp_path / "cpsl"
+    for name in ("env1_office_t00", "env3_hall_t00"):
+        cpsl.write(store.load(tiny_dataset / f"{name}.rseq"), trials / name)
+    log = fixture_path("real_lidar", "intel-corrected.log.gz")
+    doc = {"name": "mixed", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+           "maps_dir": str(ROOT / "maps"),
+           "datasets": [{"name": "authors", "kind": "cpsl", "path": str(trials), "group": "unseen",
+                         "frontends": ["naive"], "backends": ["ekf[p2p]"]},
+                        {"name": "intel", "kind": "carmen", "path": str(log), "map": "ground_truth",
+                         "odometry_drift": {"seed": 0}, "frontends": ["lidar"], "backends": ["slam[isam2]", "drift"]}],
+           "frontends": [{"name": "naive"}, {"name": "lidar"}],
+           "backends": [{"kind": "ekf"}, {"kind": "slam"}, {"kind": "dead_reckoning", "label": "drift",
+                                                             "params": {"source": "odom_pose"}}]}
+    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    assert s.failed == 0 and s.cells == 2 * 2 + 3  # authors: 2 x (point cloud + EKF); intel: point cloud, SLAM, drift
+    cells = load_cells(tmp_path / "results" / "mixed").set_index("cell_id")
+    assert cells.loc["authors/env1_office_t00/naive/ekf[p2p]", "ate_tr_mean"] < 0.5
+    slam = cells.loc["intel/intel-corrected/lidar/slam[isam2]", "ate_tr_mean"]
+    drift = cells.loc["intel/intel-corrected/odometry/drift", "ate_tr_mean"]
+    assert slam < drift / 3, (slam, drift)  # the pose graph removes most of the seeded drift
+    assert np.isfinite(cells.loc["intel/intel-corrected/lidar/slam[isam2]", "map_f1"])
+    # the converted sources are cached: a second run converts and computes nothing
+    s2 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    assert (s2.computed, s2.cached) == (0, 7)

@@ -3,7 +3,6 @@
 import json
 
 import pandas as pd
-import pytest
 from typer.testing import CliRunner
 
 from bench.cli import app
@@ -53,3 +52,28 @@ def test_eval_trajectories_table(tiny_dataset, tmp_path):
     assert len(list((out / "trajectories" / "ground_truth").glob("*.tum"))) == 3
     md = (out / "table3.md").read_text()
     assert "RaGNNarok (unseen) | 0.2" in md and "without alignment" in md
+
+
+def test_simulate_command_writes_a_resumable_dataset(tmp_path, monkeypatch):
+    import ragnnarok.sim.builtin as b
+
+    p = b.make_preset("quick", 0)
+    tiny = b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": 20}) for t in p.trials), "tiny")
+    monkeypatch.setattr(b, "make_preset", lambda name, seed=0: tiny)
+    args = ["simulate", "--preset", "quick", "--out", str(tmp_path), "--workers", "1"]
+    res = CliRunner().invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "simulated 4 trials, 0 already complete" in res.output
+    index = json.loads((tmp_path / "quick" / "dataset.json").read_text())
+    assert [t["split"] for t in index["trials"]] == ["test", "train", "val", "test"]
+    res = CliRunner().invoke(app, args)
+    assert "simulated 0 trials, 4 already complete" in res.output
+
+
+def test_bench_command_checks_and_rejects_bad_matrices(tmp_path):
+    res = CliRunner().invoke(app, ["bench", "quick", "--check"])
+    assert res.exit_code == 0 and "expanded:" in res.output and "gate_probability: 0.95" in res.output
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\ndatasets: [{name: a, kind: preset, preset: quick}]\nfrontends: [{name: naiv}]\n")
+    res = CliRunner().invoke(app, ["bench", str(bad)])
+    assert res.exit_code == 2 and "frontends.0.name: unknown front end 'naiv'; allowed:" in res.output
