@@ -77,3 +77,16 @@ def test_bench_command_checks_and_rejects_bad_matrices(tmp_path):
     bad.write_text("name: x\ndatasets: [{name: a, kind: preset, preset: quick}]\nfrontends: [{name: naiv}]\n")
     res = CliRunner().invoke(app, ["bench", str(bad)])
     assert res.exit_code == 2 and "frontends.0.name: unknown front end 'naiv'; allowed:" in res.output
+
+
+def test_eval_maps_compares_radar_maps_with_the_reference(tiny_dataset, tmp_path):
+    out = tmp_path / "maps"
+    res = CliRunner().invoke(app, ["eval-maps", "--dataset", str(tiny_dataset), "--out", str(out),
+                                   "--frontends", "lidar,naive", "--maps", "maps"])
+    assert res.exit_code == 0, res.output
+    df = pd.read_csv(out / "map_comparison.csv")
+    assert set(df["poses"]) == {"ekf_in_map", "slam"} and set(df["frontend"]) == {"lidar", "naive"}
+    lidar = df[df.frontend == "lidar"]["precision"].min()
+    naive = df[df.frontend == "naive"]["precision"].max()
+    assert lidar > naive  # the lidar's map matches the lidar reference better than raw radar's
+    assert (out / "maps.png").stat().st_size > 5000
