@@ -181,6 +181,8 @@ def training_notes(cfg: MatrixConfig) -> list[str]:
                 continue
             envs = info.get("train_environments") or sorted({t.split("_t")[0] for t in summ.get("train_trials", [])})
             epochs = summ.get("epochs_run", summ.get("epochs"))
+            if summ.get("partial_last_epoch"):
+                epochs = f"{epochs} (the last one partial)"
             plateau = summ.get("budget_note") or ("best epoch = last epoch: validation loss still falling"
                                                   if summ.get("best_epoch") == epochs else "stopped after the best epoch")
             cmd = info.get("command") or summ.get("command") or "not recorded"

@@ -39,6 +39,10 @@ class RadarHDTrainConfig:
     budget_s: float = 900.0  # training wall time, after the samples are built
     patience: int = 2
     seed: int = 0
+    # start the 1x1 output conv's bias at the logit of the labels' positive share (a standard
+    # prior initialisation, not in RadarHD's code): with the original one, a CPU budget of a few
+    # epochs ends before the output has learnt the background (every pixel stays above 2/255)
+    prior_bias_init: bool = True
 
 
 def build_samples(seqs: list[Sequence], stride: int, seed: int = 0, progress: bool = True
@@ -98,7 +102,14 @@ def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
     Xtr, Ytr = build_samples(train_seqs, cfg.stride, cfg.seed, progress)
     Xva, Yva = build_samples(val_seqs, cfg.stride * 2, cfg.seed + 1, progress)
     build_s = time.perf_counter() - t_build
-    facts = fit(RadarHDUNet(), (Xtr, Ytr), (Xva, Yva), dice_bce(cfg.bce_weight, cfg.dice_weight), out,
+    model = RadarHDUNet()
+    prior = float((Ytr > 0).mean())
+    if cfg.prior_bias_init and 0 < prior < 1:
+        import torch
+
+        with torch.no_grad():
+            model.outc.bias.fill_(float(np.log(prior / (1 - prior))))
+    facts = fit(model, (Xtr, Ytr), (Xva, Yva), dice_bce(cfg.bce_weight, cfg.dice_weight), out,
                 epochs=cfg.epochs, batch=cfg.batch, lr=cfg.lr, weight_decay=cfg.weight_decay, budget_s=cfg.budget_s,
                 patience=cfg.patience, seed=cfg.seed, scale=1 / 255, y_scale=1 / 255, desc="train radarhd",
                 progress=progress)
@@ -106,6 +117,6 @@ def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
 
     calib = calibrate_threshold(load_into(RadarHDUNet(), out / "model.pth"), Xva, Yva)
     summary = {"config": asdict(cfg), "train_samples": len(Xtr), "val_samples": len(Xva), "sample_build_s": build_s,
-               **facts, "validation_threshold": calib, "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
+               "label_positive_share": prior, **facts, "validation_threshold": calib, "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
     return summary

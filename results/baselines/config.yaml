@@ -1,9 +1,9 @@
 name: baselines
-description: 'Naive, RaGNNarok and RadCloud on the simulator''s `paper` preset (seed
-  0), first 100 frames of each evaluated trial (seen: env2_basement t03; unseen: the
-  29 test trials of env1_office and env3_hall), EKF + ICP and dead reckoning. RadCloud
-  was trained on env2_basement only within a CPU budget (see "Models" below): it is
-  under-trained, and the report says so.'
+description: 'Naive, RaGNNarok, RadCloud and RadarHD on the simulator''s `paper` preset
+  (seed 0), first 100 frames of each evaluated trial (seen: env2_basement t03; unseen:
+  the 29 test trials of env1_office and env3_hall), EKF + ICP and dead reckoning.
+  Both baselines were trained on env2_basement only within a CPU budget (see "Models"
+  below): they are under-trained, and the report says so.'
 seed: 0
 data_root: data
 cache_dir: cache
@@ -39,6 +39,11 @@ frontends:
   sweep: {}
   optional: false
 - name: radcloud
+  label: null
+  params: {}
+  sweep: {}
+  optional: true
+- name: radarhd
   label: null
   params: {}
   sweep: {}
@@ -99,6 +104,14 @@ expanded:
     params:
       checkpoint: null
       threshold: 0.5
+      radar: front
+      seed: 0
+    optional: true
+  - label: radarhd
+    name: radarhd
+    params:
+      checkpoint: null
+      threshold: 2
       radar: front
       seed: 0
     optional: true
