@@ -89,9 +89,6 @@ class Cache:
     def path(self, stage: str, key: str, ext: str) -> Path:
         return self.root / stage / key[:2] / f"{key}.{ext}"
 
-    def has(self, stage: str, key: str, ext: str = "json") -> bool:
-        return self.path(stage, key, ext).exists()
-
     def put_json(self, stage: str, key: str, doc: dict[str, Any]) -> Path:
         p = self.path(stage, key, "json")
         atomic_write_text(p, json.dumps(_canonical(doc), indent=1, default=str, allow_nan=True))
@@ -116,6 +113,3 @@ class Cache:
             return None
         with np.load(p, allow_pickle=False) as z:
             return {k: z[k] for k in z.files}
-
-    def size_bytes(self) -> int:
-        return sum(f.stat().st_size for f in self.root.rglob("*") if f.is_file()) if self.root.exists() else 0

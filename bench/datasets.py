@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import logging
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,8 +23,6 @@ from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.data.errors import DataError
 from ragnnarok.data.sequence import Sequence
-
-log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ seeds, and every place our ordering differs from the paper's)."""
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 from typing import Any
@@ -16,10 +17,11 @@ from tqdm import tqdm
 
 from bench.cache import STAGE_VERSIONS, Cache, key_of
 from bench.cells import POINTCLOUD
-from bench.config import MatrixConfig, resolve
+from bench.config import MatrixConfig
 from bench.datasets import SequenceRef
 from bench.table3 import CONVENTIONS as TRAJ_CONVENTIONS
-from bench.table3 import TrajectoryRecord, aggregate as aggregate_trajectories, write_reports as write_table3
+from bench.table3 import TrajectoryRecord, aggregate as aggregate_trajectories, ordering_checks as t3_checks
+from bench.table3 import write_reports as write_table3
 from bench.table3 import write_trajectories
 from localizers.core.metrics import PerFrameErrors
 from localizers.mapping.occupancy import OccupancyMap
@@ -28,10 +30,9 @@ from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
 from ragnnarok.eval.table2 import PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
-from ragnnarok.eval.table2 import write_reports as write_table2
+from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
 TRAJECTORY_KINDS = ("ekf", "dead_reckoning", "slam")
-BASELINES = ("naive", "radcloud", "radarhd")
 
 
 def pointcloud_records(records: list[dict[str, Any]], cache: Cache) -> list[PointCloudRecord]:
@@ -63,7 +64,9 @@ def _map_from(a: dict[str, np.ndarray]) -> OccupancyMap:
     return OccupancyMap(a["map_log_odds"], float(a["map_resolution"]), a["map_origin"])
 
 
+@functools.lru_cache(maxsize=8)
 def _reference_map(ref: SequenceRef, maps_dir: str) -> OccupancyMap:
+    """The map a sequence is scored against; built or loaded once per report (read-only)."""
     from localizers.mapping.occupancy import MapperConfig, build_map
     from localizers.tools.map_server import load_map
 
@@ -155,28 +158,19 @@ def _rel(p: Path | str) -> str:
         return str(p)
 
 
-def training_notes(cfg: MatrixConfig) -> list[str]:
-    """Where each model front end's weights come from: training environments and budget."""
-    from ragnnarok.frontends.base import UsesFiles
-    from ragnnarok.frontends.registry import create_frontend
-
-    fes, _ = resolve(cfg)
+def training_notes(artifact_paths: dict[str, list[Path]]) -> list[str]:
+    """Where each model front end's weights come from (``artifact_paths``: per front-end label,
+    the files it loads): training environments and budget."""
     notes = []
-    for fe in fes:
-        try:
-            inst = create_frontend(fe.name, fe.params)
-        except FileNotFoundError:
-            continue
-        if not isinstance(inst, UsesFiles):
-            continue
-        for p in inst.artifact_paths():
+    for label, paths in artifact_paths.items():
+        for p in paths:
             d = Path(p).parent
             tc = d / "train_config.yaml"
             sj = d / "summary.json"
             info = yaml.safe_load(tc.read_text()) if tc.exists() else {}
             summ = json.loads(sj.read_text()) if sj.exists() else info.get("summary", {})
             if not info and not summ:
-                notes.append(f"- `{fe.label}`: `{_rel(p)}`: no training record beside it (the authors' checkpoints were "
+                notes.append(f"- `{label}`: `{_rel(p)}`: no training record beside it (the authors' checkpoints were "
                              "trained by the authors on their real dataset, not on this simulator).")
                 continue
             envs = info.get("train_environments") or sorted({t.split("_t")[0] for t in summ.get("train_trials", [])})
@@ -186,31 +180,11 @@ def training_notes(cfg: MatrixConfig) -> list[str]:
             plateau = summ.get("budget_note") or ("best epoch = last epoch: validation loss still falling"
                                                   if summ.get("best_epoch") == epochs else "stopped after the best epoch")
             cmd = info.get("command") or summ.get("command") or "not recorded"
-            notes.append(f"- `{fe.label}`: `{_rel(p)}`; trained on {', '.join(envs) or '?'}; {epochs} epochs, "
+            notes.append(f"- `{label}`: `{_rel(p)}`; trained on {', '.join(envs) or '?'}; {epochs} epochs, "
                          f"{summ.get('wall_s', float('nan')):.0f} s wall, "
                          f"{summ.get('train_graphs', summ.get('train_samples', '?'))} training samples; {plateau}. "
                          f"Command: `{cmd}`.")
     return notes
-
-
-def _ordering(t2: pd.DataFrame | None, t3: pd.DataFrame | None) -> list[str]:
-    """Every baseline row that beats RaGNNarok, said plainly (the paper has RaGNNarok best)."""
-    out = []
-    for name, t, col in (("Table II Chamfer", t2, "chamfer_mean"), ("Table III ATE", t3, "ate_tr_mean")):
-        if t is None or t.empty:
-            continue
-        keys = ["group", "backend"] if "backend" in t.columns else ["group"]
-        for key, sub in t.groupby(keys):
-            rg = sub[sub.frontend == "ragnnarok"]
-            if rg.empty:
-                continue
-            mine = float(rg[col].iloc[0])
-            where = ", ".join(key) if isinstance(key, tuple) else str(key)
-            for _, r in sub[sub.frontend.isin(BASELINES)].iterrows():
-                if np.isfinite(r[col]) and r[col] < mine:
-                    out.append(f"{name} ({where}): baseline **{r['frontend']}** {r[col]:.3f} is below RaGNNarok's "
-                               f"{mine:.3f}; the paper has RaGNNarok best.")
-    return out
 
 
 def latency_table(cfg: MatrixConfig, cache: Cache, out: Path) -> list[str]:
@@ -240,8 +214,9 @@ def latency_table(cfg: MatrixConfig, cache: Cache, out: Path) -> list[str]:
 
 
 def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]], refs: list[SequenceRef],
-                 cache: Cache, summary: Any, progress: bool = True) -> Path:
+                 cache: Cache, summary: Any, artifact_paths: dict[str, list[Path]], progress: bool = True) -> Path:
     run_dir = Path(run_dir)
+    _reference_map.cache_clear()  # maps may have been rebuilt since the last report in this process
     env = json.loads((run_dir / "environment.json").read_text())
     by_name = {r.name: r for r in refs}
     lines = [f"# Benchmark report: `{cfg.name}`", "", cfg.description, "",
@@ -312,10 +287,6 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
                       "map at the SLAM poses; `mapping`: map at the ground-truth poses. Occupied cells matched "
                       "within 0.2 m; Chamfer = mean of both one-way means between occupied cell centres.", ""]
             lines += [x.replace("(maps.png)", f"({ds.name}/maps.png)").replace("`maps/`", f"`{ds.name}/maps/`") for x in ml] + [""]
-        differences += [f"- `{ds.name}`: {o}" for o in _ordering(t2, t3)]
-        from bench.table3 import ordering_checks as t3_checks
-        from ragnnarok.eval.table2 import ordering_checks as t2_checks
-
         for c in (t2_checks(t2) if t2 is not None else []) + (t3_checks(t3) if t3 is not None else []):
             (differences if "NOT" in c else agreements).append(f"- `{ds.name}`: {c}")
     if cfg.latency.enabled:
@@ -325,7 +296,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
                                            if d.preset] + [f"dataset `{d.name}` odometry drift seed {d.odometry_drift.seed}"
                                                            for d in cfg.datasets if d.odometry_drift]
     lines += ["## What to know before citing these numbers", "",
-              "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(cfg) or ["- none"])
+              "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(artifact_paths) or ["- none"])
     lines += ["", "**Tested on**: the groups listed per dataset above. Models never see test sequences in training; "
               "simulator presets split by environment as the paper does (train and validate on env2_basement; "
               "test on env1_office and env3_hall). Nothing was tuned on test sequences.", "",

@@ -107,14 +107,18 @@ class Runner:
         self.progress = progress
         self.records: list[dict[str, Any]] = []  # every cell's record after run()
         self.refs: list[SequenceRef] = []  # every evaluated sequence after run()
+        self.artifact_paths: dict[str, list[Path]] = {}  # per front-end label: the files it depends on
 
     # ------------------------------------------------------------------ planning
     def _frontend_artifacts(self, fe: ResolvedFrontEnd) -> list[str]:
+        """Digests of the files ``fe`` depends on (its paths are kept in ``artifact_paths``)."""
         from ragnnarok.frontends.base import UsesFiles
         from ragnnarok.frontends.registry import create_frontend
 
         inst = create_frontend(fe.name, fe.params)
-        return [file_digest(p, self.cache.root) for p in inst.artifact_paths()] if isinstance(inst, UsesFiles) else []
+        paths = [Path(p) for p in inst.artifact_paths()] if isinstance(inst, UsesFiles) else []
+        self.artifact_paths[fe.label] = paths
+        return [file_digest(p, self.cache.root) for p in paths]
 
     def plan(self, summary: RunSummary) -> tuple[list[Task], list[dict[str, Any]], list[SequenceRef]]:
         """Tasks still to run, records of cells found in the cache, and every sequence."""
@@ -234,7 +238,8 @@ class Runner:
         old = json.loads(state_file.read_text()) if state_file.exists() else {}
         report = self.run_dir / "report.md"
         if old.get("report_key") != report_key or not report.exists() or summary.failed:
-            write_report(self.run_dir, self.cfg, records, refs, self.cache, summary, progress=self.progress)
+            write_report(self.run_dir, self.cfg, records, refs, self.cache, summary, self.artifact_paths,
+                         progress=self.progress)
         summary.report = str(report)
         self.records, self.refs = records, refs
         summary.wall_s = time.perf_counter() - t0

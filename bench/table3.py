@@ -20,7 +20,7 @@ from bench.maps import reference_map
 from localizers.core.metrics import PerFrameErrors, summarise
 from localizers.tools.tum import write_tum
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.eval.table2 import fmt_number, group_order
+from ragnnarok.eval.table2 import BASELINES, fmt_number, group_order
 
 #: The paper's Table III: ATE trans (m), ATE rot (deg), RTE trans (m), RTE rot (deg).
 PAPER_TABLE3 = {
@@ -117,20 +117,28 @@ def write_reports(table: pd.DataFrame, results: list[TrajectoryRecord], out: str
 
 
 def ordering_checks(table: pd.DataFrame) -> list[str]:
+    """RaGNNarok's ATE against every baseline present and against odometry alone, per group and
+    EKF engine (a line with "NOT" is a difference from the paper)."""
     out = []
 
-    def get(fe: str, g: str) -> float:
-        m = table[(table.frontend == fe) & (table.group == g) & (table.backend.str.startswith("ekf"))]
+    def get(fe: str, g: str, backend: str) -> float:
+        m = table[(table.frontend == fe) & (table.group == g) & (table.backend == backend)]
         return float(m["ate_tr_mean"].iloc[0]) if len(m) else float("nan")
 
+    ekfs = [b for b in dict.fromkeys(table["backend"]) if str(b).startswith("ekf")] if len(table) else []
     for g in ("seen", "unseen"):
-        a, b = get("ragnnarok", g), get("naive", g)
         o = table[(table.frontend == "odometry") & (table.group == g)]
-        if np.isfinite(a) and np.isfinite(b):
-            out.append(f"{g}: RaGNNarok ATE {a:.3f} m is {'below' if a < b else 'NOT below'} Naive's {b:.3f} m (paper: below).")
-        if len(o) and np.isfinite(a):
-            od = float(o["ate_tr_mean"].iloc[0])
-            out.append(f"{g}: RaGNNarok ATE {a:.3f} m vs odometry alone {od:.3f} m ({'beats' if a < od else 'does NOT beat'} the floor).")
+        for backend in ekfs:
+            a = get("ragnnarok", g, backend)
+            for fe, name in BASELINES.items():
+                b = get(fe, g, backend)
+                if np.isfinite(a) and np.isfinite(b):
+                    out.append(f"{g}, {backend}: RaGNNarok ATE {a:.3f} m is {'below' if a < b else 'NOT below'} "
+                               f"{name}'s {b:.3f} m (paper: below).")
+            if len(o) and np.isfinite(a):
+                od = float(o["ate_tr_mean"].iloc[0])
+                out.append(f"{g}, {backend}: RaGNNarok ATE {a:.3f} m vs odometry alone {od:.3f} m "
+                           f"({'beats' if a < od else 'does NOT beat'} the floor).")
     return out
 
 

@@ -32,14 +32,19 @@ def rng():
     return np.random.default_rng(0)
 
 
+def tiny_preset(n_frames: int):
+    """The quick preset (same trials, splits and seeds) with ``n_frames`` per trial."""
+    import ragnnarok.sim.builtin as b
+
+    p = b.make_preset("quick", 0)
+    return b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": n_frames}) for t in p.trials), "tiny")
+
+
 @pytest.fixture(scope="session")
 def tiny_dataset(tmp_path_factory):
     """The quick preset shortened to 40 frames per trial, simulated into a dataset folder."""
-    import ragnnarok.sim.builtin as b
     from ragnnarok.sim.dataset import generate
 
     root = tmp_path_factory.mktemp("tiny") / "quick"
-    p = b.make_preset("quick", 0)
-    tiny = b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": 40}) for t in p.trials), "tiny")
-    generate(tiny, root, workers=1, progress=False)
+    generate(tiny_preset(40), root, workers=1, progress=False)
     return root

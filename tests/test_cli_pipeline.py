@@ -56,9 +56,9 @@ def test_eval_trajectories_table(tiny_dataset, tmp_path):
 
 def test_simulate_command_writes_a_resumable_dataset(tmp_path, monkeypatch):
     import ragnnarok.sim.builtin as b
+    from conftest import tiny_preset
 
-    p = b.make_preset("quick", 0)
-    tiny = b.Preset("quick", tuple(t.__class__(**{**t.__dict__, "n_frames": 20}) for t in p.trials), "tiny")
+    tiny = tiny_preset(20)
     monkeypatch.setattr(b, "make_preset", lambda name, seed=0: tiny)
     args = ["simulate", "--preset", "quick", "--out", str(tmp_path), "--workers", "1"]
     res = CliRunner().invoke(app, args)

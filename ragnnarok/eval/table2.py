@@ -127,8 +127,13 @@ def write_reports(table: pd.DataFrame, per_seq: pd.DataFrame, out: str | Path, m
     return out
 
 
+#: The paper's baselines: front-end name -> name in the text. The paper has RaGNNarok ahead of each.
+BASELINES = {"naive": "Naive", "radcloud": "RadCloud", "radarhd": "RadarHD"}
+
+
 def ordering_checks(table: pd.DataFrame) -> list[str]:
-    """Say plainly where our ordering differs from the paper's expectations."""
+    """Say plainly where our ordering differs from the paper's: RaGNNarok against every
+    baseline present in the table (a line with "NOT" is a difference)."""
     out = []
 
     def get(fe: str, g: str, c: str) -> float:
@@ -137,10 +142,11 @@ def ordering_checks(table: pd.DataFrame) -> list[str]:
 
     for g in ("seen", "unseen"):
         for c in ("chamfer_mean", "hausdorff_mean"):
-            a, b = get("ragnnarok", g, c), get("naive", g, c)
-            if np.isfinite(a) and np.isfinite(b):
-                verdict = "below" if a < b else "NOT below"
-                out.append(f"{g}: RaGNNarok {c} {a:.3f} is {verdict} Naive's {b:.3f} (paper: below).")
+            for fe, name in BASELINES.items():
+                a, b = get("ragnnarok", g, c), get(fe, g, c)
+                if np.isfinite(a) and np.isfinite(b):
+                    verdict = "below" if a < b else "NOT below"
+                    out.append(f"{g}: RaGNNarok {c} {a:.3f} is {verdict} {name}'s {b:.3f} (paper: below).")
     a, b = get("ragnnarok", "seen", "chamfer_mean"), get("ragnnarok", "unseen", "chamfer_mean")
     if np.isfinite(a) and np.isfinite(b):
         out.append(f"Seen-to-unseen Chamfer gap of RaGNNarok: {b - a:+.3f} m (paper: +0.02 m).")

@@ -21,6 +21,17 @@ from tqdm import tqdm
 from ragnnarok.data.atomic import atomic_write_bytes
 
 
+def front_radar(seq, model: str):
+    """``(stream, T_radar_base)`` of a sequence's front radar, whose stored propagation paths the
+    baselines render into raw cubes; a clear error where the sequence has none."""
+    from ragnnarok.geometry import invert
+
+    r = seq.radars["front"]
+    if r.paths is None:
+        raise ValueError(f"{seq.meta.name}: {model} training needs the front radar's propagation paths")
+    return r, invert(r.T_base_radar)
+
+
 def dice_bce(bce_weight: float, dice_weight: float) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
     """``bce_weight * BCEWithLogits + dice_weight * (1 - soft Dice)`` (both baselines' loss form)."""
 

@@ -22,8 +22,8 @@ from tqdm import tqdm
 from ragnnarok.adc.render import RADARHD, render_cube
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.data.sequence import Sequence
-from ragnnarok.geometry import invert, transform_points
-from ragnnarok.models.image_training import dice_bce, fit
+from ragnnarok.geometry import transform_points
+from ragnnarok.models.image_training import dice_bce, fit, front_radar
 from ragnnarok.models.radarhd import HISTORY, RadarHDUNet, encode_frame, encode_lidar, stack_history
 
 
@@ -51,10 +51,7 @@ def build_samples(seqs: list[Sequence], stride: int, seed: int = 0, progress: bo
     rng = np.random.default_rng(seed)
     xs, ys = [], []
     for s in seqs:
-        r = s.radars["front"]
-        if r.paths is None:
-            raise ValueError(f"{s.meta.name}: RadarHD training needs the front radar's propagation paths")
-        T = invert(r.T_base_radar)
+        r, T = front_radar(s, "RadarHD")
         picks = list(range(min(HISTORY, s.n_frames - 1), s.n_frames, stride))  # full history where possible
         if not picks:
             continue

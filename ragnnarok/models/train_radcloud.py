@@ -20,8 +20,8 @@ import numpy as np
 from ragnnarok.adc.render import RADCLOUD, render_cube
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.data.sequence import Sequence
-from ragnnarok.geometry import invert, transform_points
-from ragnnarok.models.image_training import dice_bce, fit
+from ragnnarok.geometry import transform_points
+from ragnnarok.models.image_training import dice_bce, fit, front_radar
 from ragnnarok.models.radcloud import RadCloudUNet, encode_cube, encode_lidar
 
 
@@ -41,10 +41,7 @@ def build_samples(seqs: list[Sequence], stride: int, seed: int = 0) -> tuple[np.
     rng = np.random.default_rng(seed)
     xs, ys = [], []
     for s in seqs:
-        r = s.radars["front"]
-        if r.paths is None:
-            raise ValueError(f"{s.meta.name}: RadCloud training needs the front radar's propagation paths")
-        T = invert(r.T_base_radar)
+        r, T = front_radar(s, "RadCloud")
         for i in range(0, s.n_frames, stride):
             xs.append(encode_cube(render_cube(r.paths[i], RADCLOUD, rng)).transpose(2, 0, 1))  # (40, 64, 48)
             ys.append(encode_lidar(transform_points(T, s.lidar[i]))[None])
