@@ -38,8 +38,10 @@ MapSource = Literal["slam", "ground_truth"]
 #: short, well-observed simulated loops no better (env2 worse: fewer closures), so the maps, and
 #: every Table III number built on them, stay as they were. They also keep the numpy ICP loops: the
 #: compiled ones (SLAMConfig.icp_kernel) agree to rounding, which can still flip a closure and so a map.
+#: And the single-start scan factors and the wheel-heading sigma they were built with (the real logs'
+#: multi-start scan matching and 0.12 rad/m heading sigma came later).
 REFERENCE_MAP_SLAM = {"loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop_correlative_m": 0.0,
-                      "icp_kernel": "numpy"}
+                      "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (), "odom_sigma_per_m": (0.05, 0.05, 0.03)}
 
 
 def mapping_trial(env: str, seed: int = 0, n_frames: int = 2400):

@@ -48,7 +48,11 @@ class SLAMConfig(BackEndConfig):
     keyframe_dist_m: float = Field(0.5, gt=0)
     keyframe_rot_rad: float = Field(0.35, gt=0)
     odom_sigma_base: Pos3 = (0.02, 0.02, 0.01)
-    odom_sigma_per_m: NonNeg3 = (0.05, 0.05, 0.03)
+    # heading 0.12 rad per metre (+ per rad turned): the scan factors, not the wheels, decide the heading;
+    # a systematic heading drift of the odometry leaks into the estimate in proportion to the odometry
+    # factor's weight. Chosen on the Intel log with scan_start_yaw_offsets_rad below
+    # (scripts/scan_odometry_drift.py; scripts/bench_slam.py --drift, seeds 0-8)
+    odom_sigma_per_m: NonNeg3 = (0.05, 0.05, 0.12)
     scan_icp: ICPConfig = Field(default_factory=lambda: ICPConfig(engine="p2l", max_correspondence_m=0.5,
                                                                   trim_ratio=0.9, min_pairs=20, max_iterations=30))
     scan_sigma: Pos3 = (0.03, 0.03, 0.01)  # with scan_covariance 'icp': the floor added to the ICP covariance
@@ -60,6 +64,12 @@ class SLAMConfig(BackEndConfig):
     # and the odometry with these heading offsets (rad), and keeps the best fit
     scan_good_fitness: float = Field(0.0, ge=0, le=1)  # 0 = off (on the Intel log the extra starts made worse factors)
     scan_yaw_seeds_rad: tuple_of(float) = (-0.35, -0.17, 0.17, 0.35)
+    # every scan match also starts at these heading offsets (rad) from the odometry guess and keeps
+    # the fit of lowest RMSE (among those of at least scan_min_fitness). From one start ICP keeps
+    # about a fifth of the start's heading error (it stops in a local minimum near the start), so
+    # the odometry's heading bias leaks into every scan factor; from five starts 1-2 %
+    # (scripts/scan_odometry_drift.py on the Intel log). () = one start.
+    scan_start_yaw_offsets_rad: tuple_of(float) = (-0.035, -0.0175, 0.0175, 0.035)
     submap_keyframes: int = Field(5, ge=1)
     loop_radius_m: float = Field(3.0, gt=0)
     loop_min_gap: int = Field(40, ge=1)
@@ -180,6 +190,46 @@ class PoseGraphSLAM:
             matcher.compiled = self.cfg.icp_kernel == "compiled"
         return matcher
 
+    def keyframes(self, odom_pose: NDArray[np.floating]) -> NDArray[np.int64]:
+        """Indices of the keyframes: the first frame, then each frame ``keyframe_dist_m`` or
+        ``keyframe_rot_rad`` of odometry motion (``odom_pose`` (N, 3)) past the last keyframe."""
+        cfg = self.cfg
+        kf = [0]
+        for i in range(1, len(odom_pose)):
+            d = relative(odom_pose[kf[-1]], odom_pose[i])
+            if np.hypot(d[0], d[1]) >= cfg.keyframe_dist_m or abs(d[2]) >= cfg.keyframe_rot_rad:
+                kf.append(i)
+        return np.array(kf)
+
+    def match_scan(self, points_submap: NDArray[np.floating], points_base: NDArray[np.floating],
+                   guess: NDArray[np.floating], prev_motion: NDArray[np.floating] | None = None):
+        """The scan factor's match: ``points_base`` (the new keyframe's scan, its base frame)
+        against ``points_submap`` (the previous keyframes' scans in the last keyframe's frame)
+        from ``guess`` (the odometry's relative pose) and from it turned by each of
+        ``scan_start_yaw_offsets_rad``, keeping the fit of lowest RMSE; below ``scan_good_fitness``
+        also from ``prev_motion`` and ``scan_yaw_seeds_rad``. The :class:`ICPResult`, or None where
+        there are too few points or no fit reaches ``scan_min_fitness``."""
+        cfg = self.cfg
+        if len(points_submap) < cfg.scan_icp.min_pairs or len(points_base) < cfg.scan_icp.min_pairs:
+            return None
+        matcher = self._matcher(cfg.scan_icp, points_submap)
+        r = matcher.align(points_base, guess)
+        for o in cfg.scan_start_yaw_offsets_rad:
+            r2 = matcher.align(points_base, guess + np.array([0.0, 0.0, o]))
+            if r2.ok and r2.fitness >= cfg.scan_min_fitness and (
+                    not (r.ok and r.fitness >= cfg.scan_min_fitness) or r2.rmse < r.rmse):
+                r = r2
+        if not (r.ok and r.fitness >= cfg.scan_good_fitness):
+            # a poor fit from the odometry guess: also start from the last scan-matched motion and
+            # from headings around the odometry's, keep the best fit
+            seeds = ([] if prev_motion is None else [prev_motion]) + [
+                guess + np.array([0.0, 0.0, o]) for o in cfg.scan_yaw_seeds_rad]
+            for sd in seeds:
+                r2 = matcher.align(points_base, sd)
+                if r2.ok and (not r.ok or (r2.fitness, -r2.rmse) > (r.fitness, -r.rmse)):
+                    r = r2
+        return r if (r.ok and r.fitness >= cfg.scan_min_fitness) else None
+
     def run(self, inputs: BackEndInputs) -> BackEndResult:
         if inputs.clouds is None:
             raise ValueError(f"{inputs.seq.meta.name}: SLAM needs a front end's clouds")
@@ -202,13 +252,7 @@ class PoseGraphSLAM:
         odo = np.asarray(odom_pose if odom_pose is not None else seq.odom_pose, float)
         if len(odo) != seq.n_frames:
             raise ValueError(f"{seq.meta.name}: {len(odo)} odometry poses for {seq.n_frames} frames")
-        # keyframe selection on odometry motion
-        kf = [0]
-        for i in range(1, seq.n_frames):
-            d = relative(odo[kf[-1]], odo[i])
-            if np.hypot(d[0], d[1]) >= cfg.keyframe_dist_m or abs(d[2]) >= cfg.keyframe_rot_rad:
-                kf.append(i)
-        kf = np.array(kf)
+        kf = self.keyframes(odo)
         scans = [np.asarray(clouds[i], float) for i in kf]
         graph = gtsam.NonlinearFactorGraph()
         values = gtsam.Values()
@@ -252,23 +296,13 @@ class PoseGraphSLAM:
                 rel = relative(est[k - 1], est[j])
                 sub.append(transform_points(rel, scans[j]))
             sub_pts = np.concatenate(sub) if sub else np.zeros((0, 2))
-            if len(sub_pts) >= cfg.scan_icp.min_pairs and len(scans[k]) >= cfg.scan_icp.min_pairs:
-                matcher = self._matcher(cfg.scan_icp, sub_pts)
-                r = matcher.align(scans[k], d_odo)
-                if not (r.ok and r.fitness >= cfg.scan_good_fitness):
-                    # a poor fit from the odometry guess: also start from the last scan-matched motion and
-                    # from headings around the odometry's, keep the best fit
-                    seeds = [prev_motion] + [d_odo + np.array([0.0, 0.0, o]) for o in cfg.scan_yaw_seeds_rad]
-                    for sd in seeds:
-                        r2 = matcher.align(scans[k], sd)
-                        if r2.ok and (not r.ok or (r2.fitness, -r2.rmse) > (r.fitness, -r.rmse)):
-                            r = r2
-                if r.ok and r.fitness >= cfg.scan_min_fitness:
-                    prev_motion = r.T_world_base
-                    cov = r.covariance if (cfg.scan_covariance == "icp" and r.covariance is not None) else None
-                    add(k - 1, k, r.T_world_base, cfg.scan_sigma, cfg.robust, cov)
-                    guess = compose(est[-1], r.T_world_base)
-                    n_scan += 1
+            r = self.match_scan(sub_pts, scans[k], d_odo, prev_motion)
+            if r is not None:
+                prev_motion = r.T_world_base
+                cov = r.covariance if (cfg.scan_covariance == "icp" and r.covariance is not None) else None
+                add(k - 1, k, r.T_world_base, cfg.scan_sigma, cfg.robust, cov)
+                guess = compose(est[-1], r.T_world_base)
+                n_scan += 1
             est.append(guess)
             values.insert(k, _pose2(guess))
             tock = time.perf_counter()
