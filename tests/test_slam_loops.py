@@ -167,3 +167,34 @@ def test_compiled_line_normals_equal_numpy_on_real_maps(intel):
         assert np.abs(got_n - want_n).max() <= 1e-15 and np.array_equal(got_lin, want_lin)
         identical += np.array_equal(got_n, want_n)
     assert identical >= 0.9 * len(maps)
+
+
+def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
+    """A scan factor's match started 0.015 rad off (one keyframe step of the matrix's twice-the-base
+    heading drift) ends where the match from the true relative pose ends: with the default five
+    starts it keeps under 5 % of that error on average over 150 real Intel keyframes, while a single
+    start keeps a large share (it stops in a local minimum near its start), which is how the
+    odometry's heading drift leaked into the scan factors before."""
+    from localizers.backends.slam import PoseGraphSLAM
+
+    G = intel.pose_gt
+    error = 0.015
+
+    def kept(cfg: SLAMConfig) -> float:
+        slam = PoseGraphSLAM(cfg)
+        kf = slam.keyframes(G)[:151]
+        shift = []
+        for k in range(1, len(kf)):
+            sub = np.concatenate([transform_points(relative(G[kf[k - 1]], G[kf[j]]), intel.lidar[kf[j]])
+                                  for j in range(max(0, k - cfg.submap_keyframes), k)])
+            true = relative(G[kf[k - 1]], G[kf[k]])
+            r0 = slam.match_scan(sub, intel.lidar[kf[k]], true)
+            r1 = slam.match_scan(sub, intel.lidar[kf[k]], true + np.array([0.0, 0.0, error]))
+            assert r0 is not None and r1 is not None, f"keyframe {k}: no scan factor at the true pose"
+            shift.append(r1.T_world_base[2] - r0.T_world_base[2])
+        s = np.asarray(shift)
+        return float(s[np.abs(s) < np.radians(3)].mean() / error)
+
+    single = kept(SLAMConfig(scan_start_yaw_offsets_rad=()))
+    assert single > 0.1, f"one start keeps only {single:.1%} of the start error: no test"
+    assert kept(SLAMConfig()) < 0.05

@@ -48,10 +48,10 @@ class SLAMConfig(BackEndConfig):
     keyframe_dist_m: float = Field(0.5, gt=0)
     keyframe_rot_rad: float = Field(0.35, gt=0)
     odom_sigma_base: Pos3 = (0.02, 0.02, 0.01)
-    # heading 0.12 rad per metre (+ per rad turned): the scan factors, not the wheels, decide the heading;
-    # a systematic heading drift of the odometry leaks into the estimate in proportion to the odometry
-    # factor's weight. Chosen on the Intel log with scan_start_yaw_offsets_rad below
-    # (scripts/scan_odometry_drift.py; scripts/bench_slam.py --drift, seeds 0-8)
+    # heading 0.12 rad per metre (and per rad turned): the scan factors, not the wheels, decide the
+    # heading, since a systematic heading drift of the odometry leaks into the estimate in proportion
+    # to the odometry factor's weight. Chosen on the Intel log together with scan_start_yaw_offsets_rad
+    # (the evidence is there); 0.03 before
     odom_sigma_per_m: NonNeg3 = (0.05, 0.05, 0.12)
     scan_icp: ICPConfig = Field(default_factory=lambda: ICPConfig(engine="p2l", max_correspondence_m=0.5,
                                                                   trim_ratio=0.9, min_pairs=20, max_iterations=30))
@@ -65,10 +65,15 @@ class SLAMConfig(BackEndConfig):
     scan_good_fitness: float = Field(0.0, ge=0, le=1)  # 0 = off (on the Intel log the extra starts made worse factors)
     scan_yaw_seeds_rad: tuple_of(float) = (-0.35, -0.17, 0.17, 0.35)
     # every scan match also starts at these heading offsets (rad) from the odometry guess and keeps
-    # the fit of lowest RMSE (among those of at least scan_min_fitness). From one start ICP keeps
-    # about a fifth of the start's heading error (it stops in a local minimum near the start), so
-    # the odometry's heading bias leaks into every scan factor; from five starts 1-2 %
-    # (scripts/scan_odometry_drift.py on the Intel log). () = one start.
+    # the fit of lowest RMSE (among those of at least scan_min_fitness); () = one start. From one
+    # start ICP keeps a fifth of the start's heading error (it stops in a local minimum near it), so
+    # the odometry's heading drift leaked into every scan factor. On the Intel log (development log;
+    # scripts/scan_odometry_drift.py, seeds 0-2), against one start and a 0.03 rad/m wheel-heading
+    # sigma: start error kept 1.5 vs 20.1 %; loop-free 50 m relations at the base drift 0.47 m /
+    # 2.8 deg vs 0.79 m / 4.8 deg, at twice it 0.52 m / 2.9 deg vs 1.12 m / 7.0 deg (without drift
+    # 0.48 m / 2.6 deg vs 0.39 m / 2.5 deg). SLAM, seeds 0-8 (scripts/bench_slam.py --seed S --repeats 1
+    # --drift D): mean ATE at the base drift 0.096 vs 0.093 m (not significant), four times it 0.110
+    # vs 0.130 m (8 of 9 seeds better), eight times 0.182 vs 0.264 m (9 of 9)
     scan_start_yaw_offsets_rad: tuple_of(float) = (-0.035, -0.0175, 0.0175, 0.035)
     submap_keyframes: int = Field(5, ge=1)
     loop_radius_m: float = Field(3.0, gt=0)
