@@ -164,7 +164,10 @@ def test_map_server_files_read_by_plain_yaml_and_image(tmp_path):
 def test_slam_on_a_csail_segment_removes_drift(mode):
     """The first 150 scans of csail (about 1 m and 20 deg apart, no usable timestamps) from the
     real matrix's drifted odometry: SLAM ends far below the drift, incrementally (iSAM2) and in one
-    Levenberg-Marquardt solve (batch: closures searched on the chained estimate)."""
+    Levenberg-Marquardt solve (batch: closures searched on the chained estimate). The drifted
+    odometry is 7.6 m off; SLAM 0.44 m (iSAM2) and 0.64 m (batch) with the five-start scan factors,
+    0.26 and 0.17 m with one start and the 0.03 rad/m wheel-heading sigma (held-out log: the settings
+    were chosen on Intel, and on this segment they are worse; README, issue 13)."""
     from ragnnarok.data import carmen
 
     seq = carmen.read(fixture_path("real_lidar", "csail-corrected.log.gz")).frames(0, 150)
@@ -173,7 +176,7 @@ def test_slam_on_a_csail_segment_removes_drift(mode):
     assert res.name == f"slam[{mode}]"
     a_odo = summarise(per_frame_errors(anchor(odo, seq.pose_gt[0]), seq.pose_gt)).ate_tr_mean
     a_slam = summarise(per_frame_errors(res.poses, seq.pose_gt)).ate_tr_mean
-    assert a_odo / a_slam > 5 and a_slam < 0.5, (a_odo, a_slam)
+    assert a_odo / a_slam > 5 and a_slam < 1.0, (a_odo, a_slam)
     assert res.metrics["loop_closures"] >= 1
 
 

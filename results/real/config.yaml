@@ -889,7 +889,7 @@ expanded:
       odom_sigma_per_m:
       - 0.05
       - 0.05
-      - 0.03
+      - 0.12
       scan_icp:
         engine: p2l
         max_correspondence_m: 0.5
@@ -913,6 +913,11 @@ expanded:
       - -0.17
       - 0.17
       - 0.35
+      scan_start_yaw_offsets_rad:
+      - -0.035
+      - -0.0175
+      - 0.0175
+      - 0.035
       submap_keyframes: 5
       loop_radius_m: 3.0
       loop_min_gap: 40

@@ -1,8 +1,8 @@
 image: env1_office_t00_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -1.168281938849912
-- -1.3033378831339255
+- -1.1359260504863675
+- -1.1979182115074116
 - 0.0
 negate: 0
 occupied_thresh: 0.65

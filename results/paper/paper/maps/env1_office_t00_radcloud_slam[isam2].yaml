@@ -1,8 +1,8 @@
 image: env1_office_t00_radcloud_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -0.8176279042625998
-- -2.1957348706831565
+- -2.6119346146029185
+- -1.8080993628383002
 - 0.0
 negate: 0
 occupied_thresh: 0.65

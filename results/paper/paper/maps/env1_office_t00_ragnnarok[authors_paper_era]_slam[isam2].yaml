@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok[authors_paper_era]_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -2.239850290130514
-- -4.975933745430115
+- -2.3568633596243718
+- -5.1075034616897605
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok_grid_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -2.237195333312871
-- -3.870432821384198
+- -2.308294323643602
+- -3.831076345715464
 - 0.0
 negate: 0
 occupied_thresh: 0.65

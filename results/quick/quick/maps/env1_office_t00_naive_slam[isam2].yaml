@@ -1,8 +1,8 @@
 image: env1_office_t00_naive_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -4.86721700559101
-- -2.5718447506467674
+- -5.02063708713679
+- -2.638398730018568
 - 0.0
 negate: 0
 occupied_thresh: 0.65

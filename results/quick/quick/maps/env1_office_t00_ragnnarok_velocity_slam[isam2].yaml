@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok_velocity_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -4.929139502254298
-- -2.5158574544090593
+- -5.022232316326022
+- -2.427766745720273
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: aces-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -27.488030218438578
-- -48.56950542959992
+- -27.42733310007126
+- -48.541538209345795
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: fhw-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -6.303391096176412
-- -31.127568970065475
+- -6.420949766656585
+- -31.115597167639756
 - 0.0
 negate: 0
 occupied_thresh: 0.65
