@@ -6,7 +6,9 @@ ordered x, y, theta):
 
 - odometry between consecutive keyframes (from ``odom_pose``), sigmas growing with motion;
 - scan matching: ICP of each keyframe's scan against a local submap of the previous
-  keyframes (in the previous keyframe's frame), seeded by odometry; kept when the fit is good;
+  keyframes (in the previous keyframe's frame), started from the odometry's guess and from it
+  turned by a few degrees, the lowest-RMSE fit kept (one start would keep part of the
+  odometry's heading error); kept when the fit is good;
 - loop closures: keyframes within ``loop_radius_m`` of the current estimate and at least
   ``loop_min_gap`` keyframes apart, verified by ICP fitness/RMSE and a chi-square test of
   the ICP result against the current relative estimate (covariance growing with the path
