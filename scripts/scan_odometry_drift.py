@@ -12,7 +12,8 @@ with ``--set``):
    error one keyframe step of the matrix's twice-the-base drift puts there (0.015 rad); the mean
    difference of the two results' headings, as a share of the 0.015 rad, is how much of a start's
    heading error the scan factor keeps. It is the SLAM's own scan-factor matching
-   (``PoseGraphSLAM.match_scan``, the config's ``scan_icp`` and start offsets).
+   (``PoseGraphSLAM.match_scan``, the config's ``scan_icp`` and start offsets), measured by
+   ``localizers/backends/slam_diagnostics.start_error_kept``.
 2. **Loop-free drift**: SLAM without loop closures (odometry and scan factors only) from the drifted
    odometry of ``bench/real.yaml`` (no drift, the base drift, twice it; each at the given seeds);
    the mean translational (m) and rotational (deg) error of relations 50 m of path apart, against
@@ -47,27 +48,13 @@ def _seq(log: str):
 
 
 def start_bias(log: str, overrides: dict) -> float:
-    """Share of a start's heading error (START_ERROR_RAD) the scan-factor match keeps, mean over keyframes."""
+    """Share of a start's heading error (START_ERROR_RAD) the scan-factor match keeps, mean over every
+    second keyframe (``slam_diagnostics.start_error_kept``)."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
-    from ragnnarok.geometry import relative, transform_points
+    from localizers.backends.slam_diagnostics import start_error_kept
 
     seq = _seq(log)
-    gt = seq.pose_gt
-    slam = PoseGraphSLAM(SLAMConfig(**overrides))
-    kf = slam.keyframes(gt)
-    shift = []
-    for k in range(1, len(kf), 2):
-        sub = np.concatenate([transform_points(relative(gt[kf[k - 1]], gt[kf[j]]), np.asarray(seq.lidar[kf[j]], float))
-                              for j in range(max(0, k - slam.cfg.submap_keyframes), k)])
-        true = relative(gt[kf[k - 1]], gt[kf[k]])
-        scan = np.asarray(seq.lidar[kf[k]], float)
-        r0 = slam.match_scan(sub, scan, true)
-        r1 = slam.match_scan(sub, scan, true + np.array([0.0, 0.0, START_ERROR_RAD]))
-        if r0 is not None and r1 is not None:
-            shift.append(r1.T_world_base[2] - r0.T_world_base[2])
-    s = np.asarray(shift)
-    s = s[np.abs(s) < np.radians(3)]  # a jump to another minimum altogether is not a bias
-    return float(s.mean() / START_ERROR_RAD)
+    return start_error_kept(PoseGraphSLAM(SLAMConfig(**overrides)), seq.lidar, seq.pose_gt, START_ERROR_RAD, every=2)[0]
 
 
 def loop_free_drift(args: tuple) -> tuple[float, float, float]:

@@ -176,24 +176,12 @@ def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
     start keeps a large share (it stops in a local minimum near its start), which is how the
     odometry's heading drift leaked into the scan factors before."""
     from localizers.backends.slam import PoseGraphSLAM
-
-    G = intel.pose_gt
-    error = 0.015
+    from localizers.backends.slam_diagnostics import start_error_kept
 
     def kept(cfg: SLAMConfig) -> float:
-        slam = PoseGraphSLAM(cfg)
-        kf = slam.keyframes(G)[:151]
-        shift = []
-        for k in range(1, len(kf)):
-            sub = np.concatenate([transform_points(relative(G[kf[k - 1]], G[kf[j]]), intel.lidar[kf[j]])
-                                  for j in range(max(0, k - cfg.submap_keyframes), k)])
-            true = relative(G[kf[k - 1]], G[kf[k]])
-            r0 = slam.match_scan(sub, intel.lidar[kf[k]], true)
-            r1 = slam.match_scan(sub, intel.lidar[kf[k]], true + np.array([0.0, 0.0, error]))
-            assert r0 is not None and r1 is not None, f"keyframe {k}: no scan factor at the true pose"
-            shift.append(r1.T_world_base[2] - r0.T_world_base[2])
-        s = np.asarray(shift)
-        return float(s[np.abs(s) < np.radians(3)].mean() / error)
+        share, missing = start_error_kept(PoseGraphSLAM(cfg), intel.lidar, intel.pose_gt, 0.015, n_keyframes=151)
+        assert missing == 0, f"{missing} keyframes: no scan factor at the true pose"
+        return share
 
     single = kept(SLAMConfig(scan_start_yaw_offsets_rad=()))
     assert single > 0.1, f"one start keeps only {single:.1%} of the start error: no test"
