@@ -34,6 +34,7 @@ from pydantic import Field
 from scipy.stats import chi2
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
+from localizers.backends.odometry_bias import corrected_increment, odometry_factor
 from localizers.icp.base import ICPConfig
 from localizers.icp.base import make_matcher as _make_matcher
 from localizers.mapping.occupancy import MapperConfig, build_map
@@ -49,12 +50,24 @@ class SLAMConfig(BackEndConfig):
 
     keyframe_dist_m: float = Field(0.5, gt=0)
     keyframe_rot_rad: float = Field(0.35, gt=0)
-    odom_sigma_base: Pos3 = (0.02, 0.02, 0.01)
-    # heading 0.12 rad per metre (and per rad turned): the scan factors, not the wheels, decide the
-    # heading, since a systematic heading drift of the odometry leaks into the estimate in proportion
-    # to the odometry factor's weight. Chosen on the Intel log together with scan_start_yaw_offsets_rad
-    # (the evidence is there); 0.03 before
-    odom_sigma_per_m: NonNeg3 = (0.05, 0.05, 0.12)
+    # the odometry factor's sigmas: base + per_m * (metres driven + rad turned) between keyframes. With
+    # odom_bias the wheels' systematic drift is a state of the graph, so these are the odometry's
+    # random noise only, and the wheels, locally far better than a scan match, weigh accordingly.
+    # Chosen on the Intel log (development log; scripts/bench_slam.py --seed S --repeats 1 --drift D,
+    # seeds 0-8) against no bias with (0.02, 0.02, 0.01) + (0.05, 0.05, 0.12), the defaults before:
+    # mean ATE at the base drift 0.064 vs 0.096 m (better on all 9 seeds), twice it 0.064 vs 0.084 m,
+    # four times 0.075 vs 0.110 m, eight times 0.070 vs 0.182 m. These sigmas without the bias state:
+    # 0.103 m at the base drift but 0.208 m at twice it (the drift is then in the odometry factor)
+    odom_sigma_base: Pos3 = (0.01, 0.01, 0.002)
+    odom_sigma_per_m: NonNeg3 = (0.01, 0.01, 0.003)
+    # the odometry's systematic error as a state of the graph (localizers/backends/odometry_bias.py):
+    # per keyframe a bias (scale error, heading drift per metre, turn scale error; 1, rad/m, rad/rad)
+    # that corrects the odometry factor's increment, a random walk over the path (odom_bias_walk:
+    # sigma per sqrt(m) driven; 0.0005 on Intel 0.064 / 0.064 m at the base / twice the drift against
+    # 0.070 / 0.069 m with 0.002) from a zero-mean prior (odom_bias_prior_sigma). False: raw increments
+    odom_bias: bool = True
+    odom_bias_prior_sigma: Pos3 = (0.05, 0.05, 0.05)
+    odom_bias_walk: Pos3 = (0.0005, 0.0005, 0.0005)
     scan_icp: ICPConfig = Field(default_factory=lambda: ICPConfig(engine="p2l", max_correspondence_m=0.5,
                                                                   trim_ratio=0.9, min_pairs=20, max_iterations=30))
     scan_sigma: Pos3 = (0.03, 0.03, 0.01)  # with scan_covariance 'icp': the floor added to the ICP covariance
@@ -261,29 +274,46 @@ class PoseGraphSLAM:
             raise ValueError(f"{seq.meta.name}: {len(odo)} odometry poses for {seq.n_frames} frames")
         kf = self.keyframes(odo)
         scans = [np.asarray(clouds[i], float) for i in kf]
-        graph = gtsam.NonlinearFactorGraph()
+        graph = gtsam.NonlinearFactorGraph()  # factors not yet given to iSAM2
         values = gtsam.Values()
-        graph.add(gtsam.PriorFactorPose2(0, _pose2(T_world_start), gtsam.noiseModel.Diagonal.Sigmas(np.full(3, 1e-4))))
+        all_graph = gtsam.NonlinearFactorGraph()  # every factor (batch mode)
+        # the pose-to-pose factors without robust kernels, in order (the final GNC's graph and the g2o
+        # export, which rejects robust models): a factor, or (i, j, raw odometry increment, sigmas) for an
+        # odometry factor with the bias, whose measurement is the increment corrected by the estimated bias
+        gauss: list = []
+
+        def bkey(k: int) -> int:
+            return gtsam.symbol("b", k)
+
+        def add_factor(f, f_gauss=None) -> None:
+            graph.add(f)
+            all_graph.add(f)
+            if f_gauss is not None:
+                gauss.append(f_gauss)
+
+        def add(i: int, j: int, T: NDArray[np.float64], sig, robust: str, cov: NDArray | None = None) -> None:
+            add_factor(gtsam.BetweenFactorPose2(i, j, _pose2(T), _noise(sig, robust, cov)),
+                       gtsam.BetweenFactorPose2(i, j, _pose2(T), _noise(sig, "none", cov)))
+
+        prior = gtsam.PriorFactorPose2(0, _pose2(T_world_start), gtsam.noiseModel.Diagonal.Sigmas(np.full(3, 1e-4)))
+        add_factor(prior, prior)
         est = [np.asarray(T_world_start, float)]
         values.insert(0, _pose2(est[0]))
+        bias = [np.zeros(3)]  # the current estimate of each keyframe's odometry bias (zeros when odom_bias is off)
+        if cfg.odom_bias:
+            f = gtsam.PriorFactorVector(bkey(0), np.zeros(3), gtsam.noiseModel.Diagonal.Sigmas(
+                np.asarray(cfg.odom_bias_prior_sigma, float)))
+            add_factor(f)
+            values.insert(bkey(0), np.zeros(3))
         isam = gtsam.ISAM2() if cfg.mode == "isam2" else None
         if isam is not None:
             isam.update(graph, values)
             graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-        all_graph = gtsam.NonlinearFactorGraph()
-        all_graph.add(gtsam.PriorFactorPose2(0, _pose2(T_world_start), gtsam.noiseModel.Diagonal.Sigmas(np.full(3, 1e-4))))
-        export = gtsam.NonlinearFactorGraph()  # Gaussian twin for g2o (writeG2o rejects robust models)
-
-        def add(i: int, j: int, T: NDArray[np.float64], sig, robust: str, cov: NDArray | None = None) -> None:
-            f = gtsam.BetweenFactorPose2(i, j, _pose2(T), _noise(sig, robust, cov))
-            graph.add(f)
-            all_graph.add(f)
-            export.add(gtsam.BetweenFactorPose2(i, j, _pose2(T), _noise(sig, "none", cov)))
 
         path_len = np.zeros(len(kf))
         n_scan, n_loop, n_loop_tested, n_ambiguous, n_correlative = 0, 0, 0, 0, 0
         grids: dict[int, CorrelativeGrid] = {}  # correlative-search grids of candidate keyframes
-        loop_factor_ids: list[int] = []  # indices in all_graph / export of the loop-closure factors
+        loop_factor_ids: list[int] = []  # indices in gauss of the loop-closure factors
         prev_motion = np.zeros(3)
         t_scan = t_loop = t_opt = 0.0  # the time split: scan matching, loop search and verification, optimisation
         closures: list[tuple] = []  # (frame of c, frame of k, measured T_c_k)
@@ -294,7 +324,17 @@ class PoseGraphSLAM:
             dist = float(np.hypot(d_odo[0], d_odo[1]))
             path_len[k] = path_len[k - 1] + dist
             sig = np.asarray(cfg.odom_sigma_base) + np.asarray(cfg.odom_sigma_per_m) * (dist + abs(d_odo[2]))
-            add(k - 1, k, d_odo, sig, "none")
+            if cfg.odom_bias:
+                add_factor(odometry_factor(k - 1, k, bkey(k - 1), d_odo, _noise(sig, "none")), (k - 1, k, d_odo, sig))
+                walk = np.asarray(cfg.odom_bias_walk, float) * np.sqrt(max(dist, 1e-3))
+                add_factor(gtsam.BetweenFactorVector(bkey(k - 1), bkey(k), np.zeros(3),
+                                                     gtsam.noiseModel.Diagonal.Sigmas(walk)))
+                values.insert(bkey(k), bias[-1])
+                bias.append(bias[-1].copy())
+                d_odo = corrected_increment(d_odo, bias[-1])  # the ICP start and the guess without a scan factor
+            else:
+                add(k - 1, k, d_odo, sig, "none")
+                bias.append(bias[-1])
             guess = compose(est[-1], d_odo)
             # scan matching against a local submap in keyframe k-1's frame
             tick = time.perf_counter()
@@ -375,7 +415,7 @@ class PoseGraphSLAM:
                                     n_ambiguous += 1
                                     return False
                             add(c, k, r.T_world_base, cfg.loop_sigma, cfg.robust)
-                            loop_factor_ids.append(all_graph.size() - 1)
+                            loop_factor_ids.append(len(gauss) - 1)
                             closures.append((int(kf[c]), int(kf[k]), *r.T_world_base, r.fitness, r.rmse,
                                              float(start[2] - pred[2])))
                             n_loop += 1
@@ -406,7 +446,10 @@ class PoseGraphSLAM:
             if isam is not None:
                 isam.update(graph, values)
                 graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-                est = list(gtsam.utilities.extractPose2(isam.calculateEstimate()))  # keys 0..k in order
+                current = isam.calculateEstimate()
+                est = list(gtsam.utilities.extractPose2(current))  # keys 0..k in order (the biases are not poses)
+                if cfg.odom_bias:
+                    bias[-1] = np.asarray(current.atVector(bkey(k)), float)
             t_opt += time.perf_counter() - tick
         tick = time.perf_counter()
         if isam is not None:
@@ -415,20 +458,31 @@ class PoseGraphSLAM:
             init = gtsam.Values()
             for j, T in enumerate(est):
                 init.insert(j, _pose2(T))
+                if cfg.odom_bias:
+                    init.insert(bkey(j), bias[j])
             params = gtsam.LevenbergMarquardtParams()
             params.setMaxIterations(100)
             result = gtsam.LevenbergMarquardtOptimizer(all_graph, init, params).optimize()
         n_rejected = 0
+        kf_bias = (np.array([result.atVector(bkey(j)) for j in range(len(kf))]) if cfg.odom_bias
+                   else np.zeros((len(kf), 3)))
+        pose_graph = gtsam.NonlinearFactorGraph()  # gauss, the odometry bias fixed at its estimate
+        for f in gauss:
+            if isinstance(f, tuple):
+                i, j, d, sig = f
+                f = gtsam.BetweenFactorPose2(i, j, _pose2(corrected_increment(d, kf_bias[i])), _noise(sig, "none"))
+            pose_graph.add(f)
+        if cfg.odom_bias:  # the pose values only (GNC and g2o)
+            poses_only = gtsam.Values()
+            for j in range(len(kf)):
+                poses_only.insert(j, result.atPose2(j))
+            result = poses_only
         if cfg.final_gnc and loop_factor_ids:
             gp = gtsam.GncLMParams()
             gp.setLossType(gtsam.GncLossType.TLS)
             loops = set(loop_factor_ids)
-            gp.setKnownInliers([i for i in range(export.size() + 1) if i not in loops and i <= export.size()])
-            gauss = gtsam.NonlinearFactorGraph()
-            gauss.add(gtsam.PriorFactorPose2(0, _pose2(T_world_start), gtsam.noiseModel.Diagonal.Sigmas(np.full(3, 1e-4))))
-            for i in range(export.size()):
-                gauss.add(export.at(i))
-            gnc = gtsam.GncLMOptimizer(gauss, result, gp)
+            gp.setKnownInliers([i for i in range(pose_graph.size()) if i not in loops])
+            gnc = gtsam.GncLMOptimizer(pose_graph, result, gp)
             result = gnc.optimize()
             w = np.asarray(gnc.getWeights())
             n_rejected = int(np.sum(w[[i for i in loop_factor_ids if i < len(w)]] < 0.5))
@@ -436,10 +490,15 @@ class PoseGraphSLAM:
         kf_poses = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
                              for j in range(len(kf))])
         if g2o_path is not None:
+            export = gtsam.NonlinearFactorGraph()
+            for i in range(1, pose_graph.size()):  # without the prior
+                export.add(pose_graph.at(i))
             gtsam.writeG2o(export, result, str(g2o_path))
         # per-frame poses: last keyframe's optimised pose composed with the odometry increment
         owner = np.searchsorted(kf, np.arange(seq.n_frames), side="right") - 1
         inc = compose(invert(odo[kf[owner]]), odo)
+        if cfg.odom_bias:
+            inc = corrected_increment(inc, kf_bias[owner])  # the increments within each keyframe's span, corrected
         poses = compose(kf_poses[owner], inc)
         metrics = {"keyframes": float(len(kf)), "scan_factors": float(n_scan), "loop_closures": float(n_loop),
                    "loop_candidates_tested": float(n_loop_tested), "loops_rejected_by_gnc": float(n_rejected),
@@ -448,4 +507,5 @@ class PoseGraphSLAM:
                    "optimisation_s": t_opt}
         return BackEndResult(f"slam[{cfg.mode}]", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool),
                              metrics, {"mode": cfg.mode, "robust": cfg.robust, "closures": closures,
-                                       "keyframe_frames": kf.tolist()})
+                                       "keyframe_frames": kf.tolist(),
+                                       **({"odometry_bias": kf_bias.tolist()} if cfg.odom_bias else {})})
