@@ -170,6 +170,15 @@ backends:
     loop_max_per_keyframe: 3
     loop_ambiguity_m: 0.0
     loop_correlative_m: 0.0
+    odom_bias: false
+    odom_sigma_base:
+    - 0.02
+    - 0.02
+    - 0.01
+    odom_sigma_per_m:
+    - 0.05
+    - 0.05
+    - 0.12
   sweep: {}
   kind: slam
   label: null
@@ -578,6 +587,15 @@ expanded:
       - 0.05
       - 0.05
       - 0.12
+      odom_bias: false
+      odom_bias_prior_sigma:
+      - 0.05
+      - 0.05
+      - 0.05
+      odom_bias_walk:
+      - 0.0005
+      - 0.0005
+      - 0.0005
       scan_icp:
         engine: p2l
         max_correspondence_m: 0.5

@@ -883,13 +883,22 @@ expanded:
       keyframe_dist_m: 0.5
       keyframe_rot_rad: 0.35
       odom_sigma_base:
-      - 0.02
-      - 0.02
       - 0.01
+      - 0.01
+      - 0.002
       odom_sigma_per_m:
+      - 0.01
+      - 0.01
+      - 0.003
+      odom_bias: true
+      odom_bias_prior_sigma:
       - 0.05
       - 0.05
-      - 0.12
+      - 0.05
+      odom_bias_walk:
+      - 0.0005
+      - 0.0005
+      - 0.0005
       scan_icp:
         engine: p2l
         max_correspondence_m: 0.5

@@ -1,8 +1,8 @@
 image: fhw-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -6.420949766656585
-- -31.115597167639756
+- -5.981042196389651
+- -31.18082094519368
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: intel-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -21.30827821031336
-- -24.097378876050712
+- -20.960557973135554
+- -24.10183209925319
 - 0.0
 negate: 0
 occupied_thresh: 0.65
