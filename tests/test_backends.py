@@ -165,9 +165,9 @@ def test_slam_on_a_csail_segment_removes_drift(mode):
     """The first 150 scans of csail (about 1 m and 20 deg apart, no usable timestamps) from the
     real matrix's drifted odometry: SLAM ends far below the drift, incrementally (iSAM2) and in one
     Levenberg-Marquardt solve (batch: closures searched on the chained estimate). The drifted
-    odometry is 7.6 m off; SLAM 0.44 m (iSAM2) and 0.64 m (batch) with the five-start scan factors,
-    0.26 and 0.17 m with one start and the 0.03 rad/m wheel-heading sigma (held-out log: the settings
-    were chosen on Intel, and on this segment they are worse; README, issue 13)."""
+    odometry is 7.6 m off; SLAM 0.32 m (iSAM2) and 0.45 m (batch) with the odometry bias state, 0.44
+    and 0.64 m with the five-start scan factors alone, 0.26 and 0.17 m with one start and the 0.03 rad/m
+    wheel-heading sigma (held-out log: the settings were chosen on Intel; README, issue 13)."""
     from ragnnarok.data import carmen
 
     seq = carmen.read(fixture_path("real_lidar", "csail-corrected.log.gz")).frames(0, 150)
@@ -191,7 +191,8 @@ def test_slam_on_intel_log_removes_drift(tmp_path):
                                                              g2o_path=tmp_path / "g.g2o")
     a_odo = summarise(per_frame_errors(odo_w, seq.pose_gt)).ate_tr_mean
     a_slam = summarise(per_frame_errors(res.poses, seq.pose_gt)).ate_tr_mean
-    assert a_odo / a_slam > 5 and a_slam < 0.3, (a_odo, a_slam)  # 0.108 m at b742c95 (results/real, intel_s0)
+    # 0.062 m with the odometry bias state (results/real, intel_s0), 0.198 m without it (8934699)
+    assert a_odo / a_slam > 5 and a_slam < 0.12, (a_odo, a_slam)
     assert res.metrics["loop_closures"] > 50
     graph, initial = gtsam.readG2o(str(tmp_path / "g.g2o"), False)
     assert initial.size() == res.metrics["keyframes"] and graph.size() > initial.size()

@@ -1,10 +1,13 @@
 """Pose-graph SLAM on GTSAM from odometry and scans.
 
 Keyframes are taken every ``keyframe_dist_m`` or ``keyframe_rot_rad`` of odometry motion.
-Factors (all ``BetweenFactorPose2``, measured in the frame of the first pose, sigmas
-ordered x, y, theta):
+Factors (``BetweenFactorPose2`` but for the bias-corrected odometry, measured in the frame of
+the first pose, sigmas ordered x, y, theta):
 
-- odometry between consecutive keyframes (from ``odom_pose``), sigmas growing with motion;
+- odometry between consecutive keyframes (from ``odom_pose``), sigmas growing with motion; with
+  ``odom_bias`` each keyframe also has a bias state (scale error, heading drift per metre, turn
+  scale error; a random walk, ``odometry_bias.py``) that corrects the increment, so the sigmas are
+  the odometry's random noise and the graph estimates its systematic drift;
 - scan matching: ICP of each keyframe's scan against a local submap of the previous
   keyframes (in the previous keyframe's frame), started from the odometry's guess and from it
   turned by a few degrees, the lowest-RMSE fit kept (one start would keep part of the
@@ -18,7 +21,9 @@ ordered x, y, theta):
 it); ``mode='batch'`` searches candidates on the chained odometry + scan-matching estimate
 and solves once with Levenberg-Marquardt. A prior fixes the first keyframe at the start
 pose. Per-frame poses between keyframes are the optimised keyframe pose composed with
-the odometry increment.
+the odometry increment (corrected by that keyframe's bias). The final GNC, and the g2o export,
+hold the pose graph alone, each odometry factor's increment corrected by the bias estimated
+before it (gtsam's GNC clones its factors, which a Python ``CustomFactor`` cannot be).
 """
 
 from __future__ import annotations
