@@ -30,6 +30,11 @@ from ragnnarok.sim.simulator import TrialSpec, generator_version, simulate_trial
 MAPPING_TRIAL = 99
 MapSource = Literal["slam", "ground_truth"]
 
+#: The odometry model of SLAM on the simulator's wheel odometry (bench/maps_eval.py; the paper and quick
+#: matrices set the same in their YAML): no bias state, the sigmas the real-log defaults had before theirs
+#: were set to the real matrix's odometry with the bias state.
+SIMULATOR_ODOMETRY = {"odom_bias": False, "odom_sigma_base": (0.02, 0.02, 0.01), "odom_sigma_per_m": (0.05, 0.05, 0.12)}
+
 #: The SLAM settings of the reference-map runs, pinned: one closure per keyframe, the aliasing test
 #: and the correlative loop search (SLAMConfig's defaults since they were tuned on the real laser
 #: logs, issue 13) are off here, as when the paper matrix's maps were first built. Measured on the
@@ -38,16 +43,12 @@ MapSource = Literal["slam", "ground_truth"]
 #: short, well-observed simulated loops no better (env2 worse: fewer closures), so the maps, and
 #: every Table III number built on them, stay as they were. They also keep the numpy ICP loops: the
 #: compiled ones (SLAMConfig.icp_kernel) agree to rounding, which can still flip a closure and so a map.
-#: And the single-start scan factors and the wheel-heading sigma they were built with (the real logs'
-#: multi-start scan matching and 0.12 rad/m heading sigma came later), and their odometry model: no
-#: bias state, the sigmas of then (the real logs' odometry bias state and tight sigmas came later).
-#: The odometry model of SLAM on the simulator's wheel odometry (bench/maps_eval.py; the paper and quick
-#: matrices set the same in their YAML): no bias state, the sigmas the real-log defaults had before theirs
-#: were set to the real matrix's odometry with the bias state.
-SIMULATOR_ODOMETRY = {"odom_bias": False, "odom_sigma_base": (0.02, 0.02, 0.01), "odom_sigma_per_m": (0.05, 0.05, 0.12)}
+#: And the single-start scan factors and the odometry model they were built with: the simulator's,
+#: but with the wheel-heading sigma of then, 0.03 rad/m (the real logs' multi-start scan matching, the
+#: 0.12 rad/m heading sigma and then the odometry bias state came later).
 REFERENCE_MAP_SLAM = {"loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop_correlative_m": 0.0,
-                      "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (), "odom_bias": False,
-                      "odom_sigma_base": (0.02, 0.02, 0.01), "odom_sigma_per_m": (0.05, 0.05, 0.03)}
+                      "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (),
+                      **SIMULATOR_ODOMETRY, "odom_sigma_per_m": (0.05, 0.05, 0.03)}
 
 
 def mapping_trial(env: str, seed: int = 0, n_frames: int = 2400):
