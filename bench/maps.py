@@ -35,6 +35,11 @@ MapSource = Literal["slam", "ground_truth"]
 #: were set to the real matrix's odometry with the bias state.
 SIMULATOR_ODOMETRY = {"odom_bias": False, "odom_sigma_base": (0.02, 0.02, 0.01), "odom_sigma_per_m": (0.05, 0.05, 0.12)}
 
+#: SLAM on the simulator (bench/maps_eval.py, the reference maps; the matrices set the same in their YAML):
+#: its odometry model, and no revisit factors (SLAMConfig.revisit_factors came later, chosen on the real
+#: Intel log), so the simulator's maps and matrices stay as they were built.
+SIMULATOR_SLAM = {**SIMULATOR_ODOMETRY, "revisit_factors": False}
+
 #: The SLAM settings of the reference-map runs, pinned: one closure per keyframe, the aliasing test
 #: and the correlative loop search (SLAMConfig's defaults since they were tuned on the real laser
 #: logs, issue 13) are off here, as when the paper matrix's maps were first built. Measured on the
@@ -48,7 +53,7 @@ SIMULATOR_ODOMETRY = {"odom_bias": False, "odom_sigma_base": (0.02, 0.02, 0.01),
 #: 0.12 rad/m heading sigma and then the odometry bias state came later).
 REFERENCE_MAP_SLAM = {"loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop_correlative_m": 0.0,
                       "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (),
-                      **SIMULATOR_ODOMETRY, "odom_sigma_per_m": (0.05, 0.05, 0.03)}
+                      **SIMULATOR_SLAM, "odom_sigma_per_m": (0.05, 0.05, 0.03)}
 
 
 def mapping_trial(env: str, seed: int = 0, n_frames: int = 2400):

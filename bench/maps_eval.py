@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.maps import SIMULATOR_ODOMETRY, reference_map
+from bench.maps import SIMULATOR_SLAM, reference_map
 from localizers.backends.ekf import EKFConfig, EKFLocalizer
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
 from localizers.core.metrics import per_frame_errors, summarise
@@ -39,7 +39,7 @@ def evaluate_maps(seq: Sequence, frontends: list[str], out: str | Path, maps_dir
         scans = [run.clouds[i] for i in range(seq.n_frames)]
         loc = EKFLocalizer(EKFConfig()).run_clouds(seq, run.clouds, ref_pts, seq.pose_gt[0])
         slam = PoseGraphSLAM(SLAMConfig(keyframe_dist_m=0.3, submap_keyframes=10, loop_min_gap=60,
-                                        **SIMULATOR_ODOMETRY)).run_clouds(seq, run.clouds, seq.pose_gt[0])
+                                        **SIMULATOR_SLAM)).run_clouds(seq, run.clouds, seq.pose_gt[0])
         for how, poses in (("ekf_in_map", loc.poses), ("slam", slam.poses)):
             m = build_map(poses, scans, cfg)
             save_map(m, out / f"{seq.meta.name}_{fe}_{how}.yaml")

@@ -66,7 +66,7 @@ def loop_free_drift(args: tuple) -> tuple[float, float, float]:
 
     seq = _seq(log)
     odo = drifted_odometry(seq.odom_pose, np.random.default_rng(seed), scale, yaw)
-    cfg = SLAMConfig(**{**overrides, "loop_min_gap": 10 ** 9, "final_gnc": False})
+    cfg = SLAMConfig(**{**overrides, "loop_min_gap": 10 ** 9, "final_gnc": False, "revisit_factors": False})
     res = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
     kf = np.asarray(res.diagnostics["keyframe_frames"])
     P, G = res.poses[kf], seq.pose_gt[kf]

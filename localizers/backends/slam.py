@@ -23,7 +23,9 @@ and solves once with Levenberg-Marquardt. A prior fixes the first keyframe at th
 pose. Per-frame poses between keyframes are the optimised keyframe pose composed with
 the odometry increment (corrected by that keyframe's bias). The final GNC, and the g2o export,
 hold the pose graph alone, each odometry factor's increment corrected by the bias estimated
-before it (gtsam's GNC clones its factors, which a Python ``CustomFactor`` cannot be).
+before it (gtsam's GNC clones its factors, which a Python ``CustomFactor`` cannot be). With
+``revisit_factors``, every keyframe is then matched against the earlier places it came back to on
+the optimised map (``slam_revisits.py``), and GNC runs again with those factors.
 """
 
 from __future__ import annotations
@@ -35,11 +37,12 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from pydantic import Field
+from pydantic import Field, model_validator
 from scipy.stats import chi2
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
 from localizers.backends.odometry_bias import corrected_increment, odometry_factor
+from localizers.backends.slam_revisits import revisit_matches
 from localizers.icp.base import ICPConfig
 from localizers.icp.base import make_matcher as _make_matcher
 from localizers.mapping.occupancy import MapperConfig, build_map
@@ -52,6 +55,12 @@ from ragnnarok.geometry import compose, invert, relative, transform_points, wrap
 
 class SLAMConfig(BackEndConfig):
     """Pose-graph SLAM settings (m, rad; sigmas ordered x, y, theta)."""
+
+    @model_validator(mode="after")
+    def _revisits_need_gnc(self) -> "SLAMConfig":
+        if self.revisit_factors and not self.final_gnc:
+            raise ValueError("revisit_factors needs final_gnc (GNC is what switches a wrong revisit factor off)")
+        return self
 
     keyframe_dist_m: float = Field(0.5, gt=0)
     keyframe_rot_rad: float = Field(0.35, gt=0)
@@ -146,13 +155,24 @@ class SLAMConfig(BackEndConfig):
     # after iSAM2 / LM: graduated non-convexity with a truncated-least-squares loss over all factors
     # (odometry and scan matching known inliers), which switches off false loop closures
     final_gnc: bool = True
+    # revisit factors (localizers/backends/slam_revisits.py): after the optimisation, every keyframe's
+    # scan is matched against each earlier place within revisit_radius_m of it on the optimised map (at
+    # most loop_candidates places, loop_candidate_gap keyframes apart; loop_icp, loop_min_fitness and
+    # loop_max_rmse_m), kept where ICP moves the relative pose by at most revisit_max_shift_m and
+    # revisit_max_turn_rad, as loop_sigma factors the final GNC may switch off; then GNC runs again with them. The loop
+    # search closes one loop per keyframe while the map still drifts; this ties each keyframe to every
+    # place it came back to. Needs final_gnc
+    revisit_factors: bool = True
+    revisit_radius_m: float = Field(3.0, gt=0)
+    revisit_max_shift_m: float = Field(0.3, gt=0)
+    revisit_max_turn_rad: float = Field(0.05, gt=0)
     # the map built from the clouds at the SLAM poses (compared with the reference map)
     map: MapperConfig = Field(default_factory=lambda: MapperConfig(resolution=0.1, max_range_m=10.0))
 
 
 SLAM_REPORTS = ("keyframes", "scan_factors", "loop_closures", "loop_candidates_tested", "loops_rejected_by_gnc",
-                "loops_rejected_ambiguous", "loop_correlative_searches",
-                "slam_wall_s", "scan_matching_s", "loop_search_s", "optimisation_s")
+                "loops_rejected_ambiguous", "loop_correlative_searches", "revisit_factors", "revisits_rejected_by_gnc",
+                "slam_wall_s", "scan_matching_s", "loop_search_s", "revisit_s", "optimisation_s")
 
 
 def _ambiguous(matcher, scan, r, cfg: "SLAMConfig") -> bool:
@@ -176,6 +196,19 @@ def _ambiguous(matcher, scan, r, cfg: "SLAMConfig") -> bool:
                 and float(np.hypot(*(np.asarray(r2.T_world_base)[:2] - T[:2]))) > 0.5 * d):
             return True
     return False
+
+
+def _gnc(graph, initial, unknown: set[int]):
+    """Graduated non-convexity (truncated least squares) on ``graph`` from ``initial``, every factor
+    but those of index in ``unknown`` a known inlier: the estimate and every factor's weight (< 0.5: off)."""
+    import gtsam
+
+    gp = gtsam.GncLMParams()
+    gp.setLossType(gtsam.GncLossType.TLS)
+    gp.setKnownInliers([i for i in range(graph.size()) if i not in unknown])
+    gnc = gtsam.GncLMOptimizer(graph, initial, gp)
+    result = gnc.optimize()
+    return result, np.asarray(gnc.getWeights())
 
 
 def _pose2(T):
@@ -482,16 +515,47 @@ class PoseGraphSLAM:
             for j in range(len(kf)):
                 poses_only.insert(j, result.atPose2(j))
             result = poses_only
+        loops_off: set[int] = set()  # indices in pose_graph of the closures GNC switched off
         if cfg.final_gnc and loop_factor_ids:
-            gp = gtsam.GncLMParams()
-            gp.setLossType(gtsam.GncLossType.TLS)
-            loops = set(loop_factor_ids)
-            gp.setKnownInliers([i for i in range(pose_graph.size()) if i not in loops])
-            gnc = gtsam.GncLMOptimizer(pose_graph, result, gp)
-            result = gnc.optimize()
-            w = np.asarray(gnc.getWeights())
-            n_rejected = int(np.sum(w[[i for i in loop_factor_ids if i < len(w)]] < 0.5))
+            result, w = _gnc(pose_graph, result, set(loop_factor_ids))
+            loops_off = {i for i in loop_factor_ids if w[i] < 0.5}
+            n_rejected = len(loops_off)
         t_opt += time.perf_counter() - tick
+        n_revisit = n_revisit_rejected = 0
+        t_revisit = 0.0
+        if cfg.revisit_factors:  # on the optimised map: every keyframe against the places it came back to
+            tick = time.perf_counter()
+            P = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
+                          for j in range(len(kf))])
+            matches = revisit_matches(
+                P, scans, functools.partial(self._matcher, cfg.loop_icp), radius_m=cfg.revisit_radius_m,
+                min_gap=cfg.loop_candidate_gap, n_candidates=cfg.loop_candidates, min_fitness=cfg.loop_min_fitness,
+                max_rmse_m=cfg.loop_max_rmse_m, max_correction=(cfg.revisit_max_shift_m, cfg.revisit_max_turn_rad),
+                min_points=cfg.loop_icp.min_pairs)
+            t_revisit = time.perf_counter() - tick
+            tick = time.perf_counter()
+            if matches:
+                # GNC again, without the closures it switched off (decided; their large residuals would
+                # only lengthen its schedule), the kept closures and the revisit factors its unknowns
+                second = gtsam.NonlinearFactorGraph()
+                unknown: list[int] = []
+                for i in range(pose_graph.size()):
+                    if i in loops_off:
+                        continue
+                    if i in set(loop_factor_ids):
+                        unknown.append(second.size())
+                    second.add(pose_graph.at(i))
+                n_loops_kept = len(unknown)
+                for m in matches:
+                    f = gtsam.BetweenFactorPose2(m.c, m.k, _pose2(m.T_c_k), _noise(cfg.loop_sigma, "none"))
+                    pose_graph.add(f)  # the g2o export holds them too
+                    unknown.append(second.size())
+                    second.add(f)
+                result, w = _gnc(second, result, set(unknown))
+                n_rejected += int(np.sum(w[unknown[:n_loops_kept]] < 0.5))
+                n_revisit_rejected = int(np.sum(w[unknown[n_loops_kept:]] < 0.5))
+            n_revisit = len(matches)
+            t_opt += time.perf_counter() - tick
         kf_poses = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
                              for j in range(len(kf))])
         if g2o_path is not None:
@@ -508,8 +572,9 @@ class PoseGraphSLAM:
         metrics = {"keyframes": float(len(kf)), "scan_factors": float(n_scan), "loop_closures": float(n_loop),
                    "loop_candidates_tested": float(n_loop_tested), "loops_rejected_by_gnc": float(n_rejected),
                    "loops_rejected_ambiguous": float(n_ambiguous), "loop_correlative_searches": float(n_correlative),
+                   "revisit_factors": float(n_revisit), "revisits_rejected_by_gnc": float(n_revisit_rejected),
                    "slam_wall_s": time.perf_counter() - t_start, "scan_matching_s": t_scan, "loop_search_s": t_loop,
-                   "optimisation_s": t_opt}
+                   "revisit_s": t_revisit, "optimisation_s": t_opt}
         return BackEndResult(f"slam[{cfg.mode}]", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool),
                              metrics, {"mode": cfg.mode, "robust": cfg.robust, "closures": closures,
                                        "keyframe_frames": kf.tolist(),
