@@ -969,6 +969,10 @@ expanded:
       robust: huber
       mode: isam2
       final_gnc: true
+      revisit_factors: true
+      revisit_radius_m: 3.0
+      revisit_max_shift_m: 0.3
+      revisit_max_turn_rad: 0.05
       map:
         resolution: 0.1
         l_occ: 0.85

@@ -1,8 +1,8 @@
 image: fhw-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -5.981042196389651
-- -31.18082094519368
+- -6.044057733004188
+- -31.168736549510207
 - 0.0
 negate: 0
 occupied_thresh: 0.65
