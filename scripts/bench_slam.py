@@ -49,7 +49,7 @@ ate = float(np.hypot(*(np.asarray(res.poses)[:, :2] - seq.pose_gt[:, :2]).T).mea
 print(json.dumps({"wall_s": wall, "ate_m": ate, **{k: float(v) for k, v in res.metrics.items()}}))
 """
 
-SPLIT = ("wall_s", "scan_matching_s", "loop_search_s", "optimisation_s")
+SPLIT = ("wall_s", "scan_matching_s", "loop_search_s", "revisit_s", "optimisation_s")
 
 
 def _run(tree: Path, log: Path, seed: int, poses: Path, overrides: dict, drift: str) -> dict:
@@ -109,7 +109,7 @@ def main() -> None:
     print(f"SLAM on {a.log} (seed {a.seed}, drift {scale:g} / {yaw:g} rad/m{given}), median of {a.repeats} alternating runs, one thread each:\n")
     print("| version | " + " | ".join(SPLIT) + " | loop closures | ATE m |")
     print("|---" * (len(SPLIT) + 3) + "|")
-    med = {name: {k: statistics.median(r[k] for r in rs) for k in SPLIT} for name, rs in runs.items()}
+    med = {name: {k: statistics.median(r.get(k, 0.0) for r in rs) for k in SPLIT} for name, rs in runs.items()}
     for name, rs in runs.items():
         print(f"| {name} | " + " | ".join(f"{med[name][k]:.1f}" for k in SPLIT) + f" | {rs[0]['loop_closures']:.0f} | {rs[0]['ate_m']:.3f} |")
     if a.against:

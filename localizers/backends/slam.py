@@ -241,11 +241,14 @@ class PoseGraphSLAM:
     def __init__(self, cfg: SLAMConfig = SLAMConfig()) -> None:
         self.cfg = cfg
 
-    def _matcher(self, icp: ICPConfig, points_map: NDArray[np.floating]):
-        """The ICP matcher of ``icp`` on ``points_map``, with this config's kernel choice."""
+    def _matcher(self, icp: ICPConfig, points_map: NDArray[np.floating], covariance: bool = True):
+        """The ICP matcher of ``icp`` on ``points_map``, with this config's kernel choice (``covariance``
+        False: its results need not carry one, where the engine can skip it)."""
         matcher = _make_matcher(icp, points_map)
         if hasattr(matcher, "compiled"):
             matcher.compiled = self.cfg.icp_kernel == "compiled"
+        if hasattr(matcher, "with_covariance"):
+            matcher.with_covariance = covariance
         return matcher
 
     def keyframes(self, odom_pose: NDArray[np.floating]) -> NDArray[np.int64]:
@@ -528,7 +531,7 @@ class PoseGraphSLAM:
             P = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
                           for j in range(len(kf))])
             matches = revisit_matches(
-                P, scans, functools.partial(self._matcher, cfg.loop_icp), radius_m=cfg.revisit_radius_m,
+                P, scans, functools.partial(self._matcher, cfg.loop_icp, covariance=False), radius_m=cfg.revisit_radius_m,
                 min_gap=cfg.loop_candidate_gap, n_candidates=cfg.loop_candidates, min_fitness=cfg.loop_min_fitness,
                 max_rmse_m=cfg.loop_max_rmse_m, max_correction=(cfg.revisit_max_shift_m, cfg.revisit_max_turn_rad),
                 min_points=cfg.loop_icp.min_pairs)

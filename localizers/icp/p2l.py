@@ -84,13 +84,14 @@ class PointToLineICP:
         self._lines: tuple[NDArray[np.float64], NDArray[np.bool_]] | None = None  # computed on first use
         self._grids: dict[float, tuple] = {}  # the compiled loop's bucket grids, by cell size (m)
         self.compiled = True  # False: always the numpy loop (what the simulator's reference maps were built with)
+        self.with_covariance = True  # False: results carry no covariance (not computed; a caller that does not use it)
 
     def with_config(self, cfg: ICPConfig) -> "PointToLineICP":
         """The same map (its k-d tree and line normals, computed once) under other ICP settings."""
         other = object.__new__(PointToLineICP)
         other.cfg, other.map, other.tree = cfg, self.map, self.tree
         other._lines = self._fit_lines()
-        other._grids, other.compiled = self._grids, self.compiled
+        other._grids, other.compiled, other.with_covariance = self._grids, self.compiled, self.with_covariance
         return other
 
     def _fit_lines(self) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
@@ -146,7 +147,8 @@ class PointToLineICP:
         if not ok:
             return ICPResult(T, False, int(n_pairs), n_pairs / len(p), float(rmse), int(it), False)
         return ICPResult(T, True, int(n_pairs), n_pairs / len(p), float(rmse), int(it), bool(converged),
-                         _body_covariance(A, np.array([cx, cy]), T, max(float(rmse), 0.01)))
+                         _body_covariance(A, np.array([cx, cy]), T, max(float(rmse), 0.01))
+                         if self.with_covariance else None)
 
     def _start(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]
                ) -> tuple[NDArray[np.float64], float, float, float, ICPResult | None]:
@@ -230,4 +232,5 @@ class PointToLineICP:
                 break
         rmse = rmse_of(last)
         return ICPResult(np.array([x, y, yaw]), True, n_pairs, n_pairs / len(p), rmse, it, converged,
-                         _body_covariance(A, ctr, np.array([x, y, yaw]), max(rmse, 0.01)))
+                         _body_covariance(A, ctr, np.array([x, y, yaw]), max(rmse, 0.01))
+                         if self.with_covariance else None)
