@@ -36,9 +36,10 @@ MapSource = Literal["slam", "ground_truth"]
 SIMULATOR_ODOMETRY = {"odom_bias": False, "odom_sigma_base": (0.02, 0.02, 0.01), "odom_sigma_per_m": (0.05, 0.05, 0.12)}
 
 #: SLAM on the simulator (bench/maps_eval.py, the reference maps; the matrices set the same in their YAML):
-#: its odometry model, and no revisit factors (SLAMConfig.revisit_factors came later, chosen on the real
-#: Intel log), so the simulator's maps and matrices stay as they were built.
-SIMULATOR_SLAM = {**SIMULATOR_ODOMETRY, "revisit_factors": False}
+#: its odometry model, no revisit factors and the loop search at every keyframe (SLAMConfig's
+#: revisit_factors and loop_every 2 came later, chosen on the real Intel log), so the simulator's maps
+#: and matrices stay as they were built.
+SIMULATOR_SLAM = {**SIMULATOR_ODOMETRY, "revisit_factors": False, "loop_every": 1}
 
 #: The SLAM settings of the reference-map runs, pinned: one closure per keyframe, the aliasing test
 #: and the correlative loop search (SLAMConfig's defaults since they were tuned on the real laser

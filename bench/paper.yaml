@@ -57,10 +57,12 @@ backends:
     # defaults (one closure per keyframe, aliasing test, correlative search) made the env2_basement mapping run worse
     # and the simulator's wheel odometry model: no bias state, (0.02, 0.02, 0.01) + (0.05, 0.05, 0.12) per
     # metre, the real-log defaults before the bias state (their tight sigmas are the real matrix's odometry);
-    # no revisit factors (chosen on the real Intel log after these matrices were built)
+    # no revisit factors and the loop search at every keyframe (both chosen on the real Intel log after
+    # these matrices were built)
     params: {keyframe_dist_m: 0.3, submap_keyframes: 10, loop_min_gap: 60, loop_max_per_keyframe: 3,
              loop_ambiguity_m: 0.0, loop_correlative_m: 0.0, odom_bias: false, odom_sigma_base: [0.02, 0.02, 0.01],
-             odom_sigma_per_m: [0.05, 0.05, 0.12], revisit_factors: false}
+             odom_sigma_per_m: [0.05, 0.05, 0.12], revisit_factors: false,
+             loop_every: 1}
     sequences: ["env1_office_t00"]
   - kind: mapping
     sequences: ["env1_office_t00"]

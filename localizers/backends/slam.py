@@ -145,7 +145,13 @@ class SLAMConfig(BackEndConfig):
     loop_sigma: Pos3 = (0.05, 0.05, 0.02)
     loop_drift_per_sqrt_m: NonNeg3 = (0.1, 0.1, 0.05)
     loop_chi2_p: float = Field(0.999, gt=0, lt=1)
-    loop_every: int = Field(1, ge=1)  # search closures at every n-th keyframe
+    # search closures at every n-th keyframe. 2 since the revisit factors: on the Intel log (development
+    # log; scripts/bench_slam.py --seed S --repeats 1 --drift D, seeds 0-8) mean ATE with 2 against 1 at
+    # the base / twice / four / eight times the drift 0.058 / 0.060 / 0.061 / 0.062 m against 0.061 /
+    # 0.061 / 0.069 / 0.067 m (21 of 36 seed-drift pairs better, 14 worse: not significant), at about
+    # 1.5 s less per Intel run (the loop search is the largest item). Without the revisit factors every
+    # second keyframe lost 1-8 cm there
+    loop_every: int = Field(2, ge=1)
     # 'compiled': point-to-line ICP and the correlative branch and bound in numba (localizers/icp/
     # p2l_kernel.py, correlative_kernel.py: the same steps, poses equal to rounding, 2.4x faster end to
     # end on Intel); 'numpy': the numpy loops (the simulator's reference maps keep them)
