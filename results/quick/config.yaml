@@ -170,6 +170,7 @@ backends:
     - 0.05
     - 0.12
     revisit_factors: false
+    loop_every: 1
   sweep: {}
   kind: slam
   label: null

@@ -964,7 +964,7 @@ expanded:
       - 0.1
       - 0.05
       loop_chi2_p: 0.999
-      loop_every: 1
+      loop_every: 2
       icp_kernel: compiled
       robust: huber
       mode: isam2

@@ -1,8 +1,8 @@
 image: csail-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -12.44967535993866
-- -41.20956922791824
+- -12.458737472062968
+- -41.27328607141
 - 0.0
 negate: 0
 occupied_thresh: 0.65

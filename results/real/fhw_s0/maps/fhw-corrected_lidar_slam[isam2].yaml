@@ -1,8 +1,8 @@
 image: fhw-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -6.044057733004188
-- -31.168736549510207
+- -6.067047047257464
+- -31.172034222613927
 - 0.0
 negate: 0
 occupied_thresh: 0.65

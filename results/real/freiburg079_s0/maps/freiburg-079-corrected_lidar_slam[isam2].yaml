@@ -1,8 +1,8 @@
 image: freiburg-079-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -25.48394674119242
-- -9.241620237348025
+- -25.469518083049103
+- -9.249316120180826
 - 0.0
 negate: 0
 occupied_thresh: 0.65
