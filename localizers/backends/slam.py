@@ -167,7 +167,10 @@ class SLAMConfig(BackEndConfig):
     # loop_max_rmse_m), kept where ICP moves the relative pose by at most revisit_max_shift_m and
     # revisit_max_turn_rad, as loop_sigma factors the final GNC may switch off; then GNC runs again with them. The loop
     # search closes one loop per keyframe while the map still drifts; this ties each keyframe to every
-    # place it came back to. Needs final_gnc
+    # place it came back to. Needs final_gnc. On the Intel log (development log; scripts/bench_slam.py
+    # --seed S --repeats 1 --drift D, seeds 0-8, loop_every 1) mean ATE with against without at the base
+    # / twice / four / eight times the drift 0.061 / 0.061 / 0.069 / 0.067 m against 0.064 / 0.064 /
+    # 0.075 / 0.070 m: 25 of 36 seed-drift pairs better, 9 worse (sign test p = 0.009)
     revisit_factors: bool = True
     revisit_radius_m: float = Field(3.0, gt=0)
     revisit_max_shift_m: float = Field(0.3, gt=0)
