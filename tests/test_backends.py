@@ -165,8 +165,10 @@ def test_slam_on_a_csail_segment_removes_drift(mode):
     """The first 150 scans of csail (about 1 m and 20 deg apart, no usable timestamps) from the
     real matrix's drifted odometry: SLAM ends far below the drift, incrementally (iSAM2) and in one
     Levenberg-Marquardt solve (batch: closures searched on the chained estimate). The drifted
-    odometry is 7.6 m off; SLAM 0.32 m (iSAM2) and 0.45 m (batch) with the odometry bias state, 0.44
-    and 0.64 m with the five-start scan factors alone, 0.26 and 0.17 m with one start and the 0.03 rad/m
+    odometry is 7.6 m off; SLAM 0.26 m (iSAM2) and 0.36 m (batch) with the revisit factors and the
+    loop search at every second keyframe (0.39 and 0.61 m without the revisit factors), 0.32 and 0.45 m
+    with the odometry bias state and the loop search at every keyframe, 0.44 and 0.64 m with the
+    five-start scan factors alone, 0.26 and 0.17 m with one start and the 0.03 rad/m
     wheel-heading sigma (held-out log: the settings were chosen on Intel; README, issue 13)."""
     from ragnnarok.data import carmen
 
@@ -191,8 +193,14 @@ def test_slam_on_intel_log_removes_drift(tmp_path):
                                                              g2o_path=tmp_path / "g.g2o")
     a_odo = summarise(per_frame_errors(odo_w, seq.pose_gt)).ate_tr_mean
     a_slam = summarise(per_frame_errors(res.poses, seq.pose_gt)).ate_tr_mean
-    # 0.062 m with the odometry bias state (results/real, intel_s0), 0.198 m without it (8934699)
+    # 0.077 m with the revisit factors (results/real, intel_s0), 0.062 m with the odometry bias state
+    # alone (18a1618), 0.198 m without it (8934699)
     assert a_odo / a_slam > 5 and a_slam < 0.12, (a_odo, a_slam)
     assert res.metrics["loop_closures"] > 50
+    assert res.metrics["revisit_factors"] > 500  # Intel comes back to its rooms over and over (913 at the base drift)
     graph, initial = gtsam.readG2o(str(tmp_path / "g.g2o"), False)
-    assert initial.size() == res.metrics["keyframes"] and graph.size() > initial.size()
+    assert initial.size() == res.metrics["keyframes"]
+    # the export holds every factor but the prior: odometry and scan factors between consecutive
+    # keyframes, the loop closures (GNC's rejected ones too) and the revisit factors
+    m = res.metrics
+    assert graph.size() == m["keyframes"] - 1 + m["scan_factors"] + m["loop_closures"] + m["revisit_factors"]
