@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import functools
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
@@ -242,6 +243,21 @@ def _noise(sigmas, robust: str, cov: NDArray | None = None):
     return base
 
 
+@dataclass
+class _FinalStage:
+    """What :meth:`PoseGraphSLAM._final_stage` returns: the final estimate (``gtsam.Values``, poses
+    only), the pose graph (the g2o export), each keyframe's odometry bias (N, 3; zeros without the
+    bias state), and the counts and time (s) of the revisit pass."""
+
+    result: object
+    pose_graph: object
+    kf_bias: NDArray[np.float64]
+    loops_rejected: int
+    revisits: int
+    revisits_rejected: int
+    revisit_s: float
+
+
 class PoseGraphSLAM:
     """GTSAM pose-graph SLAM on one front end's clouds and the odometry (no prior map)."""
 
@@ -299,6 +315,71 @@ class PoseGraphSLAM:
                 if r2.ok and (not r.ok or (r2.fitness, -r2.rmse) > (r.fitness, -r.rmse)):
                     r = r2
         return r if (r.ok and r.fitness >= cfg.scan_min_fitness) else None
+
+    def _final_stage(self, result, gauss: list, loop_factor_ids: list[int], scans: list[NDArray[np.float64]],
+                     n_kf: int, bkey) -> "_FinalStage":
+        """From the iSAM2 / LM estimate ``result`` (poses 0..n_kf-1, and biases ``bkey(j)`` with
+        ``odom_bias``): the pose graph of ``gauss`` with each odometry factor corrected by its
+        keyframe's estimated bias, the final GNC over it (``loop_factor_ids`` its unknowns), and
+        with ``revisit_factors`` the revisit pass and the second GNC (see the module docstring)."""
+        import gtsam
+
+        cfg = self.cfg
+        n_rejected = 0
+        kf_bias = (np.array([result.atVector(bkey(j)) for j in range(n_kf)]) if cfg.odom_bias
+                   else np.zeros((n_kf, 3)))
+        pose_graph = gtsam.NonlinearFactorGraph()  # gauss, the odometry bias fixed at its estimate
+        for f in gauss:
+            if isinstance(f, tuple):
+                i, j, d, sig = f
+                f = gtsam.BetweenFactorPose2(i, j, _pose2(corrected_increment(d, kf_bias[i])), _noise(sig, "none"))
+            pose_graph.add(f)
+        if cfg.odom_bias:  # the pose values only (GNC and g2o)
+            poses_only = gtsam.Values()
+            for j in range(n_kf):
+                poses_only.insert(j, result.atPose2(j))
+            result = poses_only
+        loops_off: set[int] = set()  # indices in pose_graph of the closures GNC switched off
+        if cfg.final_gnc and loop_factor_ids:
+            result, w = _gnc(pose_graph, result, set(loop_factor_ids))
+            loops_off = {i for i in loop_factor_ids if w[i] < 0.5}
+            n_rejected = len(loops_off)
+        n_revisit = n_revisit_rejected = 0
+        t_revisit = 0.0
+        if cfg.revisit_factors:  # on the optimised map: every keyframe against the places it came back to
+            tick = time.perf_counter()
+            P = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
+                          for j in range(n_kf)])
+            matches = revisit_matches(
+                P, scans, functools.partial(self._matcher, cfg.loop_icp, covariance=False),
+                radius_m=cfg.revisit_radius_m, min_gap=cfg.loop_candidate_gap, n_candidates=cfg.loop_candidates,
+                min_fitness=cfg.loop_min_fitness,
+                max_rmse_m=cfg.loop_max_rmse_m, max_correction=(cfg.revisit_max_shift_m, cfg.revisit_max_turn_rad),
+                min_points=cfg.loop_icp.min_pairs)
+            t_revisit = time.perf_counter() - tick
+            if matches:
+                # GNC again, without the closures it switched off (decided; their large residuals would
+                # only lengthen its schedule), the kept closures and the revisit factors its unknowns
+                second = gtsam.NonlinearFactorGraph()
+                unknown: list[int] = []
+                loops = set(loop_factor_ids)
+                for i in range(pose_graph.size()):
+                    if i in loops_off:
+                        continue
+                    if i in loops:
+                        unknown.append(second.size())
+                    second.add(pose_graph.at(i))
+                n_loops_kept = len(unknown)
+                for m in matches:
+                    f = gtsam.BetweenFactorPose2(m.c, m.k, _pose2(m.T_c_k), _noise(cfg.loop_sigma, "none"))
+                    pose_graph.add(f)  # the g2o export holds them too
+                    unknown.append(second.size())
+                    second.add(f)
+                result, w = _gnc(second, result, set(unknown))
+                n_rejected += int(np.sum(w[unknown[:n_loops_kept]] < 0.5))
+                n_revisit_rejected = int(np.sum(w[unknown[n_loops_kept:]] < 0.5))
+            n_revisit = len(matches)
+        return _FinalStage(result, pose_graph, kf_bias, n_rejected, n_revisit, n_revisit_rejected, t_revisit)
 
     def run(self, inputs: BackEndInputs) -> BackEndResult:
         if inputs.clouds is None:
@@ -513,61 +594,11 @@ class PoseGraphSLAM:
             params = gtsam.LevenbergMarquardtParams()
             params.setMaxIterations(100)
             result = gtsam.LevenbergMarquardtOptimizer(all_graph, init, params).optimize()
-        n_rejected = 0
-        kf_bias = (np.array([result.atVector(bkey(j)) for j in range(len(kf))]) if cfg.odom_bias
-                   else np.zeros((len(kf), 3)))
-        pose_graph = gtsam.NonlinearFactorGraph()  # gauss, the odometry bias fixed at its estimate
-        for f in gauss:
-            if isinstance(f, tuple):
-                i, j, d, sig = f
-                f = gtsam.BetweenFactorPose2(i, j, _pose2(corrected_increment(d, kf_bias[i])), _noise(sig, "none"))
-            pose_graph.add(f)
-        if cfg.odom_bias:  # the pose values only (GNC and g2o)
-            poses_only = gtsam.Values()
-            for j in range(len(kf)):
-                poses_only.insert(j, result.atPose2(j))
-            result = poses_only
-        loops_off: set[int] = set()  # indices in pose_graph of the closures GNC switched off
-        if cfg.final_gnc and loop_factor_ids:
-            result, w = _gnc(pose_graph, result, set(loop_factor_ids))
-            loops_off = {i for i in loop_factor_ids if w[i] < 0.5}
-            n_rejected = len(loops_off)
-        t_opt += time.perf_counter() - tick
-        n_revisit = n_revisit_rejected = 0
-        t_revisit = 0.0
-        if cfg.revisit_factors:  # on the optimised map: every keyframe against the places it came back to
-            tick = time.perf_counter()
-            P = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
-                          for j in range(len(kf))])
-            matches = revisit_matches(
-                P, scans, functools.partial(self._matcher, cfg.loop_icp, covariance=False), radius_m=cfg.revisit_radius_m,
-                min_gap=cfg.loop_candidate_gap, n_candidates=cfg.loop_candidates, min_fitness=cfg.loop_min_fitness,
-                max_rmse_m=cfg.loop_max_rmse_m, max_correction=(cfg.revisit_max_shift_m, cfg.revisit_max_turn_rad),
-                min_points=cfg.loop_icp.min_pairs)
-            t_revisit = time.perf_counter() - tick
-            tick = time.perf_counter()
-            if matches:
-                # GNC again, without the closures it switched off (decided; their large residuals would
-                # only lengthen its schedule), the kept closures and the revisit factors its unknowns
-                second = gtsam.NonlinearFactorGraph()
-                unknown: list[int] = []
-                for i in range(pose_graph.size()):
-                    if i in loops_off:
-                        continue
-                    if i in set(loop_factor_ids):
-                        unknown.append(second.size())
-                    second.add(pose_graph.at(i))
-                n_loops_kept = len(unknown)
-                for m in matches:
-                    f = gtsam.BetweenFactorPose2(m.c, m.k, _pose2(m.T_c_k), _noise(cfg.loop_sigma, "none"))
-                    pose_graph.add(f)  # the g2o export holds them too
-                    unknown.append(second.size())
-                    second.add(f)
-                result, w = _gnc(second, result, set(unknown))
-                n_rejected += int(np.sum(w[unknown[:n_loops_kept]] < 0.5))
-                n_revisit_rejected = int(np.sum(w[unknown[n_loops_kept:]] < 0.5))
-            n_revisit = len(matches)
-            t_opt += time.perf_counter() - tick
+        stage = self._final_stage(result, gauss, loop_factor_ids, scans, len(kf), bkey)
+        result, pose_graph, kf_bias = stage.result, stage.pose_graph, stage.kf_bias
+        n_rejected, n_revisit, n_revisit_rejected, t_revisit = (stage.loops_rejected, stage.revisits,
+                                                                stage.revisits_rejected, stage.revisit_s)
+        t_opt += time.perf_counter() - tick - t_revisit
         kf_poses = np.array([[result.atPose2(j).x(), result.atPose2(j).y(), result.atPose2(j).theta()]
                              for j in range(len(kf))])
         if g2o_path is not None:
