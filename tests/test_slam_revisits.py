@@ -81,3 +81,17 @@ def test_revisit_factors_need_the_final_gnc():
     with pytest.raises(ValueError, match="final_gnc"):
         SLAMConfig(final_gnc=False)
     assert not SLAMConfig(final_gnc=False, revisit_factors=False).final_gnc
+
+
+def test_a_matcher_without_covariance_gives_the_same_fit(intel_keyframes):
+    """The revisit pass skips the ICP covariance it does not use; the fit itself must not change."""
+    P, scans = intel_keyframes
+    cfg = SLAMConfig()
+    sub = scans[0]
+    start = relative(P[0], P[1]) + np.array([0.05, -0.03, 0.02])
+    slam = PoseGraphSLAM(cfg)
+    with_cov = slam._matcher(cfg.loop_icp, sub).align(scans[1], start)
+    without = slam._matcher(cfg.loop_icp, sub, covariance=False).align(scans[1], start)
+    assert with_cov.ok and with_cov.covariance is not None and without.covariance is None
+    assert np.array_equal(with_cov.T_world_base, without.T_world_base)
+    assert (with_cov.fitness, with_cov.rmse, with_cov.iterations) == (without.fitness, without.rmse, without.iterations)
