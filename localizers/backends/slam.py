@@ -43,7 +43,7 @@ from scipy.stats import chi2
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
 from localizers.backends.odometry_bias import corrected_increment, odometry_factor
-from localizers.backends.slam_revisits import revisit_matches
+from localizers.backends.slam_revisits import nearest_spread, revisit_matches
 from localizers.icp.base import ICPConfig
 from localizers.icp.base import make_matcher as _make_matcher
 from localizers.mapping.occupancy import MapperConfig, build_map
@@ -430,7 +430,7 @@ class PoseGraphSLAM:
         add_factor(prior, prior)
         est = [np.asarray(T_world_start, float)]
         values.insert(0, _pose2(est[0]))
-        bias = [np.zeros(3)]  # the current estimate of each keyframe's odometry bias (zeros when odom_bias is off)
+        bias = [np.zeros(3)]  # with odom_bias: the current estimate of each keyframe's odometry bias
         if cfg.odom_bias:
             f = gtsam.PriorFactorVector(bkey(0), np.zeros(3), gtsam.noiseModel.Diagonal.Sigmas(
                 np.asarray(cfg.odom_bias_prior_sigma, float)))
@@ -465,7 +465,6 @@ class PoseGraphSLAM:
                 d_odo = corrected_increment(d_odo, bias[-1])  # the ICP start and the guess without a scan factor
             else:
                 add(k - 1, k, d_odo, sig, "none")
-                bias.append(bias[-1])
             guess = compose(est[-1], d_odo)
             # scan matching against a local submap in keyframe k-1's frame
             tick = time.perf_counter()
@@ -493,13 +492,7 @@ class PoseGraphSLAM:
                 travelled = np.maximum(path_len[k] - path_len[old], 0.0)
                 radius = np.minimum(cfg.loop_radius_m + 3 * cfg.loop_drift_per_sqrt_m[0] * np.sqrt(travelled),
                                     cfg.loop_search_max_m)
-                cand = old[dist_est < radius]
-                picks: list[int] = []
-                for c in cand[np.argsort(dist_est[cand], kind="stable")]:
-                    if all(abs(int(c) - q) >= cfg.loop_candidate_gap for q in picks):
-                        picks.append(int(c))
-                    if len(picks) >= cfg.loop_candidates:
-                        break
+                picks = nearest_spread(old[dist_est < radius], dist_est, cfg.loop_candidate_gap, cfg.loop_candidates)
                 corr_k, closed_k = 0, 0
                 for c in picks:
                     if closed_k >= cfg.loop_max_per_keyframe:

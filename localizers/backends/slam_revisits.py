@@ -44,10 +44,16 @@ def candidates(poses_kf: NDArray[np.floating], k: int, radius_m: float, min_gap:
     if len(old) == 0:
         return []
     d = np.hypot(P[old, 0] - P[k, 0], P[old, 1] - P[k, 1])
-    near = old[d < radius_m]
+    return nearest_spread(old[d < radius_m], d, min_gap, n_max)
+
+
+def nearest_spread(near: NDArray[np.integer], dist: NDArray[np.floating], gap: int, n_max: int) -> list[int]:
+    """Of the keyframe indices ``near``, nearest first by ``dist`` (indexed by keyframe; ties in
+    index order), each at least ``gap`` keyframes from those already picked (one per visit), at most
+    ``n_max``: the candidates of the loop search and of the revisit pass."""
     picks: list[int] = []
-    for c in near[np.argsort(d[near], kind="stable")]:
-        if all(abs(int(c) - q) >= min_gap for q in picks):
+    for c in near[np.argsort(dist[near], kind="stable")]:
+        if all(abs(int(c) - q) >= gap for q in picks):
             picks.append(int(c))
             if len(picks) >= n_max:
                 break
