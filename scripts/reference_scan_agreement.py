@@ -15,7 +15,11 @@ Per log, on SLAM's keyframes (``SLAMConfig().keyframes`` on the log's odometry),
 - **odometry without drift**: the RRE (1 m relations, as ``ragnnarok bench real``) of the real
   matrix's odometry with its white noise alone (``drifted_odometry`` with no scale error or heading
   drift, seeds 0-2): the corrected poses re-integrated with noise, what trusting the wheels alone
-  scores against them.
+  scores against them;
+- **sideways move**: of the ICP at the truth, the move across the step (steps of at least 0.3 m),
+  per metre of step, as an angle (median): a yaw offset of the laser against the convention the
+  corrected poses were made with (beam angles, mounting) would turn every scan and show here as
+  that angle; about 0 means this reader's beam angles agree with the reference's.
 
 When ICP moves away from the corrected poses by much more than its own error (the cycle over
 sqrt(3)), the corrected poses'
@@ -37,8 +41,9 @@ sys.path.insert(0, str(ROOT))
 LOGS = ("intel", "aces", "csail", "fhw", "freiburg-079")
 
 
-def agreement(log_path: Path, every: int = 2) -> dict[str, float]:
-    """The three figures of the module docstring for the log at ``log_path``."""
+def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> dict[str, float]:
+    """The figures of the module docstring for the log at ``log_path``, every scan first turned by
+    ``turn_scans_deg`` about the laser (a check of the sideways move's sensitivity)."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
     from localizers.core.metrics import relative_relations_error
     from ragnnarok.data import carmen
@@ -50,7 +55,8 @@ def agreement(log_path: Path, every: int = 2) -> dict[str, float]:
     icp = slam.cfg.scan_icp
     kf = slam.keyframes(seq.odom_pose)
     G = seq.pose_gt[kf]
-    scans = [np.asarray(seq.lidar[i], float) for i in kf]
+    ct, st = np.cos(np.deg2rad(turn_scans_deg)), np.sin(np.deg2rad(turn_scans_deg))
+    scans = [np.asarray(seq.lidar[i], float) @ np.array([[ct, st], [-st, ct]]) for i in kf]  # rows turned by +turn
 
     def err(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
         E = relative(a, b)
@@ -61,11 +67,15 @@ def agreement(log_path: Path, every: int = 2) -> dict[str, float]:
         r = slam._matcher(icp, scans[a]).align(scans[b], relative(G[a], G[b]))
         return np.asarray(r.T_world_base) if r.ok else None
 
-    at_truth = []
+    at_truth, sideways = [], []
     for k in range(1, len(kf), every):
         T = pair(k - 1, k)
         if T is not None:
-            at_truth.append(err(relative(G[k - 1], G[k]), T))
+            truth = relative(G[k - 1], G[k])
+            at_truth.append(err(truth, T))
+            step = float(np.hypot(truth[0], truth[1]))
+            if step >= 0.3:  # ICP's move across the step, per metre of step (rad): a laser yaw offset's signature
+                sideways.append(float((T[:2] - truth[:2]) @ np.array([-truth[1], truth[0]])) / step ** 2)
 
     cycle = []
     for k in range(0, len(kf) - 2, max(every, 3)):
@@ -77,25 +87,29 @@ def agreement(log_path: Path, every: int = 2) -> dict[str, float]:
     t, c = np.array(at_truth), np.array(cycle)
     return {"keyframes": float(len(kf)), "icp_at_truth_m": float(np.median(t[:, 0])),
             "icp_at_truth_deg": float(np.rad2deg(np.median(t[:, 1]))), "icp_cycle_m": float(np.median(c[:, 0])),
-            "icp_cycle_deg": float(np.rad2deg(np.median(c[:, 1]))), "odometry_noise_rre_m": float(np.mean(rre))}
+            "icp_cycle_deg": float(np.rad2deg(np.median(c[:, 1]))), "odometry_noise_rre_m": float(np.mean(rre)),
+            "sideways_deg": float(np.rad2deg(np.median(sideways)))}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--logs", nargs="+", default=list(LOGS), choices=LOGS)
     ap.add_argument("--every", type=int, default=2, help="use every n-th keyframe")
+    ap.add_argument("--turn-scans", type=float, default=0.0, metavar="DEG",
+                    help="turn every scan by this angle first (the sideways move should then read about DEG)")
     ap.add_argument("--logs-dir", type=Path, default=ROOT.parent / "shared" / "fixtures" / "real_lidar")
     a = ap.parse_args()
     import logging
 
     logging.getLogger("ragnnarok.data.carmen").setLevel(logging.ERROR)  # CSAIL's timestamp notice
     print("| log | keyframes | pairwise ICP moves from the corrected poses (m / deg, median) | ICP's own error: "
-          "pairwise cycle (m / deg, median) | RRE of the odometry without drift (m) |")
-    print("|---|---|---|---|---|")
+          "pairwise cycle (m / deg, median) | RRE of the odometry without drift (m) | sideways move (deg, median) |")
+    print("|---|---|---|---|---|---|")
     for log in a.logs:
-        r = agreement(a.logs_dir / f"{log}-corrected.log.gz", a.every)
+        r = agreement(a.logs_dir / f"{log}-corrected.log.gz", a.every, a.turn_scans)
         print(f"| {log} | {r['keyframes']:.0f} | {r['icp_at_truth_m']:.4f} / {r['icp_at_truth_deg']:.3f} | "
-              f"{r['icp_cycle_m']:.4f} / {r['icp_cycle_deg']:.3f} | {r['odometry_noise_rre_m']:.4f} |", flush=True)
+              f"{r['icp_cycle_m']:.4f} / {r['icp_cycle_deg']:.3f} | {r['odometry_noise_rre_m']:.4f} | "
+              f"{r['sideways_deg']:+.3f} |", flush=True)
 
 
 if __name__ == "__main__":
