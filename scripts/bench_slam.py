@@ -13,7 +13,8 @@ Without ``--against`` only this checkout runs. The log's drifted odometry is the
 mean ATE against the log's corrected poses (no alignment, as ``ragnnarok bench real``), and after
 an SE(2) alignment (``localizers.core.metrics.aligned_ate``: the map's shape, blind to a rigid offset)
 with the alignment's turn (deg): how far the whole map is turned against the corrected poses, the
-rigid part of ATE that an error at the first keyframes leaves.
+rigid part of ATE that an error at the first keyframes leaves; and the relative-relations error (RRE, 1 m
+relations, translational mean, as ``ragnnarok bench real``).
 """
 
 from __future__ import annotations
@@ -49,10 +50,11 @@ res = PoseGraphSLAM(SLAMConfig(**json.loads(sys.argv[5]))).run_clouds(seq, seq.l
 wall = time.perf_counter() - t
 np.save(sys.argv[4], np.asarray(res.poses, float))
 ate = float(np.hypot(*(np.asarray(res.poses)[:, :2] - seq.pose_gt[:, :2]).T).mean())
-from localizers.core.metrics import align_se2, aligned_ate
+from localizers.core.metrics import align_se2, aligned_ate, relative_relations_error
 aligned = float(aligned_ate(res.poses, seq.pose_gt).mean())
 turn = float(np.degrees(align_se2(res.poses, seq.pose_gt)[2]))
-print(json.dumps({"wall_s": wall, "ate_m": ate, "ate_aligned_m": aligned, "align_turn_deg": turn,
+rre = relative_relations_error(res.poses, seq.pose_gt, 1.0)["rre_tr_mean"]
+print(json.dumps({"wall_s": wall, "ate_m": ate, "ate_aligned_m": aligned, "align_turn_deg": turn, "rre_m": rre,
                   **{k: float(v) for k, v in res.metrics.items()}}))
 """
 
@@ -114,12 +116,13 @@ def main() -> None:
                     float(np.degrees(np.abs(np.angle(np.exp(1j * (P[:, 2] - Q[:, 2]))))).max()))
     given = "".join(f", {k}={v}" for k, v in overrides.items())
     print(f"SLAM on {a.log} (seed {a.seed}, drift {scale:g} / {yaw:g} rad/m{given}), median of {a.repeats} alternating runs, one thread each:\n")
-    print("| version | " + " | ".join(SPLIT) + " | loop closures | ATE m | aligned ATE m | alignment turn deg |")
-    print("|---" * (len(SPLIT) + 5) + "|")
+    print("| version | " + " | ".join(SPLIT) + " | loop closures | ATE m | aligned ATE m | alignment turn deg | RRE m |")
+    print("|---" * (len(SPLIT) + 6) + "|")
     med = {name: {k: statistics.median(r.get(k, 0.0) for r in rs) for k in SPLIT} for name, rs in runs.items()}
     for name, rs in runs.items():
         print(f"| {name} | " + " | ".join(f"{med[name][k]:.1f}" for k in SPLIT) + f" | {rs[0]['loop_closures']:.0f} | {rs[0]['ate_m']:.3f} |"
-              f" {rs[0].get('ate_aligned_m', float('nan')):.3f} | {rs[0].get('align_turn_deg', float('nan')):+.3f} |")
+              f" {rs[0].get('ate_aligned_m', float('nan')):.3f} | {rs[0].get('align_turn_deg', float('nan')):+.3f} |"
+              f" {rs[0].get('rre_m', float('nan')):.4f} |")
     if a.against:
         ratio = med[a.against]["wall_s"] / med["this checkout"]["wall_s"]
         print(f"\nspeed-up of this checkout over {a.against}: {ratio:.2f}x; largest pose difference "
