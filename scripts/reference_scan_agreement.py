@@ -30,6 +30,7 @@ against them below that, and only odometry derived from them does. Printed as a 
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 from pathlib import Path
 
@@ -46,6 +47,7 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
     ``turn_scans_deg`` about the laser (a check of the sideways move's sensitivity)."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
     from localizers.core.metrics import relative_relations_error
+    from localizers.core.scan_agreement import sideways_move_rad, turn_scans
     from ragnnarok.data import carmen
     from ragnnarok.geometry import compose, relative, wrap_angle
     from ragnnarok.odometry import drifted_odometry
@@ -55,8 +57,7 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
     icp = slam.cfg.scan_icp
     kf = slam.keyframes(seq.odom_pose)
     G = seq.pose_gt[kf]
-    ct, st = np.cos(np.deg2rad(turn_scans_deg)), np.sin(np.deg2rad(turn_scans_deg))
-    scans = [np.asarray(seq.lidar[i], float) @ np.array([[ct, st], [-st, ct]]) for i in kf]  # rows turned by +turn
+    scans = turn_scans([seq.lidar[i] for i in kf], np.deg2rad(turn_scans_deg))
 
     def err(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
         E = relative(a, b)
@@ -67,15 +68,12 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
         r = slam._matcher(icp, scans[a]).align(scans[b], relative(G[a], G[b]))
         return np.asarray(r.T_world_base) if r.ok else None
 
-    at_truth, sideways = [], []
+    at_truth = []
     for k in range(1, len(kf), every):
         T = pair(k - 1, k)
         if T is not None:
-            truth = relative(G[k - 1], G[k])
-            at_truth.append(err(truth, T))
-            step = float(np.hypot(truth[0], truth[1]))
-            if step >= 0.3:  # ICP's move across the step, per metre of step (rad): a laser yaw offset's signature
-                sideways.append(float((T[:2] - truth[:2]) @ np.array([-truth[1], truth[0]])) / step ** 2)
+            at_truth.append(err(relative(G[k - 1], G[k]), T))
+    sideways = sideways_move_rad(G, scans, functools.partial(slam._matcher, icp), min_step_m=0.3, every=every)
 
     cycle = []
     for k in range(0, len(kf) - 2, max(every, 3)):
@@ -88,7 +86,7 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
     return {"keyframes": float(len(kf)), "icp_at_truth_m": float(np.median(t[:, 0])),
             "icp_at_truth_deg": float(np.rad2deg(np.median(t[:, 1]))), "icp_cycle_m": float(np.median(c[:, 0])),
             "icp_cycle_deg": float(np.rad2deg(np.median(c[:, 1]))), "odometry_noise_rre_m": float(np.mean(rre)),
-            "sideways_deg": float(np.rad2deg(np.median(sideways)))}
+            "sideways_deg": float(np.rad2deg(sideways))}
 
 
 def main() -> None:

@@ -227,3 +227,29 @@ def test_info_explains_counts_and_drops_and_repair_is_refused_where_it_cannot_wo
     for src in (native, bag):
         with pytest.raises(ValueError, match="repair is not available for this source: "):
             load_any(src, repair=True)
+
+
+@pytest.mark.parametrize("log, n_frames", [("intel", 300), ("csail", 405)])
+def test_carmen_beam_angles_are_the_corrected_poses_convention(log, n_frames):
+    """The reader's beam angles are not turned against those the corrected poses were made with. A
+    turned scan would make every match of consecutive scans at the corrected poses move sideways by
+    the turn per metre of step. At the reader's angles the median move is a small fraction of a
+    degree, and turning every scan by 1 deg first shows as that degree
+    (localizers/core/scan_agreement.py; all five logs: scripts/reference_scan_agreement.py). A start
+    one beam off fails this, and so do Intel's 180 beams spread with step pi/(n-1) (0.57 deg); a
+    step that only stretches the fan by 1/360 (pi/n for CSAIL's 361 beams) does not."""
+    from localizers.backends.slam import SLAMConfig
+    from localizers.core.scan_agreement import sideways_move_rad, turn_scans
+    from localizers.icp import make_matcher
+
+    seq = carmen.read(fixture_path("real_lidar", f"{log}-corrected.log.gz")).frames(0, n_frames)
+    icp = SLAMConfig().scan_icp
+    scans = [seq.lidar[i] for i in range(seq.n_frames)]
+
+    def sideways_deg(turn_deg: float) -> float:
+        return float(np.rad2deg(sideways_move_rad(seq.pose_gt, turn_scans(scans, np.deg2rad(turn_deg)),
+                                                  lambda pts: make_matcher(icp, pts))))
+
+    at_reader, turned = sideways_deg(0.0), sideways_deg(1.0)
+    assert abs(at_reader) < 0.3, at_reader
+    assert 0.7 < turned - at_reader < 1.3, (at_reader, turned)
