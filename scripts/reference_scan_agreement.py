@@ -30,7 +30,6 @@ against them below that, and only odometry derived from them does. Printed as a 
 from __future__ import annotations
 
 import argparse
-import functools
 import sys
 from pathlib import Path
 
@@ -47,7 +46,7 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
     ``turn_scans_deg`` about the laser (a check of the sideways move's sensitivity)."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
     from localizers.core.metrics import relative_relations_error
-    from localizers.core.scan_agreement import sideways_move_rad, turn_scans
+    from localizers.core.scan_agreement import sideways_per_m, turn_scans
     from ragnnarok.data import carmen
     from ragnnarok.geometry import compose, relative, wrap_angle
     from ragnnarok.odometry import drifted_odometry
@@ -68,12 +67,15 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
         r = slam._matcher(icp, scans[a]).align(scans[b], relative(G[a], G[b]))
         return np.asarray(r.T_world_base) if r.ok else None
 
-    at_truth = []
+    at_truth, sideways = [], []
     for k in range(1, len(kf), every):
         T = pair(k - 1, k)
         if T is not None:
-            at_truth.append(err(relative(G[k - 1], G[k]), T))
-    sideways = sideways_move_rad(G, scans, functools.partial(slam._matcher, icp), min_step_m=0.3, every=every)
+            truth = relative(G[k - 1], G[k])
+            at_truth.append(err(truth, T))
+            s = sideways_per_m(truth, T, min_step_m=0.3)  # the same match (scan_agreement.sideways_move_rad's)
+            if s is not None:
+                sideways.append(s)
 
     cycle = []
     for k in range(0, len(kf) - 2, max(every, 3)):
@@ -86,7 +88,7 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
     return {"keyframes": float(len(kf)), "icp_at_truth_m": float(np.median(t[:, 0])),
             "icp_at_truth_deg": float(np.rad2deg(np.median(t[:, 1]))), "icp_cycle_m": float(np.median(c[:, 0])),
             "icp_cycle_deg": float(np.rad2deg(np.median(c[:, 1]))), "odometry_noise_rre_m": float(np.mean(rre)),
-            "sideways_deg": float(np.rad2deg(sideways))}
+            "sideways_deg": float(np.rad2deg(np.median(sideways)))}
 
 
 def main() -> None:

@@ -4,7 +4,8 @@
 
 Per log, on SLAM's keyframes (``SLAMConfig().keyframes`` on the log's odometry): every keyframe's
 scan matched as SLAM's scan factor does (``PoseGraphSLAM.match_scan``: against the five keyframes
-before it, all five starts), but with the submap at the corrected poses and started from the
+before it, all five starts), but with the submap at the corrected poses
+(``slam_diagnostics.scan_factor_at_truth``, as ``start_error_kept``) and started from the
 corrected relative pose, so that the odometry's drift plays no part. Printed as a markdown table: the
 factors whose heading is more than 1 and 5 deg off the corrected relation, those whose Mahalanobis
 distance under the factor's own noise (ICP covariance plus ``scan_sigma``) exceeds the 0.99 chi-square
@@ -30,19 +31,18 @@ LOGS = ("intel", "aces", "csail", "fhw", "freiburg-079")
 def outliers(log_path: Path) -> list[tuple[int, float, float, float]]:
     """(keyframe, translation error m, heading error deg, Mahalanobis^2) of every scan factor of the log."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
+    from localizers.backends.slam_diagnostics import scan_factor_at_truth
     from ragnnarok.data import carmen
-    from ragnnarok.geometry import relative, transform_points, wrap_angle
+    from ragnnarok.geometry import wrap_angle
 
     seq = carmen.read(log_path)
     slam = PoseGraphSLAM(SLAMConfig())
     kf = slam.keyframes(seq.odom_pose)
-    G = seq.pose_gt
+    G = seq.pose_gt[kf]
     scans = [np.asarray(seq.lidar[i], float) for i in kf]
     out = []
     for k in range(1, len(kf)):
-        sub = np.concatenate([transform_points(relative(G[kf[k - 1]], G[kf[j]]), scans[j])
-                              for j in range(max(0, k - slam.cfg.submap_keyframes), k)])
-        truth = relative(G[kf[k - 1]], G[kf[k]])
+        sub, truth = scan_factor_at_truth(slam, scans, G, k)
         r = slam.match_scan(sub, scans[k], truth)
         if r is None:
             continue

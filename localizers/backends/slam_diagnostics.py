@@ -10,6 +10,18 @@ from ragnnarok.data.sequence import Ragged
 from ragnnarok.geometry import relative, transform_points
 
 
+def scan_factor_at_truth(slam: PoseGraphSLAM, scans_kf: list[NDArray[np.float64]], T_world_kf: NDArray[np.floating],
+                         k: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """What keyframe ``k``'s scan factor matches against, with every pose at its reference: the scans
+    (``scans_kf``, per keyframe, base frame) of the ``submap_keyframes`` keyframes before it in keyframe
+    k-1's frame (``T_world_kf`` (N, 3): the keyframes' reference poses), and the true relative pose of
+    keyframe k in that frame (x, y, yaw; m, rad)."""
+    G = np.asarray(T_world_kf, float)
+    points_submap = np.concatenate([transform_points(relative(G[k - 1], G[j]), scans_kf[j])
+                                    for j in range(max(0, k - slam.cfg.submap_keyframes), k)])
+    return points_submap, relative(G[k - 1], G[k])
+
+
 def start_error_kept(slam: PoseGraphSLAM, scans: Ragged, T_world_base: NDArray[np.floating],
                      error_rad: float = 0.015, every: int = 1, n_keyframes: int | None = None
                      ) -> tuple[float, int]:
@@ -18,19 +30,19 @@ def start_error_kept(slam: PoseGraphSLAM, scans: Ragged, T_world_base: NDArray[n
     Keyframes are taken on the reference poses ``T_world_base`` (N, 3) (``slam.keyframes``; the
     first ``n_keyframes`` of them); every ``every``-th keyframe's scan is matched
     (``slam.match_scan``) against the scans of the ``submap_keyframes`` before it, all at their
-    reference poses, once from the true relative pose and once from it turned by ``error_rad``.
+    reference poses (:func:`scan_factor_at_truth`), once from the true relative pose and once from it
+    turned by ``error_rad``.
     Returns the mean heading difference of the two results as a share of ``error_rad`` (shifts
     of 3 deg or more, jumps to another minimum altogether, left out), and how many keyframes
     got no match from one of the two starts (left out too).
     """
     G = np.asarray(T_world_base, float)
     kf = slam.keyframes(G)[:n_keyframes]
+    scans_kf = [np.asarray(scans[i], float) for i in kf]
     shift, missing = [], 0
     for k in range(1, len(kf), every):
-        sub = np.concatenate([transform_points(relative(G[kf[k - 1]], G[kf[j]]), np.asarray(scans[kf[j]], float))
-                              for j in range(max(0, k - slam.cfg.submap_keyframes), k)])
-        true = relative(G[kf[k - 1]], G[kf[k]])
-        scan = np.asarray(scans[kf[k]], float)
+        sub, true = scan_factor_at_truth(slam, scans_kf, G[kf], k)
+        scan = scans_kf[k]
         r0 = slam.match_scan(sub, scan, true)
         r1 = slam.match_scan(sub, scan, true + np.array([0.0, 0.0, error_rad]))
         if r0 is None or r1 is None:

@@ -24,6 +24,18 @@ def turn_scans(scans: Sequence[NDArray[np.floating]], angle_rad: float) -> list[
     return [np.asarray(p, float) @ R_T for p in scans]
 
 
+def sideways_per_m(truth: NDArray[np.floating], matched: NDArray[np.floating], min_step_m: float = 0.3) -> float | None:
+    """The sideways part of a match's correction to the reference relation ``truth`` (x, y, yaw of scan
+    k in scan k-1's frame; m, rad), the matched relation ``matched`` minus it, per metre of step (rad);
+    None where the reference step is shorter than ``min_step_m``."""
+    t = np.asarray(truth, float)
+    step = float(np.hypot(t[0], t[1]))
+    if step < min_step_m:
+        return None
+    d = np.asarray(matched, float)[:2] - t[:2]
+    return float(d @ np.array([-t[1], t[0]])) / step ** 2
+
+
 def sideways_move_rad(poses: NDArray[np.floating], scans: Sequence[NDArray[np.floating]],
                       make_matcher: Callable[[NDArray[np.float64]], object], *, min_step_m: float = 0.3,
                       every: int = 1) -> float:
@@ -36,12 +48,9 @@ def sideways_move_rad(poses: NDArray[np.floating], scans: Sequence[NDArray[np.fl
     moves = []
     for k in range(1, len(P), every):
         truth = relative(P[k - 1], P[k])
-        step = float(np.hypot(truth[0], truth[1]))
-        if step < min_step_m:
-            continue
+        if float(np.hypot(truth[0], truth[1])) < min_step_m:
+            continue  # no match needed
         r = make_matcher(np.asarray(scans[k - 1], float)).align(np.asarray(scans[k], float), truth)
-        if not r.ok:
-            continue
-        d = np.asarray(r.T_world_base, float)[:2] - truth[:2]
-        moves.append(float(d @ np.array([-truth[1], truth[0]])) / step ** 2)
+        if r.ok:
+            moves.append(sideways_per_m(truth, r.T_world_base, min_step_m))
     return float(np.median(moves)) if moves else float("nan")
