@@ -11,6 +11,6 @@ PY=${PYTHON:-python3}
 if ! .venv/bin/python -c "import torch" >/dev/null 2>&1; then
   .venv/bin/pip install -q --disable-pip-version-check "torch==${TORCH_VERSION:-2.13.0}" 2>&1 | grep -v '^WARNING' || true
 fi
-.venv/bin/pip install -q --disable-pip-version-check -e '.[test]' 2>&1 | grep -v '^WARNING' || true
+.venv/bin/pip install -q --disable-pip-version-check -e '.[test,docs]' 2>&1 | grep -v '^WARNING' || true
 .venv/bin/python -c "import ragnnarok, torch, gtsam, rosbags
 from localizers.icp.open3d_import import import_open3d; import_open3d()" || { echo "setup failed: core imports" >&2; exit 1; }
