@@ -7,21 +7,43 @@ changed parameter or changed code gives a new key for exactly the stages that de
 leaves either a complete object or none.
 
 Layout: ``<root>/<stage>/<key[:2]>/<key>.<ext>``.
+
+Entries verify themselves: a JSON entry carries the SHA-256 of its canonical payload
+(``_sha256``), an ``.npz`` entry the SHA-256 of its arrays' names, dtypes, shapes and bytes
+(the array ``__sha256__``). A read that fails to parse or to verify is a miss: the entry is
+moved to ``<root>/quarantine/`` and one warning line names it and why, so the caller
+recomputes it. A shared cache is safe for concurrent runs: writes are atomic renames, and
+:meth:`Cache.lock` serialises the computation of one entry across processes.
 """
 
 from __future__ import annotations
 
+import contextlib
+import errno
+import fcntl
 import hashlib
 import io
 import json
+import logging
+import os
+import zipfile
 from dataclasses import asdict, is_dataclass
 from enum import Enum
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
 from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text
+
+log = logging.getLogger(__name__)
+
+_DIGEST_FIELD = "_sha256"
+_DIGEST_ARRAY = "__sha256__"
+
+
+class CacheEntryError(ValueError):
+    """A cache entry that cannot be trusted (cut, garbled, edited, or written without a digest)."""
 
 def _canonical(obj: Any) -> Any:
     if is_dataclass(obj) and not isinstance(obj, type):
@@ -75,8 +97,27 @@ def file_digest(path: str | Path, memo_dir: str | Path | None = None) -> str:
     return digest
 
 
+def json_payload_digest(doc: dict[str, Any]) -> str:
+    """SHA-256 of a JSON document's canonical form (sorted keys, no whitespace), its digest field left out."""
+    body = {k: v for k, v in doc.items() if k != _DIGEST_FIELD}
+    blob = json.dumps(body, sort_keys=True, separators=(",", ":"), default=str, allow_nan=True)
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def arrays_digest(arrays: dict[str, np.ndarray]) -> str:
+    """SHA-256 of named arrays: names, dtypes, shapes and bytes, in name order."""
+    h = hashlib.sha256()
+    for name in sorted(arrays):
+        if name == _DIGEST_ARRAY:
+            continue
+        a = np.ascontiguousarray(arrays[name])
+        h.update(f"{name}\0{a.dtype.str}\0{a.shape}\0".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
 class Cache:
-    """Stage objects on disk: JSON documents and named numpy arrays (``.npz``)."""
+    """Stage objects on disk: JSON documents and named numpy arrays (``.npz``), each verified on read."""
 
     def __init__(self, root: str | Path) -> None:
         self.root = Path(root)
@@ -84,27 +125,121 @@ class Cache:
     def path(self, stage: str, key: str, ext: str) -> Path:
         return self.root / stage / key[:2] / f"{key}.{ext}"
 
+    # -------------------------------------------------------------------- writing
     def put_json(self, stage: str, key: str, doc: dict[str, Any]) -> Path:
         p = self.path(stage, key, "json")
-        atomic_write_text(p, json.dumps(_canonical(doc), indent=1, default=str, allow_nan=True))
+        body = _canonical(doc)
+        # the digest is of the document as it reads back (floats and strings round-tripped by json)
+        body = json.loads(json.dumps(body, default=str, allow_nan=True))
+        body[_DIGEST_FIELD] = json_payload_digest(body)
+        atomic_write_text(p, json.dumps(body, indent=1, default=str, allow_nan=True))
         return p
-
-    def get_json(self, stage: str, key: str) -> dict[str, Any] | None:
-        p = self.path(stage, key, "json")
-        if not p.exists():
-            return None
-        return json.loads(p.read_text())
 
     def put_arrays(self, stage: str, key: str, **arrays: np.ndarray) -> Path:
         p = self.path(stage, key, "npz")
         buf = io.BytesIO()
-        np.savez(buf, **arrays)
+        arrays = {k: np.asarray(v) for k, v in arrays.items()}
+        np.savez(buf, **arrays, **{_DIGEST_ARRAY: np.frombuffer(arrays_digest(arrays).encode(), np.uint8)})
         atomic_write_bytes(p, buf.getvalue())
         return p
 
+    # -------------------------------------------------------------------- reading
+    def get_json(self, stage: str, key: str) -> dict[str, Any] | None:
+        """The stored document (its digest field removed), or None when absent or untrustworthy."""
+        p = self.path(stage, key, "json")
+        if not p.exists():
+            return None
+        try:
+            return read_json_entry(p)
+        except CacheEntryError as e:
+            self.quarantine(p, str(e))
+            return None
+
     def get_arrays(self, stage: str, key: str) -> dict[str, np.ndarray] | None:
+        """The stored arrays, or None when absent or untrustworthy."""
         p = self.path(stage, key, "npz")
         if not p.exists():
             return None
+        try:
+            return read_arrays_entry(p)
+        except CacheEntryError as e:
+            self.quarantine(p, str(e))
+            return None
+
+    def quarantine(self, p: Path, why: str) -> Path | None:
+        """Move a bad entry aside to ``<root>/quarantine/`` (kept for inspection) and say so once."""
+        rel = p.relative_to(self.root) if p.is_relative_to(self.root) else Path(p.name)
+        dest = self.root / "quarantine" / rel.parent / f"{rel.name}.{os.getpid()}"
+        try:
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(p, dest)
+        except FileNotFoundError:  # another run moved it first
+            return None
+        log.warning("cache entry %s failed its check (%s); moved to %s and recomputed", p, why,
+                    dest.relative_to(self.root))
+        return dest
+
+    @contextlib.contextmanager
+    def lock(self, stage: str, key: str) -> Iterator[None]:
+        """Hold an exclusive lock on one entry across processes (``fcntl.flock``), so two runs that
+        share this cache compute it once: the second finds the entry when it gets the lock."""
+        p = self.root / "locks" / stage / f"{key}.lock"
+        p.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(p, os.O_RDWR | os.O_CREAT, 0o666)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX)
+            yield
+        finally:
+            fcntl.flock(fd, fcntl.LOCK_UN)
+            os.close(fd)
+
+    def entries(self) -> Iterator[Path]:
+        """Every stored entry file (``.json`` and ``.npz`` under a stage), outside quarantine and locks."""
+        for stage in sorted(self.root.iterdir()) if self.root.exists() else []:
+            if not stage.is_dir() or stage.name in ("quarantine", "locks", "digests", "datasets"):
+                continue
+            for f in sorted(stage.rglob("*")):
+                if f.is_file() and f.suffix in (".json", ".npz") and not f.name.startswith("."):
+                    yield f
+
+
+def read_json_entry(p: Path) -> dict[str, Any]:
+    """Parse and verify a JSON entry; raises :class:`CacheEntryError` saying why it is bad."""
+    try:
+        doc = json.loads(p.read_text())
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise CacheEntryError(f"not valid JSON: {e}" if p.stat().st_size else "empty") from None
+    if not isinstance(doc, dict):
+        raise CacheEntryError(f"expected a JSON object, found {type(doc).__name__}")
+    want = doc.pop(_DIGEST_FIELD, None)
+    if want is None:
+        raise CacheEntryError("no payload digest")
+    if json_payload_digest(doc) != want:
+        raise CacheEntryError("payload digest mismatch (edited or damaged)")
+    return doc
+
+
+def read_arrays_entry(p: Path) -> dict[str, np.ndarray]:
+    """Load and verify an ``.npz`` entry; raises :class:`CacheEntryError` saying why it is bad."""
+    try:
         with np.load(p, allow_pickle=False) as z:
-            return {k: z[k] for k in z.files}
+            arrays = {k: z[k] for k in z.files}
+    except (zipfile.BadZipFile, EOFError, ValueError, OSError, KeyError) as e:
+        if isinstance(e, OSError) and e.errno in (errno.ENOSPC, errno.EIO):
+            raise
+        raise CacheEntryError(f"unreadable arrays ({type(e).__name__}: {e})".strip()) from None
+    want = arrays.pop(_DIGEST_ARRAY, None)
+    if want is None:
+        raise CacheEntryError("no payload digest")
+    if arrays_digest(arrays) != bytes(want.astype(np.uint8)).decode(errors="replace"):
+        raise CacheEntryError("payload digest mismatch (edited or damaged)")
+    return arrays
+
+
+def verify_entry(p: Path) -> str | None:
+    """Why the entry file ``p`` is bad, or None when it verifies."""
+    try:
+        (read_json_entry if p.suffix == ".json" else read_arrays_entry)(p)
+    except CacheEntryError as e:
+        return str(e)
+    return None

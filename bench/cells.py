@@ -55,6 +55,13 @@ class Task:
 
 
 def _frontend_run(task: Task, seq: Sequence, cache: Cache) -> FrontEndRun:
+    """The front end's clouds: from the cache where a verified entry exists, else computed and stored
+    (under the entry's lock, so runs sharing the cache compute it once)."""
+    with cache.lock("frontend", task.frontend_key):
+        return _frontend_run_locked(task, seq, cache)
+
+
+def _frontend_run_locked(task: Task, seq: Sequence, cache: Cache) -> FrontEndRun:
     from ragnnarok.frontends.discovery import create_frontend
     from ragnnarok.frontends.run import run_frontend
 
@@ -125,15 +132,12 @@ def run_task(task: Task) -> list[CellRecord]:
     for cell in task.cells:
         t0 = time.perf_counter()
         try:
-            if cell.backend is None:
-                result, arrays = pointcloud_cell(run, seq)
-            else:
-                result, arrays = backend_cell(cell.backend, seq, run.clouds if run is not None else None,
-                                              map_points, ref_map, task.map_tolerance_m)
-            result = result.model_copy(update={"wall_s": time.perf_counter() - t0, "frontend_wall_s": fe_s})
-            cache.put_arrays("cells", cell.key, **arrays)
-            cache.put_json("cells", cell.key, result.model_dump(mode="json"))  # last: its presence means complete
-            out.append(cell.record.with_result(result, cached=False))
+            with cache.lock("cells", cell.key):
+                done = cached_result(cache, cell.key)  # another run sharing the cache computed it meanwhile
+                if done is not None:
+                    out.append(cell.record.with_result(done, cached=True))
+                    continue
+                out.append(_compute_cell(cell, run, seq, cache, map_points, ref_map, task, fe_s, t0))
         except (NotApplicable, MissingInput) as e:
             out.append(cell.record.model_copy(update={"status": "not_applicable", "error": str(e)}))
         except Exception as e:
@@ -141,12 +145,36 @@ def run_task(task: Task) -> list[CellRecord]:
     return out
 
 
+def _compute_cell(cell: CellSpec, run: FrontEndRun | None, seq: Sequence, cache: Cache, map_points, ref_map,
+                  task: Task, fe_s: float | None, t0: float) -> CellRecord:
+    """Compute one cell, store its arrays and then its result (the result's presence means complete)."""
+    if cell.backend is None:
+        result, arrays = pointcloud_cell(run, seq)
+    else:
+        result, arrays = backend_cell(cell.backend, seq, run.clouds if run is not None else None,
+                                      map_points, ref_map, task.map_tolerance_m)
+    result = result.model_copy(update={"wall_s": time.perf_counter() - t0, "frontend_wall_s": fe_s})
+    cache.put_arrays("cells", cell.key, **arrays)
+    cache.put_json("cells", cell.key, result.model_dump(mode="json"))  # last: its presence means complete
+    return cell.record.with_result(result, cached=False)
+
+
 def cached_result(cache: Cache, key: str) -> CellResult | None:
-    """The stored result of a cell, or None (also for an entry written by older code that no longer parses)."""
+    """The stored result of a cell, or None: absent, failing its digest, not a valid cell record
+    (an entry written by older code, or one missing its metrics), or without its verified arrays.
+    A bad entry is quarantined by the cache and the cell is recomputed."""
     doc = cache.get_json("cells", key)
     if doc is None:
         return None
     try:
-        return CellResult.model_validate(doc)
-    except Exception:  # noqa: BLE001  (an unreadable entry is recomputed)
+        res = CellResult.model_validate(doc)
+    except Exception as e:  # noqa: BLE001  (an unreadable entry is recomputed)
+        cache.quarantine(cache.path("cells", key, "json"), f"not a cell record: {type(e).__name__}")
         return None
+    if "metrics" not in doc:
+        cache.quarantine(cache.path("cells", key, "json"), "a cell record without its metrics")
+        return None
+    if cache.get_arrays("cells", key) is None:  # the report reads them: a result without them is incomplete
+        cache.quarantine(cache.path("cells", key, "json"), "its arrays are missing or damaged")
+        return None
+    return res

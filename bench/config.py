@@ -36,6 +36,16 @@ class ConfigError(ValueError):
     """A matrix config is invalid; the message names the file, key and allowed values."""
 
 
+#: What a run or dataset name may be: a single path component, never hidden, never ``.`` or ``..``
+#: (it names a folder under results/ and the cache, so it must not reach outside them).
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]*$"
+#: Upper bounds of counts in a matrix: far above any real run, low enough that a typo fails at
+#: ``--check`` instead of running until it is killed.
+MAX_FRAMES = 10_000_000  # about 6 days of radar at 20 Hz
+MAX_SEED = 2**32 - 1
+Name = Field(pattern=NAME_PATTERN, max_length=100)
+
+
 class DatasetKind(str, Enum):
     PRESET = "preset"  # a simulator preset, simulated into data_root/<preset>
     NATIVE = "native"  # a folder of native .rseq sequences
@@ -47,9 +57,9 @@ class DatasetKind(str, Enum):
 class OdometryDrift(StrictConfig):
     """Seeded drift re-integrated into a log's odometry (for logs whose odometry is already corrected)."""
 
-    scale_error: float = 0.02
-    yaw_drift_rad_per_m: float = 0.01
-    seed: int = 0
+    scale_error: float = Field(0.02, ge=-0.5, le=0.5)
+    yaw_drift_rad_per_m: float = Field(0.01, ge=-1.0, le=1.0)
+    seed: int = Field(0, ge=0, le=MAX_SEED)
 
 
 class DatasetConfig(StrictConfig):
@@ -62,17 +72,17 @@ class DatasetConfig(StrictConfig):
     sequence's own lidar at its ground-truth poses (for real logs with corrected poses).
     """
 
-    name: str
+    name: str = Name
     kind: choice(DatasetKind)
     preset: str | None = None
     path: str | None = None
-    seed: int = 0
+    seed: int = Field(0, ge=0, le=MAX_SEED)
     groups: dict[str, str] = Field(default_factory=lambda: {"val": "seen", "test": "unseen"})
     group: str = "real"
     calibration: str | None = None
     odometry_drift: OdometryDrift | None = None
     map: Literal["reference", "ground_truth"] = "reference"
-    map_resolution_m: float = Field(0.05, gt=0)
+    map_resolution_m: float = Field(0.05, ge=0.005, le=2.0)
     frontends: list[str] | None = None  # labels of the matrix's front ends to run here (default: all)
     backends: list[str] | None = None  # labels of the matrix's back ends to run here (default: all)
     optional: bool = False  # skip with a note, instead of failing, where the path is absent
@@ -82,7 +92,7 @@ class DatasetConfig(StrictConfig):
     topics: "BagTopics | None" = None
     # evaluate only the first N frames of every sequence (for costly front ends; every front
     # end of the matrix sees the same frames)
-    max_frames: int | None = Field(default=None, gt=1)
+    max_frames: int | None = Field(default=None, gt=1, le=MAX_FRAMES)
     sequences: list[str] | None = None  # glob patterns of the sequence names to evaluate (default: all)
 
     @model_validator(mode="after")
@@ -140,17 +150,17 @@ class BackendVariant(_Sweepable):
 
 class LatencyConfig(StrictConfig):
     enabled: bool = True
-    frames: int = Field(200, ge=1)
-    radcloud_runs: int = Field(30, ge=1)
-    radarhd_runs: int = Field(5, ge=1)
+    frames: int = Field(200, ge=1, le=100_000)
+    radcloud_runs: int = Field(30, ge=1, le=10_000)
+    radarhd_runs: int = Field(5, ge=1, le=1_000)
 
 
 class MatrixConfig(StrictConfig):
     """The whole matrix. Relative paths resolve against ``base_dir`` (see :func:`load_matrix`)."""
 
-    name: str
+    name: str = Name
     description: str = ""
-    seed: int = 0
+    seed: int = Field(0, ge=0, le=MAX_SEED)
     data_root: str = "data"
     cache_dir: str = "cache"
     maps_dir: str = "maps"
@@ -160,7 +170,7 @@ class MatrixConfig(StrictConfig):
     backends: list[BackendVariant] = Field(default_factory=list)
     latency: LatencyConfig = Field(default_factory=lambda: LatencyConfig(enabled=False))
     figures: bool = True
-    map_tolerance_m: float = Field(0.2, gt=0)  # occupied cells within this distance count as matched
+    map_tolerance_m: float = Field(0.2, gt=0, le=10.0)  # occupied cells within this distance count as matched
     # shipped components (their paths are in this repository or ../shared): a missing one is an
     # error unless the entry is optional; an optional one is skipped with a loud note
     base_dir: str | None = None
@@ -185,10 +195,14 @@ def load_matrix(path_or_name: str | Path) -> MatrixConfig:
         p, base = shipped[str(path_or_name)], PROJECT_ROOT
     else:
         raise ConfigError(f"{path_or_name}: no such file, and not a shipped matrix; shipped: {sorted(shipped)}")
+    from ragnnarok.strict_yaml import load as load_yaml
+
     try:
-        doc = yaml.safe_load(p.read_text())
+        doc = load_yaml(p.read_text(), str(p))
     except yaml.YAMLError as e:
         raise ConfigError(f"{p}: not valid YAML: {e}") from None
+    except ValueError as e:  # a repeated key, with both line numbers
+        raise ConfigError(str(e)) from None
     if not isinstance(doc, dict):
         raise ConfigError(f"{p}: expected a mapping at the top level, found {type(doc).__name__}")
     if "base_dir" in doc:

@@ -96,9 +96,8 @@ def _with_drift(seq: Sequence, ds: DatasetConfig) -> Sequence:
 
 
 def _convert(ds: DatasetConfig, cache: Cache) -> Path:
-    """Convert a non-native source into native sequences under the cache; returns the folder."""
-    from ragnnarok.data.loaders import load_any
-
+    """Convert a non-native source into native sequences under the cache (once, verified on every
+    reuse: a damaged conversion is quarantined and converted again); returns the folder."""
     src = Path(ds.path)
     if not src.exists():
         raise DataError("dataset path not found", source=src)
@@ -107,8 +106,36 @@ def _convert(ds: DatasetConfig, cache: Cache) -> Path:
                  file_digest(src, cache.root), calib, ds.odometry_drift, ds.repair, ds.topics)
     folder = cache.root / "datasets" / f"{ds.name}-{key[:16]}"
     done = folder / "complete.json"
-    if done.exists():
-        return folder
+    with cache.lock("datasets", key):
+        if done.exists():
+            why = _converted_problem(folder, done)
+            if why is None:
+                return folder
+            cache.quarantine(folder, why)
+        return _convert_locked(ds, src, key, folder, done)
+
+
+def _payload_digest(folder: Path) -> str:
+    """SHA-256 of a converted dataset's sequences (names and bytes; no memo: this is the check)."""
+    return key_of(sorted((p.name, file_digest(p)) for p in folder.iterdir() if p.name != "complete.json"))
+
+
+def _converted_problem(folder: Path, done: Path) -> str | None:
+    """Why a converted dataset in the cache cannot be trusted, or None."""
+    try:
+        info = json.loads(done.read_text())
+        want = info["payload_sha256"]
+    except (ValueError, KeyError, TypeError):
+        return "its completion record is damaged or has no payload digest"
+    try:
+        return None if _payload_digest(folder) == want else "payload digest mismatch (edited or damaged)"
+    except OSError as e:
+        return f"unreadable ({e})"
+
+
+def _convert_locked(ds: DatasetConfig, src: Path, key: str, folder: Path, done: Path) -> Path:
+    from ragnnarok.data.loaders import load_any
+
     if ds.kind == DatasetKind.CPSL and not (src / "radar_combined").is_dir():
         sources = sorted(p for p in src.iterdir() if (p / "radar_combined").is_dir())
         if not sources:
@@ -120,7 +147,8 @@ def _convert(ds: DatasetConfig, cache: Cache) -> Path:
         if ds.odometry_drift is not None:
             seq = _with_drift(seq, ds)
         store.save(seq, folder / f"{seq.meta.name}{store.SUFFIX}")
-    atomic_write_text(done, json.dumps({"source": str(src), "key": key, "sequences": len(sources)}))
+    atomic_write_text(done, json.dumps({"source": str(src), "key": key, "sequences": len(sources),
+                                        "payload_sha256": _payload_digest(folder)}))
     return folder
 
 

@@ -14,6 +14,10 @@ from enum import Enum
 from typing import Any, Callable, Iterator, Protocol, Sequence
 
 
+class ExecutorUnavailable(ConnectionError):
+    """The executor's cluster cannot be reached or started."""
+
+
 class ExecutorKind(str, Enum):
     LOCAL = "local"
     RAY = "ray"
@@ -84,7 +88,10 @@ class LocalExecutor:
     """A process pool over this machine's cores; ``workers=1`` runs in this process (debugging).
 
     Workers die with the process that started them (even on ``kill -9``), and SIGTERM / Ctrl-C
-    cancel the queued tasks and stop the workers before the command exits."""
+    cancel the queued tasks and stop the workers before the command exits. When a worker dies
+    (killed, out of memory), the pool is rebuilt: the tasks that were in flight are rerun one at a
+    time, each alone in a fresh pool, so the task that kills its worker is found and reported
+    failed with the signal, and every other task runs as if nothing had happened."""
 
     name = "local"
 
@@ -103,20 +110,79 @@ class LocalExecutor:
                 except Exception as e:  # noqa: BLE001  (reported as failed cells)
                     yield i, None, f"{type(e).__name__}: {e}"
             return
-        ex = ProcessPoolExecutor(min(self.workers, len(tasks)), initializer=_die_with_parent, initargs=(os.getpid(),))
+        todo = list(range(len(tasks)))
+        suspects: list[int] = []  # tasks in flight when a worker died: rerun one at a time
+        while todo or suspects:
+            if suspects:  # one suspect alone in a fresh pool of one: a second death is its own
+                i = suspects.pop(0)
+                got = list(self._pool_run(fn, tasks, [i], 1))
+                for j, res, err, died in got:
+                    if died is not None:
+                        yield j, None, f"its worker died, and again when it ran alone ({died})"
+                    else:
+                        yield j, res, err
+                continue
+            for i, res, err, died in self._pool_run(fn, tasks, todo, min(self.workers, len(todo))):
+                if died is None:
+                    todo.remove(i)
+                    yield i, res, err
+                else:  # the pool broke: every task in flight is a suspect; the queued ones run again
+                    suspects = [j for j in self._in_flight if j in todo]
+                    todo = [j for j in todo if j not in suspects]
+                    break
+
+    def _pool_run(self, fn, tasks, order: list[int], workers: int):
+        """Run ``tasks[i]`` for ``i`` in ``order`` on a fresh pool of ``workers``, at most ``workers`` in
+        flight. Yields ``(i, result, error, None)``; when a worker dies, yields one
+        ``(i, None, None, why)`` and stops, leaving the tasks then in flight in ``self._in_flight``."""
+        from concurrent.futures import FIRST_COMPLETED, wait
+        from concurrent.futures.process import BrokenProcessPool
+
+        ex = ProcessPoolExecutor(workers, initializer=_die_with_parent, initargs=(os.getpid(),))
+        queue = list(order)
+        running: dict[Any, int] = {}
         with sigterm_as_interrupt():  # SIGTERM unwinds through the finally below, which stops the pool
             try:
-                futs = {ex.submit(fn, t): i for i, t in enumerate(tasks)}
-                for f in as_completed(futs):
-                    try:
-                        yield futs[f], f.result(), None
-                    except Exception as e:  # noqa: BLE001
-                        yield futs[f], None, f"{type(e).__name__}: {e}"
+                procs: dict[int, Any] = {}  # every worker this pool started (its exit code tells how it died)
+                while queue or running:
+                    while queue and len(running) < workers:
+                        i = queue.pop(0)
+                        running[ex.submit(fn, tasks[i])] = i
+                        procs.update(getattr(ex, "_processes", None) or {})
+                    done, _ = wait(running, return_when=FIRST_COMPLETED)
+                    procs.update(getattr(ex, "_processes", None) or {})
+                    for f in done:
+                        i = running.pop(f)
+                        try:
+                            yield i, f.result(), None, None
+                        except BrokenProcessPool:
+                            self._in_flight = [i, *running.values()]
+                            yield i, None, None, _death_of(list(procs.values()))
+                            return
+                        except Exception as e:  # noqa: BLE001
+                            yield i, None, f"{type(e).__name__}: {e}", None
             finally:
                 for p in list(getattr(ex, "_processes", {}).values()):
                     if p.is_alive():
                         p.terminate()
                 ex.shutdown(wait=True, cancel_futures=True)
+
+
+def _death_of(procs: list[Any]) -> str:
+    """How a pool's worker died (``killed by SIGKILL``), as far as its exit codes tell."""
+    import signal
+
+    for p in procs:
+        p.join(timeout=2)
+        code = p.exitcode
+        if code is not None and code < 0:
+            try:
+                return f"killed by {signal.Signals(-code).name}"
+            except ValueError:
+                return f"killed by signal {-code}"
+        if code not in (None, 0):
+            return f"exit code {code}"
+    return "a worker process died"
 
 
 def _in_one_thread(fn, task):
@@ -131,7 +197,8 @@ class RayExecutor:
 
     name = "ray"
 
-    def __init__(self, address: str | None = None, num_cpus: int | None = None) -> None:
+    def __init__(self, address: str | None = None, num_cpus: int | None = None,
+                 connect_timeout_s: float | None = None) -> None:
         try:
             import ray
         except ImportError as e:  # pragma: no cover  (ray is a declared dependency)
@@ -139,7 +206,9 @@ class RayExecutor:
         self.ray = ray
         if not ray.is_initialized():
             kw: dict[str, Any] = {"address": address} if address else {"num_cpus": num_cpus}
-            ray.init(include_dashboard=False, log_to_driver=False, **kw)
+            timeout = connect_timeout_s if connect_timeout_s is not None else float(
+                os.environ.get("RAGNNAROK_RAY_CONNECT_TIMEOUT_S", "30"))
+            _init_within(ray, timeout, dict(kw, include_dashboard=False, log_to_driver=False))
 
     def map_unordered(self, fn, tasks):
         ray = self.ray
@@ -155,6 +224,46 @@ class RayExecutor:
                     yield refs[r], ray.get(r), None
                 except Exception as e:  # noqa: BLE001
                     yield refs[r], None, f"{type(e).__name__}: {e}"
+
+
+def _init_within(ray, timeout_s: float, kw: dict[str, Any]) -> None:
+    """``ray.init(**kw)`` that gives up after ``timeout_s`` with one line (ray.init itself retries an
+    unreachable address for minutes)."""
+    import socket
+    import threading
+    import time
+
+    address = kw.get("address")
+    hostport = str(address or "").removeprefix("ray://").rpartition(":")
+    if address and address != "auto" and hostport[0] and hostport[2].isdigit():
+        t0, why = time.monotonic(), ""
+        while True:  # a cluster that is not listening: say so, instead of ray's own retries and messages
+            try:
+                with socket.create_connection((hostport[0], int(hostport[2])), timeout=min(5.0, timeout_s)):
+                    break
+            except OSError as e:
+                why = e.strerror or type(e).__name__
+            if time.monotonic() - t0 >= timeout_s:
+                raise ExecutorUnavailable(f"could not reach a Ray cluster at {address} within {timeout_s:g} s "
+                                          f"({why.lower()})")
+            time.sleep(0.5)
+    box: dict[str, BaseException] = {}
+
+    def go() -> None:
+        try:
+            ray.init(**kw)
+        except BaseException as e:  # noqa: BLE001  (re-raised in the caller's thread)
+            box["error"] = e
+
+    t = threading.Thread(target=go, daemon=True, name="ray-init")
+    t.start()
+    t.join(timeout_s)
+    where = f"a Ray cluster at {kw['address']}" if kw.get("address") else "a local Ray instance"
+    if t.is_alive():
+        raise ExecutorUnavailable(f"could not reach {where} within {timeout_s:g} s")
+    if "error" in box:
+        first = (str(box["error"]).strip().splitlines() or [type(box["error"]).__name__])[0]
+        raise ExecutorUnavailable(f"could not start {where}: {first[:200]}") from None
 
 
 def make_executor(kind: ExecutorKind | str = ExecutorKind.LOCAL, workers: int | None = None,

@@ -10,6 +10,7 @@ that front end's key and so reruns only its cells.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import logging
@@ -21,7 +22,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from importlib import metadata
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import pandas as pd
 import yaml
@@ -107,14 +108,103 @@ def _map_digest(maps_dir: str, env: str) -> str:
     return key_of(file_digest(p), file_digest(p.parent / image) if image else None)
 
 
+class ResultsFolderBusy(RuntimeError):
+    """Another live run holds the results folder's lock (and this run was told not to wait)."""
+
+
+class DiskFull(OSError):
+    """The disk under the results or cache folder is full; the message names the folder and its free space."""
+
+
+def _free(path: Path) -> str:
+    import shutil
+
+    p = Path(path)
+    while not p.exists() and p != p.parent:
+        p = p.parent
+    free = shutil.disk_usage(p).free
+    for unit in ("B", "kB", "MB", "GB", "TB"):
+        if free < 1000 or unit == "TB":
+            return f"{free:.0f} {unit}" if unit == "B" else f"{free:.1f} {unit}"
+        free /= 1000
+    return ""
+
+
+def disk_full(folders: list[Path], filename: str | None = None) -> DiskFull:
+    """A :class:`DiskFull` naming where the write failed (or the fullest of ``folders``) and the free space."""
+    import errno
+
+    import shutil
+
+    if filename:
+        where = Path(filename).parent
+    else:
+        def free_of(f: Path) -> int:
+            while not f.exists() and f != f.parent:
+                f = f.parent
+            return shutil.disk_usage(f).free
+        where = min(folders, key=free_of)
+    return DiskFull(errno.ENOSPC, f"no space left on device writing to {where} ({_free(where)} free); "
+                    "free some space and rerun: finished cells are kept")
+
+
+def check_name(name: str, what: str = "name") -> str:
+    """``name`` if it is a plain folder name (``bench.config.NAME_PATTERN``), else ``ValueError``."""
+    import re
+
+    from bench.config import NAME_PATTERN
+
+    if not isinstance(name, str) or not re.fullmatch(NAME_PATTERN, name) or len(name) > 100:
+        raise ValueError(f"{what}: {name!r} is not a plain folder name (letters, digits, '.', '_', '-'; "
+                         "not starting with a dot)")
+    return name
+
+
+def inside(folder: Path, path: Path) -> Path:
+    """``path`` if it lies inside ``folder`` (symlinks resolved), else ``ValueError``: no output escapes."""
+    f, p = Path(folder).resolve(), Path(path).resolve()
+    if p != f and f not in p.parents:
+        raise ValueError(f"{path} lies outside {folder}")
+    return path
+
+
+@contextlib.contextmanager
+def results_lock(run_dir: Path, wait: bool = True) -> Iterator[None]:
+    """One run at a time per results folder: an exclusive ``flock`` on ``<results>/.<run>.lock``.
+
+    A second run on the same folder waits, saying once which process holds it (``wait=False``:
+    refuses with one line). The lock dies with its process, so a killed run never blocks the next."""
+    import fcntl
+
+    lock = run_dir.parent / f".{run_dir.name}.lock"
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o666)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.pread(fd, 64, 0).decode(errors="replace").strip() or "another process"
+            if not wait:
+                raise ResultsFolderBusy(f"{run_dir}: another run ({holder}) is writing these results; "
+                                        "wait for it or pick another --results-dir") from None
+            print(f"waiting for the run writing {run_dir} ({holder}) to finish", file=sys.stderr, flush=True)
+            fcntl.flock(fd, fcntl.LOCK_EX)
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"pid {os.getpid()} on {platform.node()}".encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # closing the descriptor releases the lock
+
+
 class Runner:
     """Plans and runs a matrix. ``progress=False`` silences the bars (tests)."""
 
     def __init__(self, cfg: MatrixConfig, executor: Executor | None = None, run_name: str | None = None,
-                 progress: bool = True) -> None:
+                 progress: bool = True, wait_for_lock: bool = True) -> None:
         self.cfg = cfg
         self.executor = executor or LocalExecutor()
-        self.run_dir = Path(cfg.results_dir) / (run_name or cfg.name)
+        self.run_dir = Path(cfg.results_dir) / check_name(cfg.name if run_name is None else run_name, "run name")
+        self.wait_for_lock = wait_for_lock
         self.cache = Cache(cfg.cache_dir)
         self.progress = progress
         self.records: list[CellRecord] = []  # every cell's record after run()
@@ -265,6 +355,9 @@ class Runner:
                 cached.append(c.record.model_copy(update={"status": "not_applicable", "error": why}))
                 continue
             res = cached_result(self.cache, c.key)
+            if res is not None and c.backend is None and task.frontend_key is not None \
+                    and self.cache.get_arrays("frontend", task.frontend_key) is None:
+                res = None  # the report draws the clouds: a point-cloud cell needs its verified front-end output
             if res is not None:
                 cached.append(c.record.with_result(res, cached=True))
             else:
@@ -280,21 +373,34 @@ class Runner:
     def run(self) -> RunSummary:
         """Plan, run every missing cell, write tables and the report.
 
-        Everything goes to a staging folder next to ``results/<run>/`` that replaces it only when
-        the run has finished, so the folder always describes exactly one run (a run that fails
-        while planning, or is killed, leaves the previous results as they were)."""
+        Everything goes to a staging folder of this process next to ``results/<run>/``
+        (``.<run>.<pid>-<random>.partial``) that replaces it only when the run has finished, so the
+        folder always describes exactly one run (a run that fails while planning, or is killed,
+        leaves the previous results as they were). One run at a time writes a results folder
+        (:func:`results_lock`); runs that share a cache compute each cell once (``Cache.lock``)."""
+        import secrets
         import shutil
 
         t0 = time.perf_counter()
         summary = RunSummary(str(self.run_dir), executor=self.executor.name)
-        stage = self.run_dir.parent / f".{self.run_dir.name}.partial"
-        shutil.rmtree(stage, ignore_errors=True)
-        stage.mkdir(parents=True)
-        with sigterm_as_interrupt():  # SIGTERM unwinds like Ctrl-C: the staging folder is removed
-            try:
-                self._run_into(stage, summary)
-                old = self.run_dir.parent / f".{self.run_dir.name}.old"
-                shutil.rmtree(old, ignore_errors=True)
+        parent = self.run_dir.parent
+        with sigterm_as_interrupt(), results_lock(self.run_dir, self.wait_for_lock):
+            # staging folders left by killed runs of this name (their lock is gone, so they are dead)
+            for left in parent.glob(f".{self.run_dir.name}.*.partial"):
+                shutil.rmtree(left, ignore_errors=True)
+            stage = inside(parent, parent / f".{self.run_dir.name}.{os.getpid()}-{secrets.token_hex(4)}.partial")
+            stage.mkdir(parents=True)
+            try:  # SIGTERM unwinds like Ctrl-C: the staging folder is removed
+                try:
+                    self._run_into(stage, summary)
+                except OSError as e:
+                    if e.errno == 28 and not isinstance(e, DiskFull):
+                        raise disk_full([parent, Path(self.cfg.cache_dir)], e.filename) from None
+                    raise
+                summary.wall_s = time.perf_counter() - t0
+                atomic_write_text(stage / "run.json", json.dumps({"report_key": self._report_key,
+                                                                  "summary": asdict(summary)}, indent=1))
+                old = parent / f".{self.run_dir.name}.{os.getpid()}.old"
                 if self.run_dir.exists():
                     os.replace(self.run_dir, old)
                 os.replace(stage, self.run_dir)
@@ -302,9 +408,6 @@ class Runner:
             except BaseException:
                 shutil.rmtree(stage, ignore_errors=True)
                 raise
-        summary.wall_s = time.perf_counter() - t0
-        atomic_write_text(self.run_dir / "run.json", json.dumps({"report_key": self._report_key,
-                                                                 "summary": asdict(summary)}, indent=1))
         return summary
 
     def _run_into(self, out: Path, summary: RunSummary) -> None:
@@ -329,10 +432,13 @@ class Runner:
             if error is not None:  # the worker itself died: every cell of the task failed
                 result = [c.record.model_copy(update={"status": "failed", "error": error}) for c in tasks[i].cells]
             for rec in result:
+                if rec.status == "failed" and "[Errno 28]" in (rec.error or ""):  # a full disk: stop, say it once
+                    raise disk_full([out.parent, Path(self.cfg.cache_dir)])
                 self._write_cell(out, rec)
                 records.append(rec)
                 summary.failed += rec.status == "failed"
-                summary.computed += rec.status == "ok"
+                summary.computed += rec.status == "ok" and not rec.cached
+                summary.cached += rec.status == "ok" and rec.cached  # computed meanwhile by a run sharing the cache
                 summary.not_applicable += rec.status == "not_applicable"
             bar_fe.update(tasks[i].frontend is not None)
             bar_be.update(sum(c.backend is not None for c in tasks[i].cells))

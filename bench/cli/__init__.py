@@ -31,8 +31,15 @@ def _one_line(e: BaseException) -> tuple[str, int]:
     from bench.config import ConfigError
     from ragnnarok.data.errors import DataError
 
-    user = isinstance(e, (DataError, ValueError, KeyError, FileNotFoundError, NotADirectoryError, PermissionError))
-    msg = str(e.args[0]) if isinstance(e, KeyError) and e.args else (str(e).strip() or type(e).__name__)
+    from bench.runner import DiskFull, ResultsFolderBusy
+
+    user = isinstance(e, (DataError, ValueError, KeyError, FileNotFoundError, NotADirectoryError, PermissionError,
+                          ConnectionError, DiskFull, ResultsFolderBusy))
+    if isinstance(e, OSError) and e.errno == 28 and not isinstance(e, DiskFull):  # no space left, outside a run
+        where = f" writing to {e.filename}" if e.filename else ""
+        return f"no space left on device{where}; free some space and rerun", 1
+    msg = (str(e.args[0]) if isinstance(e, KeyError) and e.args else
+           e.strerror if isinstance(e, DiskFull) else (str(e).strip() or type(e).__name__))
     if not user:
         msg = f"internal error: {type(e).__name__}: {msg} (rerun with --debug for the traceback)"
     return msg, 2 if isinstance(e, ConfigError) else 1

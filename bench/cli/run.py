@@ -227,3 +227,36 @@ def localize_log(
     r = localize_on_log(log, out, cfg, drift, seed)
     typer.echo(f"{Path(r.log).name}: {r.backend} ATE {r.estimate.ate_tr_mean:.3f} m (p90 {r.estimate.ate_tr_p90:.3f}), "
                f"heading {r.estimate.ate_hd_mean_deg:.2f} deg; {r.metrics}")
+
+
+@app.command("rederive")
+def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. results/paper.")) -> None:
+    """Rewrite a finished run's re-acquisition verdicts and tables from its own windows.csv.gz files
+    (no cache needed, no cell recomputed): brings an old run to the current statistics."""
+    from bench.relocalization import rederive_report
+
+    if not (run_dir / "report.md").exists():
+        raise FileNotFoundError(f"{run_dir}: not a finished run (no report.md)")
+    written = rederive_report(run_dir)
+    typer.echo(f"{run_dir}: {len(written)} files rewritten" if written else f"{run_dir}: no windows.csv.gz to derive from")
+
+
+@app.command("cache-verify")
+def cache_verify(cache_dir: Path = typer.Option(Path("cache"), help="The cache folder to check."),
+                 quarantine: bool = typer.Option(False, help="Move every bad entry to <cache>/quarantine/.")) -> None:
+    """Check every entry of a cache against its payload digest; list the bad ones (exit 1 if any)."""
+    from bench.cache import Cache, verify_entry
+
+    cache = Cache(cache_dir)
+    n, bad = 0, 0
+    for p in cache.entries():
+        n += 1
+        why = verify_entry(p)
+        if why is not None:
+            bad += 1
+            typer.echo(f"{p}: {why}")
+            if quarantine:
+                cache.quarantine(p, why)
+    typer.echo(f"{cache_dir}: {n} entries, {bad} bad")
+    if bad:
+        raise typer.Exit(1)

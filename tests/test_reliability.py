@@ -1,0 +1,366 @@
+"""A shared cache and results folder that nothing can corrupt, and names that cannot escape.
+
+Each test makes the real failure: real processes started together, real truncated and garbled
+files on disk, a real killed worker, a real unreachable address, a real full tmpfs (as root)."""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from bench.cache import Cache, verify_entry
+from bench.config import ConfigError, load_matrix, parse_matrix
+from bench.executors import ExecutorUnavailable, LocalExecutor, RayExecutor
+from bench.runner import DiskFull, ResultsFolderBusy, Runner, results_lock
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def small(tiny_dataset: Path, tmp: Path, **kw) -> dict:
+    """Six cells: naive and lidar x (point cloud, EKF) + dead reckoning on the first trial."""
+    return {"name": "t", "cache_dir": str(tmp / "cache"), "results_dir": str(tmp / "results"),
+            "maps_dir": str(ROOT / "maps"),
+            "datasets": [{"name": "tiny", "kind": "native", "path": str(tiny_dataset), "sequences": ["*_t00"]}],
+            "frontends": [{"name": "naive"}, {"name": "lidar"}],
+            "backends": [{"kind": "ekf"}, {"kind": "dead_reckoning"}], **kw}
+
+
+def non_timing(run_dir: Path) -> pd.Series:
+    m = pd.read_csv(run_dir / "metrics.csv")
+    m = m[~m.metric.str.contains(r"(?:_s$|_s_|wall|latency|_ms)", regex=True)]
+    return m.set_index(["cell_id", "metric"]).value.sort_index()
+
+
+def run(doc: dict, name: str | None = None):
+    return Runner(parse_matrix(doc), LocalExecutor(1), run_name=name, progress=False).run()
+
+
+@pytest.fixture(scope="module")
+def clean(tiny_dataset, tmp_path_factory):
+    """A clean run of the small matrix: its folder, its cache, and its non-timing values."""
+    tmp = tmp_path_factory.mktemp("clean")
+    doc = small(tiny_dataset, tmp)
+    s = run(doc)
+    assert s.failed == 0 and s.computed >= 5
+    return doc, tmp, non_timing(tmp / "results" / "t")
+
+
+def _copy_cache(clean, tmp: Path) -> dict:
+    import shutil
+
+    doc, src, _ = clean
+    shutil.copytree(src / "cache", tmp / "cache")
+    return {**doc, "cache_dir": str(tmp / "cache"), "results_dir": str(tmp / "results")}
+
+
+def _entries(cache_dir: Path, stage: str, ext: str) -> list[Path]:
+    return sorted((cache_dir / stage).rglob(f"*.{ext}"))
+
+
+# ---------------------------------------------------------------------- damaged or wrong cache entries
+
+def _truncate(p: Path) -> None:
+    b = p.read_bytes()
+    p.write_bytes(b[: len(b) // 2])
+
+
+def _empty(p: Path) -> None:
+    p.write_bytes(b"")
+
+
+def _garble(p: Path) -> None:
+    b = bytearray(p.read_bytes())
+    rng = random.Random(len(b))
+    for i in rng.sample(range(len(b)), min(16, len(b))):
+        b[i] = rng.randrange(256)
+    p.write_bytes(bytes(b))
+
+
+def _flip_digit(p: Path) -> None:
+    """One digit of a metric changed: still valid JSON, still a valid cell record; only the digest knows."""
+    s = p.read_text()
+    i = s.index('"metrics"')
+    j = next(k for k in range(i, len(s)) if s[k].isdigit() and s[k] != "0")
+    p.write_text(s[:j] + str((int(s[j]) % 9) + 1 if s[j] != "9" else 1) + s[j + 1:])
+
+
+def _empty_object(p: Path) -> None:
+    p.write_text("{}")
+
+
+@pytest.mark.parametrize("damage", [_empty, _truncate, _garble, _flip_digit, _empty_object])
+def test_a_damaged_or_edited_cell_record_is_recomputed_with_the_clean_numbers(clean, tmp_path, damage, caplog):
+    doc = _copy_cache(clean, tmp_path)
+    victim = next(p for p in _entries(tmp_path / "cache", "cells", "json") if "metrics" in p.read_text()
+                  and '"ate_tr_mean"' in p.read_text())
+    damage(victim)
+    assert verify_entry(victim) is not None
+    with caplog.at_level("WARNING"):
+        s = run(doc)
+    assert s.failed == 0 and s.computed >= 1
+    assert any("failed its check" in r.getMessage() and victim.name in r.getMessage() for r in caplog.records)
+    pd.testing.assert_series_equal(non_timing(tmp_path / "results" / "t"), clean[2])
+    assert list((tmp_path / "cache" / "quarantine").rglob(victim.name + ".*"))
+    assert verify_entry(victim) is None  # written again, whole
+
+
+@pytest.mark.parametrize("stage", ["cells", "frontend"])
+@pytest.mark.parametrize("damage", [_truncate, _garble, "delete"])
+def test_damaged_arrays_of_a_cell_or_a_front_end_are_recomputed(clean, tmp_path, stage, damage):
+    doc = _copy_cache(clean, tmp_path)
+    victims = _entries(tmp_path / "cache", stage, "npz")
+    assert victims
+    for v in victims[:2]:
+        v.unlink() if damage == "delete" else damage(v)
+    s = run(doc)  # a point-cloud cell needs its front end's output (the report draws it): recomputed
+    assert s.failed == 0
+    assert all(v.exists() and verify_entry(v) is None for v in victims[:2])  # written again, whole
+    assert s.computed >= 1 or stage == "frontend"  # the front end's cells themselves were whole
+    pd.testing.assert_series_equal(non_timing(tmp_path / "results" / "t"), clean[2])
+
+
+def test_fuzzed_cache_gives_the_clean_numbers_on_every_rerun(clean, tmp_path):
+    """Random entries of every stage cut, garbled, digit-flipped or deleted, three times over: every
+    rerun gives exactly the clean run's non-timing values."""
+    doc = _copy_cache(clean, tmp_path)
+    rng = random.Random(7)
+    cache = tmp_path / "cache"
+    for _ in range(3):
+        pool = [p for st in ("cells", "frontend") for ext in ("json", "npz") for p in _entries(cache, st, ext)]
+        for p in rng.sample(pool, max(1, len(pool) // 3)):
+            kind = rng.choice(["truncate", "garble", "flip", "delete"])
+            if kind == "flip" and p.suffix == ".json" and '"metrics"' in p.read_text():
+                _flip_digit(p)
+            elif kind == "delete":
+                p.unlink()
+            elif kind == "truncate":
+                _truncate(p)
+            else:
+                _garble(p)
+        s = run(doc)
+        assert s.failed == 0
+        pd.testing.assert_series_equal(non_timing(tmp_path / "results" / "t"), clean[2])
+    bad = [p for p in Cache(cache).entries() if verify_entry(p) is not None]
+    assert not bad
+
+
+def test_a_damaged_converted_dataset_is_converted_again(tmp_path):
+    from conftest import fixture_path
+
+    log = fixture_path("real_lidar", "intel-corrected.log.gz")
+    doc = {"name": "c", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+           "datasets": [{"name": "intel", "kind": "carmen", "path": str(log), "map": "ground_truth",
+                         "max_frames": 60}],
+           "frontends": [{"name": "lidar"}], "backends": [{"kind": "dead_reckoning"}]}
+    run(doc)
+    first = non_timing(tmp_path / "results" / "c")
+    conv = next((tmp_path / "cache" / "datasets").glob("intel-*"))
+    victim = next(p for p in sorted(conv.rglob("*")) if p.is_file() and p.name != "complete.json"
+                  and p.stat().st_size > 100)
+    _garble(victim)
+    for p in (tmp_path / "cache" / "datasets").glob("head-*"):  # the first-N-frames copy is rebuilt from it
+        import shutil
+
+        shutil.rmtree(p)
+    run(doc)
+    assert list((tmp_path / "cache" / "quarantine").rglob("intel-*"))
+    pd.testing.assert_series_equal(non_timing(tmp_path / "results" / "c"), first)
+
+
+# ---------------------------------------------------------------------------------- concurrent runs
+
+def _bench(m: Path, *extra: str) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "bench.cli", "bench", str(m), "--workers", "1", *extra],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def test_two_runs_started_together_on_one_results_folder_and_cache(tiny_dataset, tmp_path):
+    """Two real processes on the same results folder and cache: both succeed, the second waits for the
+    first, each cell is computed once, and the folder holds one whole run with the same numbers."""
+    doc = small(tiny_dataset, tmp_path)
+    m = tmp_path / "m.yaml"
+    m.write_text(yaml.safe_dump(doc))
+    a, b = _bench(m), _bench(m)
+    out_a, err_a = a.communicate(timeout=600)
+    out_b, err_b = b.communicate(timeout=600)
+    assert a.returncode == 0 and b.returncode == 0, err_a + err_b
+    assert "waiting for the run writing" in err_a + err_b
+    run_dir = tmp_path / "results" / "t"
+    assert {"config.yaml", "report.md", "cells.csv", "metrics.csv", "run.json"} <= {p.name for p in run_dir.iterdir()}
+    assert not list((tmp_path / "results").glob(".*.partial"))
+    lines = [ln for ln in (out_a + out_b).splitlines() if " cells: " in ln]
+    computed = sum(int(ln.split(" cells: ")[1].split()[0]) for ln in lines)
+    cells = int(lines[0].split(" cells: ")[0].split()[-1])
+    assert computed == cells, f"each cell computed once across the two runs: {lines}"
+    ref = tmp_path / "ref"
+    run({**doc, "cache_dir": str(ref / "cache"), "results_dir": str(ref / "results")})
+    pd.testing.assert_series_equal(non_timing(run_dir), non_timing(ref / "results" / "t"))
+
+
+def test_a_run_told_not_to_wait_refuses_a_busy_results_folder(tmp_path):
+    run_dir = tmp_path / "results" / "t"
+    holder = subprocess.Popen([sys.executable, "-c", (
+        "import sys, time; from pathlib import Path; from bench.runner import results_lock\n"
+        f"with results_lock(Path({str(run_dir)!r})):\n    print('held', flush=True); time.sleep(60)")],
+        cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(ResultsFolderBusy, match=f"pid {holder.pid}"):
+            with results_lock(run_dir, wait=False):
+                pass
+    finally:
+        holder.kill()
+        holder.wait()
+    with results_lock(run_dir, wait=False):  # a killed holder leaves no lock behind
+        pass
+
+
+def test_two_runs_sharing_a_cache_compute_a_cell_once(tiny_dataset, tmp_path):
+    """Different results folders, one cache, started together: one computes, the other waits on the
+    cell's lock and takes the stored result."""
+    doc = small(tiny_dataset, tmp_path)
+    paths = []
+    for name in ("one", "two"):
+        m = tmp_path / f"{name}.yaml"
+        m.write_text(yaml.safe_dump({**doc, "name": name}))
+        paths.append(m)
+    procs = [_bench(p) for p in paths]
+    outs = [p.communicate(timeout=600) for p in procs]
+    assert all(p.returncode == 0 for p in procs), outs
+    lines = [next(ln for ln in o.splitlines() if " cells: " in ln) for o, _ in outs]
+    computed = [int(ln.split(" cells: ")[1].split()[0]) for ln in lines]
+    cells = int(lines[0].split(" cells: ")[0].split()[-1])
+    assert sum(computed) == cells, lines
+    pd.testing.assert_series_equal(non_timing(tmp_path / "results" / "one"),
+                                   non_timing(tmp_path / "results" / "two"))
+
+
+# ------------------------------------------------------------------------------------ names are names
+
+@pytest.mark.parametrize("name", ["../victim", "/abs/path", ".", "", "..", ".hidden", "a/b"])
+def test_a_run_or_dataset_name_that_is_not_a_plain_folder_name_is_refused(tiny_dataset, tmp_path, name):
+    with pytest.raises(ConfigError, match=r"name: .*String should match pattern"):
+        parse_matrix(small(tiny_dataset, tmp_path, name=name), "m.yaml")
+    doc = small(tiny_dataset, tmp_path)
+    doc["datasets"][0]["name"] = name
+    with pytest.raises(ConfigError, match=r"datasets\.0\.name"):
+        parse_matrix(doc, "m.yaml")
+    with pytest.raises(ValueError, match="run name"):
+        Runner(parse_matrix(small(tiny_dataset, tmp_path)), run_name=name, progress=False)
+
+
+def test_a_dot_name_no_longer_replaces_its_folder(tiny_dataset, tmp_path):
+    keep = tmp_path / "results" / "other_run" / "important.txt"
+    keep.parent.mkdir(parents=True)
+    keep.write_text("keep me")
+    with pytest.raises(ConfigError):
+        parse_matrix(small(tiny_dataset, tmp_path, name="."))
+    assert keep.read_text() == "keep me"
+
+
+# ------------------------------------------------------------------------------------- strict configs
+
+def test_duplicate_keys_in_a_matrix_are_an_error_with_both_lines(tmp_path):
+    p = tmp_path / "dup.yaml"
+    p.write_text("name: d\nfrontends:\n  - name: naive\ndatasets: []\nfrontends:\n  - name: lidar\n")
+    with pytest.raises(ConfigError, match=r"dup.yaml: duplicate key 'frontends' at line 5 \(first at line 2\)"):
+        load_matrix(p)
+
+
+def test_python_tags_are_refused(tmp_path):
+    p = tmp_path / "tag.yaml"
+    p.write_text("name: !!python/object/apply:os.system ['true']\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_matrix(p)
+
+
+@pytest.mark.parametrize("patch, where", [
+    ({"latency": {"enabled": True, "frames": 99999999999999999999}}, "latency.frames"),
+    ({"seed": 2**40}, "seed"),
+    ({"map_tolerance_m": 1e9}, "map_tolerance_m"),
+])
+def test_unbounded_values_are_refused_with_the_bound(tiny_dataset, tmp_path, patch, where):
+    with pytest.raises(ConfigError, match=rf"{where}: Input should be less than or equal to"):
+        parse_matrix(small(tiny_dataset, tmp_path, **patch), "m.yaml")
+    doc = small(tiny_dataset, tmp_path)
+    doc["datasets"][0]["max_frames"] = 10**12
+    with pytest.raises(ConfigError, match=r"datasets\.0\.max_frames: Input should be less than or equal to 10000000"):
+        parse_matrix(doc, "m.yaml")
+
+
+# ------------------------------------------------------------------------------------------ executors
+
+def _square_or_die(x: int) -> int:
+    if x == 3:
+        os.kill(os.getpid(), signal.SIGKILL)
+    time.sleep(0.3)
+    return x * x
+
+
+def test_a_dead_worker_fails_only_its_own_task():
+    out = dict((i, (r, e)) for i, r, e in LocalExecutor(2).map_unordered(_square_or_die, list(range(8))))
+    assert {i: r for i, (r, _) in out.items() if i != 3} == {i: i * i for i in range(8) if i != 3}
+    assert out[3][0] is None and "SIGKILL" in out[3][1]
+    assert all(e is None for i, (_, e) in out.items() if i != 3)
+
+
+def test_an_unreachable_ray_cluster_is_one_line_within_the_timeout():
+    t0 = time.time()
+    with pytest.raises(ExecutorUnavailable, match=r"could not reach a Ray cluster at 127\.0\.0\.1:1 within 5 s \(connection refused\)"):
+        RayExecutor("127.0.0.1:1", connect_timeout_s=5)
+    assert time.time() - t0 < 30
+
+
+def test_the_cli_says_so_for_an_unreachable_ray_cluster(tiny_dataset, tmp_path):
+    m = tmp_path / "m.yaml"
+    m.write_text(yaml.safe_dump(small(tiny_dataset, tmp_path)))
+    p = subprocess.run([sys.executable, "-m", "bench.cli", "bench", str(m), "--executor", "ray",
+                        "--address", "127.0.0.1:1"], cwd=ROOT, capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "RAGNNAROK_RAY_CONNECT_TIMEOUT_S": "5"})
+    assert p.returncode == 1
+    assert p.stderr.strip().splitlines()[-1] == ("error: could not reach a Ray cluster at 127.0.0.1:1 within 5 s "
+                                                 "(connection refused)")
+
+
+# ------------------------------------------------------------------------------------------ disk full
+
+def test_a_full_disk_names_the_folder_and_its_free_space_once(tiny_dataset, tmp_path):
+    mnt = tmp_path / "small"
+    mnt.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(mnt)],
+                                           capture_output=True).returncode != 0:
+        pytest.skip("needs root and tmpfs to make a real full disk (CI runs as root)")
+    try:
+        (mnt / "filler").write_bytes(b"\0" * (2 * 1024 * 1024 - 64 * 1024))  # leave 64 kB
+        doc = small(tiny_dataset, tmp_path, results_dir=str(mnt / "results"))
+        m = tmp_path / "m.yaml"
+        m.write_text(yaml.safe_dump(doc))
+        p = subprocess.run([sys.executable, "-m", "bench.cli", "bench", str(m), "--workers", "1"], cwd=ROOT,
+                           capture_output=True, text=True, timeout=600)
+        assert p.returncode == 1
+        errors = [ln for ln in p.stderr.splitlines() if ln.startswith("error:")]
+        assert len(errors) == 1, p.stderr
+        assert "no space left on device writing to" in errors[0] and str(mnt) in errors[0] and " free)" in errors[0]
+        assert len(errors[0]) < 300
+        assert not (mnt / "results" / "t").exists()  # no partial results
+        assert not list((mnt / "results").glob(".*.partial"))
+    finally:
+        subprocess.run(["umount", str(mnt)], check=False)
+
+
+def test_disk_full_error_is_a_disk_full():
+    from bench.runner import disk_full
+
+    e = disk_full([Path("/")], "/tmp/x/y.json")
+    assert isinstance(e, DiskFull) and e.errno == 28 and "/tmp/x" in e.strerror and "free" in e.strerror
