@@ -41,6 +41,7 @@ nav:
       - Benchmark matrices: matrices.md
       - Data model and frames: data-model.md
       - The simulator: simulator.md
+      - Reliability: reliability.md
   - Components:
       - Front ends: frontends.md
       - Back ends: backends.md
@@ -50,6 +51,7 @@ nav:
       - Extending the suite: extending.md
   - Results:
       - Results: results.md
+      - Statistics: statistics.md
   - Decision records:
       - decisions/index.md
       - decisions/0001-one-thread-per-worker.md
@@ -58,6 +60,9 @@ nav:
       - decisions/0004-slam-scan-factors-known-inliers.md
       - decisions/0005-slam-correlative-window.md
       - decisions/0006-reference-map-slam-settings.md
+      - decisions/0007-trial-level-inference.md
+      - decisions/0008-results-folder-lock-and-staging.md
+      - decisions/0009-self-verifying-cache-entries.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

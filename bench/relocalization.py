@@ -5,9 +5,11 @@ Input: the runner's records of localizer cells whose protocol is not ``tracking`
 stores one row per restart window (``win_*`` arrays). Restarts are paired across front ends:
 every front end gets the same restart times and start poses on a sequence (the protocol's
 seeds depend on the sequence only), so "A re-acquires more often than B" is tested on pairs
-of the same restart (an exact sign test on the discordant pairs, McNemar's test) with a
-bootstrap CI of the paired difference that resamples whole trials (restarts of one trial are
-correlated). Success-rate CIs resample trials too.
+of the same restart, but the restarts of one trial share its map, path, odometry errors and ghosts,
+so they are not independent: the trial is the unit of replication. Each verdict is a Wilcoxon
+signed-rank test over the per-trial differences of the re-acquisition rate, with a bootstrap CI
+of the mean paired difference that resamples whole trials; the restart-level counts are shown as
+description only. Success-rate CIs resample trials too.
 """
 
 from __future__ import annotations
@@ -29,7 +31,8 @@ CONVENTIONS = ("A restart window runs the localizer from a seeded wrong pose for
                "lock angle; a window is a success when every frame of its last settle seconds is locked; time to "
                "re-acquire = from the restart to the start of the final locked stretch (successes only); ATE while "
                "locked pools the locked frames, ATE overall all frames (frame-weighted means). 95 % CIs: bootstrap "
-               "over trials.")
+               "over trials. Verdicts: Wilcoxon signed-rank test over trials (each trial's restarts pooled into "
+               "its re-acquisition rate; the trial is the unit of replication), restart counts as description.")
 
 #: The rows a reader compares RaGNNarok with (baselines, ablations, references), in table order.
 COMPARE = {**BASELINES, "ragnnarok_velocity": "the velocity-only ablation", "ragnnarok_grid": "the grid-only ablation",
@@ -134,7 +137,8 @@ def paired_checks(win: pd.DataFrame, ref: str = "ragnnarok") -> list[str]:
 def verdict(win: pd.DataFrame, ref: str = "ragnnarok", base: str = "naive") -> list[str]:
     """Plain answers to "does the paper's ordering (RaGNNarok re-acquires more often than Naive)
     appear?", per back end and group, with the paired test over the same restarts and the split by
-    initial error (an asterisk marks a magnitude where the paired test is significant at 0.05)."""
+    initial error (an asterisk marks a magnitude where the paired test over trials is significant at
+    0.05)."""
     if win.empty or not {ref, base} <= set(win.frontend):
         return []
     out = []
@@ -161,8 +165,11 @@ def verdict(win: pd.DataFrame, ref: str = "ragnnarok", base: str = "naive") -> l
                     star = "*" if paired_comparison(x, y, c, higher_is_better=True).significant else ""
                     split.append(f"{mm:g} m / {md:g} deg {x.mean():.0%} vs {y.mean():.0%}{star}")
             out.append(f"{g}, {be}: RaGNNarok re-acquires {a.mean():.0%} of {len(a)} restarts, Naive {b.mean():.0%} "
-                       f"({100 * d:+.0f} points; paired sign test p = {pc.p:.2g}, {pc.a_better} vs {pc.b_better} "
-                       f"discordant restarts): the paper's ordering {word}. By initial error: " + "; ".join(split) + ".")
+                       f"({100 * d:+.0f} points; Wilcoxon signed-rank test over {pc.n_units} {pc._unit(pc.n_units)} "
+                       f"p = {pc.p:.2g}, "
+                       f"RaGNNarok ahead in {pc.a_better} trials, Naive in {pc.b_better}; restarts: "
+                       f"{pc.pairs_a_better} vs {pc.pairs_b_better} discordant): the paper's ordering {word}. "
+                       "By initial error (* significant over trials): " + "; ".join(split) + ".")
     return out
 
 
@@ -306,3 +313,40 @@ def per_trial_figure(win: pd.DataFrame, stem: Path, labels: list[str], per_trial
         ax.grid(alpha=0.3, axis="y")
     _save(fig, stem)
     plt.close(fig)
+
+
+def rederive_report(run_dir: str | Path) -> list[Path]:
+    """Rewrite a finished run's re-acquisition section from its own ``windows.csv.gz`` files.
+
+    The section (``relocalization.{md,csv,tex}``, ``basin.csv`` and its part of ``report.md``) is a
+    function of the restart windows alone, so a change to how verdicts are drawn reaches a run's
+    results without recomputing a cell or needing its cache. The figures are left as they are (they
+    show rates, which do not change). Returns the files rewritten."""
+    run_dir = Path(run_dir)
+    report = run_dir / "report.md"
+    text = report.read_text() if report.exists() else None
+    written: list[Path] = []
+    for wfile in sorted(run_dir.glob("*/windows.csv.gz")):
+        out = wfile.parent
+        win = pd.read_csv(wfile)
+        old = out / "relocalization.csv"
+        labels = list(dict.fromkeys(pd.read_csv(old).frontend)) if old.exists() else list(dict.fromkeys(win.frontend))
+        lines = write_relocalization(win, out, labels, figures=False)
+        written += [out / f"relocalization.{x}" for x in ("md", "csv", "tex")] + [out / "basin.csv"]
+        if text is None:
+            continue
+        head = f"### Re-acquisition from wrong starts (Table III, discriminating protocol): [`md`]({out.name}/"
+        start = text.find(head)
+        if start < 0:
+            continue
+        body = text.index("\n\n", start) + 2
+        ends = [i for i in (text.find(f"![convergence basin]({out.name}/", body), text.find("\n### ", body),
+                            text.find("\n## ", body)) if i >= 0]
+        end = min(ends) if ends else len(text)
+        if text[end] == "\n":
+            end += 1
+        text = text[:body] + "\n".join(lines + [""]) + "\n" + text[end:]
+    if text is not None and written:
+        atomic_write_text(report, text)
+        written.append(report)
+    return written

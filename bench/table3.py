@@ -141,7 +141,7 @@ def _paired(ps: pd.DataFrame | None, a: str, b: str, g: str, backend: str) -> st
     j = x.index.intersection(y.index)
     if len(j) < 2:
         return f"; {len(j)} sequence{'s' if len(j) != 1 else ''} only: no paired test"
-    return "; " + paired_comparison(x.loc[j].to_numpy(float), y.loc[j].to_numpy(float)).verdict(a, b) + " (pairs: trials)"
+    return "; " + paired_comparison(x.loc[j].to_numpy(float), y.loc[j].to_numpy(float), unit="trials").verdict(a, b)
 
 
 def ordering_checks(table: pd.DataFrame, per_seq: pd.DataFrame | None = None) -> list[str]:

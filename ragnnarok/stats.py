@@ -6,7 +6,14 @@
   resampling draws whole clusters (trials), which respects the correlation of restarts
   within one trial.
 - :func:`wilson_ci`: Wilson score interval of a proportion.
+- :func:`signed_rank_test`: the two-sided Wilcoxon signed-rank test of paired differences.
 - :func:`paired_comparison`: one sentence-ready verdict for "A lower than B" over pairs.
+
+The unit of replication decides the test. Restarts (or frames) of one trial share its map, path,
+odometry errors and ghosts, so they are not independent: with ``clusters`` (the trial, or the
+environment, of each pair) :func:`paired_comparison` averages the pairs of each cluster and tests
+the per-cluster differences (signed-rank), and resamples whole clusters for the interval. The
+pair-level counts stay in the result as description, never as the verdict.
 """
 
 from __future__ import annotations
@@ -15,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.stats import binomtest, norm
+from scipy.stats import binomtest, norm, wilcoxon
 
 
 def sign_test(a: NDArray[np.floating], b: NDArray[np.floating]) -> tuple[int, int, float]:
@@ -25,6 +32,16 @@ def sign_test(a: NDArray[np.floating], b: NDArray[np.floating]) -> tuple[int, in
     lo, hi = int((d < 0).sum()), int((d > 0).sum())
     p = float(binomtest(lo, lo + hi, 0.5).pvalue) if lo + hi else 1.0
     return lo, hi, p
+
+
+def signed_rank_test(d: NDArray[np.floating]) -> float:
+    """Two-sided p of the Wilcoxon signed-rank test that the differences ``d`` are centred on zero
+    (zeros dropped; exact for small samples, as scipy chooses). 1.0 when no difference is non-zero."""
+    d = np.asarray(d, float)
+    d = d[np.isfinite(d) & (d != 0)]
+    if len(d) == 0:
+        return 1.0
+    return float(wilcoxon(d, zero_method="wilcox", alternative="two-sided").pvalue)
 
 
 def bootstrap_mean_ci(x: NDArray[np.floating], clusters: NDArray | None = None, level: float = 0.95,
@@ -64,8 +81,13 @@ def wilson_ci(successes: int, n: int, level: float = 0.95) -> tuple[float, float
 
 @dataclass(frozen=True)
 class PairedComparison:
-    """A vs B over ``n`` pairs: the mean paired difference A - B (in the values' units) with its
-    bootstrap CI, how many pairs each side wins, the sign test's p-value, the verdict at ``alpha``."""
+    """A vs B over ``n`` pairs grouped into ``n_units`` units of replication.
+
+    ``mean_diff``: the mean paired difference A - B (in the values' units) with its bootstrap CI
+    (resampling units). ``a_better`` / ``b_better``: units whose mean difference favours each side.
+    ``p``: the test over units (``test``): the sign test when each pair is its own unit, the
+    Wilcoxon signed-rank test over per-unit mean differences when pairs are clustered.
+    ``pairs_a_better`` / ``pairs_b_better``: pair-level counts, description only."""
 
     n: int
     mean_diff: float
@@ -74,32 +96,63 @@ class PairedComparison:
     b_better: int
     p: float
     alpha: float = 0.05
-    clusters: int | None = None  # distinct clusters (trials) the CI resampled
+    clusters: int | None = None  # distinct clusters (units) the test and the CI used; None: each pair is one
+    unit: str = "pairs"
+    test: str = "sign test"
+    pairs_a_better: int | None = None
+    pairs_b_better: int | None = None
+
+    @property
+    def n_units(self) -> int:
+        return self.n if self.clusters is None else self.clusters
 
     @property
     def significant(self) -> bool:
         return self.p < self.alpha
 
+    def _unit(self, n: int) -> str:
+        return self.unit[:-1] if n == 1 and self.unit.endswith("s") else self.unit
+
     def verdict(self, a: str = "A", b: str = "B") -> str:
         """``"significant"`` or ``"not significant"`` with the numbers, for a report line; ``a`` and
         ``b`` name the two sides (the difference is ``a - b``)."""
         word = "significant" if self.significant else "not significant"
-        ci = (f"[95% CI {self.ci[0]:+.3g}, {self.ci[1]:+.3g}]" if self.clusters is None or self.clusters > 1
-              else "(one trial: no CI)")
-        return (f"{word}: paired sign test p = {self.p:.3g} ({a} better in {self.a_better}, {b} in {self.b_better} of "
-                f"{self.n} pairs), mean difference {a} - {b} {self.mean_diff:+.3g} {ci}")
+        ci = (f"[95% CI {self.ci[0]:+.3g}, {self.ci[1]:+.3g}]" if self.n_units > 1
+              else f"(one {self.unit.rstrip('s')}: no CI)")
+        pairs = ""
+        if self.clusters is not None and self.pairs_a_better is not None:
+            pairs = f"; pairs: {a} better in {self.pairs_a_better}, {b} in {self.pairs_b_better} of {self.n}"
+        return (f"{word}: paired {self.test} over {self.n_units} {self._unit(self.n_units)} p = {self.p:.3g} ({a} better in "
+                f"{self.a_better}, {b} in {self.b_better} {self.unit}{pairs}), mean difference {a} - {b} "
+                f"{self.mean_diff:+.3g} {ci}")
 
 
 def paired_comparison(a: NDArray[np.floating], b: NDArray[np.floating], clusters: NDArray | None = None,
-                      alpha: float = 0.05, seed: int = 0, higher_is_better: bool = False) -> PairedComparison:
+                      alpha: float = 0.05, seed: int = 0, higher_is_better: bool = False,
+                      unit: str | None = None) -> PairedComparison:
     """Compare paired values ``a`` and ``b`` (lower is better unless ``higher_is_better``); pairs with
-    a NaN are dropped; ``clusters`` (e.g. the trial of each pair) makes the CI resample clusters."""
+    a NaN are dropped.
+
+    Without ``clusters`` every pair is a unit of replication: an exact sign test over pairs. With
+    ``clusters`` (the trial or environment of each pair) the unit is the cluster: each cluster's pairs
+    are averaged, the per-cluster differences are tested with the Wilcoxon signed-rank test, and the
+    CI resamples whole clusters. ``unit`` names the units in the verdict ("trials", "environments")."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     ok = np.isfinite(a) & np.isfinite(b)
     d = a[ok] - b[ok]
-    cl = None if clusters is None else np.asarray(clusters)[ok]
+    sign = -1.0 if higher_is_better else 1.0  # positive "gain": A better
+    if clusters is None:
+        m, lo, hi = bootstrap_mean_ci(d, None, seed=seed)
+        sa, sb = (-a[ok], -b[ok]) if higher_is_better else (a[ok], b[ok])
+        n_a, n_b, p = sign_test(sa, sb)
+        return PairedComparison(int(ok.sum()), m, (lo, hi), n_a, n_b, p, alpha, None, unit or "pairs", "sign test")
+    cl = np.asarray(clusters)[ok]
     m, lo, hi = bootstrap_mean_ci(d, cl, seed=seed)
-    sa, sb = (-a[ok], -b[ok]) if higher_is_better else (a[ok], b[ok])
-    n_a, n_b, p = sign_test(sa, sb)
-    return PairedComparison(int(ok.sum()), m, (lo, hi), n_a, n_b, p, alpha,
-                            None if cl is None else int(len(np.unique(cl))))
+    names, inv = np.unique(cl, return_inverse=True)
+    per = np.bincount(inv, weights=d, minlength=len(names)) / np.maximum(np.bincount(inv, minlength=len(names)), 1)
+    gain = -sign * per  # > 0 where A is better in that cluster
+    p = signed_rank_test(per)
+    pa = int((-sign * d > 0).sum())
+    pb = int((-sign * d < 0).sum())
+    return PairedComparison(int(ok.sum()), m, (lo, hi), int((gain > 0).sum()), int((gain < 0).sum()), p, alpha,
+                            int(len(names)), unit or "trials", "Wilcoxon signed-rank test", pa, pb)

@@ -56,7 +56,7 @@ def test_reports_and_ordering_checks_with_paired_tests(tmp_path):
              .assign(environments="env1", frames=60, empty_frames=0, avg_points=50.0, chamfer_p90=0.7, hausdorff_p90=3.0))
     checks = ordering_checks(table, per_seq)
     ch = next(c for c in checks if "chamfer_mean" in c)
-    assert "is below Naive's" in ch and "significant: paired sign test p = 0.0312 (ragnnarok better in 6, naive in 0 of 6 pairs), mean difference ragnnarok - naive -0.2" in ch
+    assert "is below Naive's" in ch and "significant: paired sign test over 6 trials p = 0.0312 (ragnnarok better in 6, naive in 0 trials), mean difference ragnnarok - naive -0.2" in ch
     ha = next(c for c in checks if "hausdorff_mean" in c)
     a, b = (table.set_index("frontend").loc[fe, "hausdorff_mean"] for fe in ("ragnnarok", "naive"))
     assert ("NOT below" in ha) == (a >= b) and "not significant" in ha

@@ -148,15 +148,15 @@ def test_paired_comparison_is_honest_about_significance():
 
 
 def test_report_verdict_says_whether_the_papers_ordering_appears():
-    """Constructed restarts: RaGNNarok re-acquires where Naive fails on 12 of 40 paired restarts
-    (0 the other way): significant; the same table with the roles swapped is reported reversed;
-    a 1-restart difference is 'not significant'."""
+    """Constructed restarts over 8 trials: RaGNNarok re-acquires where Naive fails on 3 of 10 paired
+    restarts of every trial (0 the other way): significant over trials; the same table with the roles
+    swapped is reported reversed; a 1-restart difference is 'not significant'."""
     import pandas as pd
 
     from bench.relocalization import paired_checks, verdict
 
     rows = []
-    for trial in range(4):
+    for trial in range(8):
         for r in range(10):
             mag = (0.5, 10.0) if r < 5 else (1.0, 20.0)
             both = r in (0, 1, 5)  # both re-acquire; RaGNNarok alone on r in (2, 3, 6) of each trial
@@ -166,12 +166,14 @@ def test_report_verdict_says_whether_the_papers_ordering_appears():
                              "magnitude_m": mag[0], "magnitude_deg": mag[1]})
     win = pd.DataFrame(rows)
     [line] = verdict(win)
-    assert "RaGNNarok re-acquires 60% of 40 restarts, Naive 30%" in line and "+30 points" in line
-    assert "12 vs 0 discordant" in line and "appears (significant)" in line
-    assert "0.5 m / 10 deg 80% vs 40%*" in line and "1 m / 20 deg 40% vs 20%" in line  # 8 vs 0 pairs; 4 vs 0 pairs
+    assert "RaGNNarok re-acquires 60% of 80 restarts, Naive 30%" in line and "+30 points" in line
+    assert "Wilcoxon signed-rank test over 8 trials p = 0.0078" in line and "ahead in 8 trials, Naive in 0" in line
+    assert "restarts: 24 vs 0 discordant" in line and "appears (significant)" in line
+    assert "0.5 m / 10 deg 80% vs 40%*" in line and "1 m / 20 deg 40% vs 20%*" in line
     [check] = paired_checks(win)  # the report's ordering line names both sides of the paired difference
     assert "is above Naive's 30.0% (paper: above)" in check
-    assert "(RaGNNarok better in 12, Naive in 0 of 40 pairs), mean difference RaGNNarok - Naive +0.3" in check
+    assert ("over 8 trials p = 0.00781 (RaGNNarok better in 8, Naive in 0 trials; pairs: RaGNNarok better in 24, "
+            "Naive in 0 of 80), mean difference RaGNNarok - Naive +0.3") in check
     swapped = win.assign(frontend=win.frontend.map({"ragnnarok": "naive", "naive": "ragnnarok"}))
     assert "is reversed (significant)" in verdict(swapped)[0]
     naive_ok = win[win.frontend == "naive"].set_index(["sequence", "restart_id"]).success
@@ -180,3 +182,37 @@ def test_report_verdict_says_whether_the_papers_ordering_appears():
     one.loc[rag, "success"] = naive_ok.loc[list(zip(one[rag].sequence, one[rag].restart_id))].to_numpy()
     one.loc[rag & (one.sequence == "env1_t0") & (one.restart_id == 2), "success"] = 1.0  # one discordant restart
     assert "points the paper's way but is not significant" in verdict(one)[0] and "1 vs 0 discordant" in verdict(one)[0]
+
+
+def test_correlated_restarts_do_not_make_a_verdict_significant():
+    """Restarts of one trial are not independent. Six trials of 60 restarts: in one trial RaGNNarok
+    re-acquires every restart and Naive none; in the other five Naive is ahead on two restarts each.
+    A restart-level sign test calls that significant (60 vs 10 pairs); over trials it is 1 trial
+    against 5, and the report must say not significant."""
+    import pandas as pd
+
+    from bench.relocalization import verdict
+    from ragnnarok.stats import paired_comparison
+
+    rows = []
+    for trial in range(6):
+        for r in range(60):
+            if trial == 0:
+                ok = {"ragnnarok": True, "naive": False}
+            else:
+                ok = {"ragnnarok": r < 20, "naive": r < 22}
+            for fe in ("ragnnarok", "naive"):
+                rows.append({"frontend": fe, "backend": "ekf[p2p]/kidnapped", "group": "unseen",
+                             "sequence": f"env1_t{trial}", "restart_id": r, "success": float(ok[fe]),
+                             "magnitude_m": 1.0, "magnitude_deg": 20.0})
+    win = pd.DataFrame(rows)
+    a = win[win.frontend == "ragnnarok"].success.to_numpy()
+    b = win[win.frontend == "naive"].success.to_numpy()
+    trials = win[win.frontend == "ragnnarok"].sequence.to_numpy()
+    naive_test = paired_comparison(a, b, higher_is_better=True)  # restarts treated as independent
+    assert naive_test.significant and naive_test.p < 1e-6
+    trial_test = paired_comparison(a, b, trials, higher_is_better=True)
+    assert not trial_test.significant and (trial_test.a_better, trial_test.b_better) == (1, 5)
+    assert (trial_test.pairs_a_better, trial_test.pairs_b_better) == (60, 10)
+    [line] = verdict(win)
+    assert "points the paper's way but is not significant" in line and "over 6 trials" in line
