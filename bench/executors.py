@@ -227,10 +227,10 @@ class RayExecutor:
 
 
 def _init_within(ray, timeout_s: float, kw: dict[str, Any]) -> None:
-    """``ray.init(**kw)`` that gives up after ``timeout_s`` with one line (ray.init itself retries an
-    unreachable address for minutes)."""
+    """``ray.init(**kw)``, after checking that a cluster listens at the address: one that does not
+    answer within ``timeout_s`` is one line (ray.init itself retries an unreachable address for
+    minutes, or fails with an unrelated message)."""
     import socket
-    import threading
     import time
 
     address = kw.get("address")
@@ -247,22 +247,11 @@ def _init_within(ray, timeout_s: float, kw: dict[str, Any]) -> None:
                 raise ExecutorUnavailable(f"could not reach a Ray cluster at {address} within {timeout_s:g} s "
                                           f"({why.lower()})")
             time.sleep(0.5)
-    box: dict[str, BaseException] = {}
-
-    def go() -> None:
-        try:
-            ray.init(**kw)
-        except BaseException as e:  # noqa: BLE001  (re-raised in the caller's thread)
-            box["error"] = e
-
-    t = threading.Thread(target=go, daemon=True, name="ray-init")
-    t.start()
-    t.join(timeout_s)
-    where = f"a Ray cluster at {kw['address']}" if kw.get("address") else "a local Ray instance"
-    if t.is_alive():
-        raise ExecutorUnavailable(f"could not reach {where} within {timeout_s:g} s")
-    if "error" in box:
-        first = (str(box["error"]).strip().splitlines() or [type(box["error"]).__name__])[0]
+    try:  # in this thread: ray.init installs signal handlers, which only the main thread may do
+        ray.init(**kw)
+    except (ConnectionError, TimeoutError, RuntimeError, ValueError) as e:
+        where = f"a Ray cluster at {address}" if address else "a local Ray instance"
+        first = (str(e).strip().splitlines() or [type(e).__name__])[0]
         raise ExecutorUnavailable(f"could not start {where}: {first[:200]}") from None
 
 
