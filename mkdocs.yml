@@ -41,6 +41,7 @@ nav:
       - Benchmark matrices: matrices.md
       - Data model and frames: data-model.md
       - The simulator: simulator.md
+      - Your own floor plans: custom-environments.md
       - Reliability: reliability.md
   - Components:
       - Front ends: frontends.md
@@ -52,6 +53,7 @@ nav:
   - Results:
       - Results: results.md
       - Statistics: statistics.md
+      - Generalisation: generalisation.md
   - Decision records:
       - decisions/index.md
       - decisions/0001-one-thread-per-worker.md
@@ -63,6 +65,8 @@ nav:
       - decisions/0007-trial-level-inference.md
       - decisions/0008-results-folder-lock-and-staging.md
       - decisions/0009-self-verifying-cache-entries.md
+      - decisions/0010-reference-map-quality.md
+      - decisions/0011-procedural-floor-plans.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

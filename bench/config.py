@@ -52,6 +52,7 @@ class DatasetKind(str, Enum):
     CPSL = "cpsl"  # the authors' per-frame layout: a trial folder or a folder of trial folders
     CARMEN = "carmen"  # a CARMEN laser log (.log / .log.gz)
     ROSBAG = "rosbag"  # a ROS 1 or ROS 2 bag
+    SIMULATE = "simulate"  # simulator trials in any floor plans (files or built-in names), data_root/<name>
 
 
 class OdometryDrift(StrictConfig):
@@ -94,19 +95,35 @@ class DatasetConfig(StrictConfig):
     # end of the matrix sees the same frames)
     max_frames: int | None = Field(default=None, gt=1, le=MAX_FRAMES)
     sequences: list[str] | None = None  # glob patterns of the sequence names to evaluate (default: all)
+    # kind simulate: floor plans (environment YAML files or globs, relative to the matrix file, or
+    # built-in names), trials per plan, frames per trial, walking people per trial, the split the
+    # trials belong to (mapped to a report group by ``groups``), with the paper preset's realism
+    environments: list[str] | None = None
+    trials: int = Field(1, ge=1, le=1000)
+    frames: int = Field(600, ge=20, le=MAX_FRAMES)
+    people: int = Field(2, ge=0, le=50)
+    split: str = Field("test", pattern=NAME_PATTERN)
 
     @model_validator(mode="after")
     def _check(self) -> "DatasetConfig":
         from ragnnarok.sim.builtin import PRESETS
 
+        if self.kind == DatasetKind.SIMULATE:
+            if not self.environments:
+                raise ValueError("environments: required for kind 'simulate' (floor-plan files, globs or "
+                                 "built-in names)")
+            if self.split not in self.groups:
+                raise ValueError(f"split: {self.split!r} has no report group in groups {self.groups}")
+        elif self.environments is not None:
+            raise ValueError(f"environments: for kind 'simulate', not {self.kind.value!r}")
         if self.kind == DatasetKind.PRESET:
             if self.preset not in PRESETS:
                 raise ValueError(f"preset: {self.preset!r} is not a preset; allowed: {list(PRESETS)}")
-        elif not self.path:
+        elif not self.path and self.kind != DatasetKind.SIMULATE:
             raise ValueError(f"path: required for kind {self.kind.value!r}")
         if self.topics is not None and self.kind != DatasetKind.ROSBAG:
             raise ValueError(f"topics: a topic mapping is for kind 'rosbag', not {self.kind.value!r}")
-        if self.repair and self.kind.value in ("native", "rosbag", "preset"):
+        if self.repair and self.kind.value in ("native", "rosbag", "preset", "simulate"):
             from ragnnarok.data.loaders import NO_REPAIR
 
             raise ValueError(f"repair: not available for kind {self.kind.value!r}: "
@@ -256,7 +273,13 @@ def _absolute_paths(cfg: MatrixConfig) -> MatrixConfig:
 
         fes.append(fe.model_copy(update={"params": fix(fe.params),
                                          "sweep": {k: [fix({k: x})[k] for x in v] for k, v in fe.sweep.items()}}))
-    dss = [d.model_copy(update={"path": _abs(base, d.path), "calibration": _abs(base, d.calibration)})
+    from ragnnarok.sim.builtin import BUILTIN
+
+    def env_entry(e: str) -> str:
+        return e if e in BUILTIN else str(_abs(base, e))
+
+    dss = [d.model_copy(update={"path": _abs(base, d.path), "calibration": _abs(base, d.calibration),
+                                "environments": [env_entry(e) for e in d.environments] if d.environments else None})
            for d in cfg.datasets]
     dirs = {k: _abs(base, getattr(cfg, k)) for k in ("data_root", "cache_dir", "maps_dir", "results_dir")}
     return cfg.model_copy(update={"frontends": fes, "datasets": dss, "base_dir": str(base), **dirs})

@@ -41,9 +41,11 @@ class SequenceRef:
     has_ground_truth: bool
     has_lidar: bool = True
     simulated: bool = False  # simulated radar data (the paper's rows are comparable beside these)
+    environment_file: str | None = None  # the floor plan a simulated sequence was made in (for its reference map)
 
 
-def _refs_from_folder(ds: DatasetConfig, folder: Path, cache: Cache, groups: dict[str, str] | None) -> list[SequenceRef]:
+def _refs_from_folder(ds: DatasetConfig, folder: Path, cache: Cache, groups: dict[str, str] | None,
+                      env_files: dict[str, str] | None = None) -> list[SequenceRef]:
     index_file = folder / "dataset.json"
     if store.is_sequence_dir(folder):
         entries = [(folder, ds.group)]
@@ -70,7 +72,8 @@ def _refs_from_folder(ds: DatasetConfig, folder: Path, cache: Cache, groups: dic
             seq = store.load(path)
         out.append(SequenceRef(ds.name, seq.meta.name, str(path), seq.meta.environment, group,
                                file_digest(path, cache.root), ds.map, ds.map_resolution_m, seq.pose_gt is not None,
-                               bool(seq.lidar.values.shape[0]), seq.meta.source == "simulator"))
+                               bool(seq.lidar.values.shape[0]), seq.meta.source == "simulator",
+                               (env_files or {}).get(seq.meta.environment)))
     return out
 
 
@@ -161,7 +164,17 @@ def prepare_dataset(ds: DatasetConfig, cfg: MatrixConfig, cache: Cache, workers:
 
         root = Path(cfg.data_root) / ds.preset
         generate(make_preset(ds.preset, ds.seed), root, workers, progress=progress)
-        return _refs_from_folder(ds, root, cache, ds.groups)
+        from ragnnarok.sim.builtin import BUILTIN, builtin_path
+
+        return _refs_from_folder(ds, root, cache, ds.groups, {e: str(builtin_path(e)) for e in BUILTIN})
+    if ds.kind == DatasetKind.SIMULATE:
+        from ragnnarok.sim.dataset import resolve_environments, simulate_environments
+
+        env_files = resolve_environments(ds.environments)
+        root = Path(cfg.data_root) / ds.name
+        simulate_environments(ds.name, env_files, ds.trials, ds.frames, root, ds.seed, ds.people, ds.split, workers,
+                              progress=progress)
+        return _refs_from_folder(ds, root, cache, ds.groups, env_files)
     if ds.kind == DatasetKind.NATIVE:
         root = Path(ds.path)
         if not root.exists():

@@ -112,6 +112,8 @@ def paper(root: Path) -> list[str]:
     b = d / "basin.csv"
     if b.exists():
         bb = pd.read_csv(b)
+        if "group" in bb:
+            bb = bb[bb.group == "unseen"]
         for be in dict.fromkeys(bb.backend):
             sub = bb[bb.backend == be]
             mags = sorted(set(zip(sub.magnitude_m, sub.magnitude_deg)))
@@ -121,7 +123,7 @@ def paper(root: Path) -> list[str]:
                 if all(c is not None for c in cells):
                     parts.append(f"{fe} " + " / ".join(_pct(c["success_rate"]) for c in cells))
             if parts:
-                out.append(f"- **Convergence basin, {be}** (`results/{run}/paper/basin.csv`; re-acquired share at "
+                out.append(f"- **Convergence basin, {be}** (`results/{run}/paper/basin.csv`; unseen, re-acquired share at "
                            + ", ".join(f"{m:g} m / {dd:g} deg" for m, dd in mags) + "): " + "; ".join(parts) + ".")
     mp = d / "maps.csv"
     if mp.exists():

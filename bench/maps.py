@@ -16,6 +16,7 @@ key differs from the current one is rebuilt, so a map from older code is never u
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 from typing import Literal
 
@@ -57,30 +58,71 @@ REFERENCE_MAP_SLAM = {"loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop
                       **SIMULATOR_SLAM, "odom_sigma_per_m": (0.05, 0.05, 0.03)}
 
 
-def mapping_trial(env: str, seed: int = 0, n_frames: int = 2400):
+#: A reference map below these is flagged in ``maps/<env>.json``, the report and ``--check``: its
+#: occupied cells against the map of the same scans at the true poses (F1 within 0.1 m, and how many
+#: more cells it has: a smeared map has far more), and the mapping run's mean heading error
+#: (docs/decisions/0010-reference-map-quality.md).
+MIN_MAP_F1 = 0.7
+MAX_MAP_HEADING_DEG = 1.5
+MAX_CELL_RATIO = 1.5
+
+
+def mapping_trial(env: str, seed: int = 0, n_frames: int = 2400, env_file: str | None = None):
     spec = TrialSpec(env, MAPPING_TRIAL, n_frames, trial_seed(seed, env, MAPPING_TRIAL), 0, "map")
-    return simulate_trial(load_environment(env), spec)
+    return simulate_trial(load_environment(env_file or env), spec)
 
 
-def map_key(env: str, seed: int, resolution: float, source: MapSource) -> str:
-    """The identity of a reference map: environment, seed, settings, simulator and mapping code."""
+def _env_file(env: str, env_file: str | None) -> str:
+    from ragnnarok.sim.builtin import builtin_path
+
+    if env_file:
+        return env_file
+    if env in BUILTIN:
+        return str(builtin_path(env))
+    raise FileNotFoundError(f"{env}: no floor-plan file for this environment, so no reference map can be built "
+                            "(simulate it from a plan file, or give maps_dir a map named after it)")
+
+
+def map_key(env: str, seed: int, resolution: float, source: MapSource, env_file: str | None = None) -> str:
+    """The identity of a reference map: environment (name and floor-plan bytes), seed, settings,
+    simulator and mapping code."""
+    import hashlib
+
     from localizers.backends.slam import SLAMConfig
     from ragnnarok.config import selected_code
 
-    return key_of("reference-map", env, seed, resolution, source, generator_version(),
+    plan = hashlib.sha256(Path(_env_file(env, env_file)).read_bytes()).hexdigest()
+    return key_of("reference-map", env, plan, seed, resolution, source, generator_version(),
                   code_digest(build_reference_map, "localizers.backends.slam", "localizers.mapping.occupancy",
                               *selected_code(SLAMConfig(**REFERENCE_MAP_SLAM))))
 
 
+def map_quality(info: dict) -> list[str]:
+    """Why a reference map is below the stated quality (empty: it is not), from its ``.json`` facts."""
+    q = info.get("quality") or {}
+    out = []
+    ratio = q.get("occupied_cells", 0) / max(q.get("occupied_cells_true_poses", 0), 1) if q else None
+    if ratio is not None and ratio > MAX_CELL_RATIO:
+        out.append(f"{ratio:.2f}x the occupied cells of the true-pose map > {MAX_CELL_RATIO} (smeared)")
+    if q.get("f1_vs_true_poses") is not None and not q["f1_vs_true_poses"] >= MIN_MAP_F1:
+        out.append(f"occupancy F1 against the true-pose map {q['f1_vs_true_poses']:.2f} < {MIN_MAP_F1}")
+    h = info.get("slam_heading_mean_deg")
+    if h is not None and not h <= MAX_MAP_HEADING_DEG:
+        out.append(f"mapping-run heading error {h:.2f} deg > {MAX_MAP_HEADING_DEG}")
+    return out
+
+
 def build_reference_map(env: str, seed: int = 0, resolution: float = 0.05,
-                        source: MapSource = "slam") -> tuple[OccupancyMap, dict]:
-    """The map of ``env`` from its mapping trial, and facts about how it was built."""
+                        source: MapSource = "slam", env_file: str | None = None) -> tuple[OccupancyMap, dict]:
+    """The map of ``env`` from its mapping trial, and facts about how it was built: the mapping run's
+    errors and the map's quality against the map of the same scans at the true poses."""
     import numpy as np
 
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
     from localizers.core.metrics import per_frame_errors, summarise
+    from localizers.mapping.occupancy import compare_maps
 
-    seq = mapping_trial(env, seed)
+    seq = mapping_trial(env, seed, env_file=_env_file(env, env_file))
     scans = [seq.lidar[i] for i in range(seq.n_frames)]
     info: dict = {"environment": env, "seed": seed, "resolution": resolution, "source": source,
                   "mapping_trial": f"{env}_t{MAPPING_TRIAL}", "frames": seq.n_frames}
@@ -92,13 +134,21 @@ def build_reference_map(env: str, seed: int = 0, resolution: float = 0.05,
                      "slam_heading_mean_deg": s.ate_hd_mean_deg, "slam": {k: float(v) for k, v in res.metrics.items()}})
     else:
         poses = seq.pose_gt
-    return build_map(poses, scans, MapperConfig(resolution=resolution)), info
+    m = build_map(poses, scans, MapperConfig(resolution=resolution))
+    truth = build_map(seq.pose_gt, scans, MapperConfig(resolution=resolution))
+    c = compare_maps(m, truth, tolerance_m=0.1)
+    info["quality"] = {"f1_vs_true_poses": c["f1"], "chamfer_vs_true_poses_m": c["chamfer_m"],
+                       "occupied_cells": c["est_cells"], "occupied_cells_true_poses": c["ref_cells"]}
+    info["below_quality"] = map_quality(info)
+    return m, info
 
 
 def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: float = 0.05,
                          envs: tuple[str, ...] = BUILTIN, force: bool = False,
-                         source: MapSource = "slam", progress: bool = False) -> dict[str, Path]:
-    """Build (or reuse, where its key is current) the reference map of every environment in ``envs``.
+                         source: MapSource = "slam", progress: bool = False,
+                         env_files: dict[str, str] | None = None, workers: int | None = 1) -> dict[str, Path]:
+    """Build (or reuse, where its key is current) the reference map of every environment in ``envs``
+    (built-in names, or names with their floor-plan file in ``env_files``).
 
     With ``progress``, one bar (a plain line outside a terminal) counts the maps that have to be
     built: each is a 2,400-frame simulation and a lidar SLAM run, about 3 minutes on one core.
@@ -110,24 +160,48 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     stale = []
     for env in envs:
         side = out / f"{env}.json"
-        key = map_key(env, seed, resolution, source)
+        key = map_key(env, seed, resolution, source, (env_files or {}).get(env))
         current = side.exists() and json.loads(side.read_text()).get("key") == key
         if force or not (paths[env].exists() and current):
             stale.append((env, key))
     if not stale:
         return paths
     pb = bar(len(stale), f"reference maps ({', '.join(e for e, _ in stale)})", enabled=progress)
-    for env, key in stale:
-        m, info = build_reference_map(env, seed, resolution, source)
-        save_map(m, paths[env])
-        atomic_write_text(out / f"{env}.json", json.dumps({**info, "key": key}, indent=1))
-        pb.update()
+    jobs = [(env, seed, resolution, source, (env_files or {}).get(env)) for env, _ in stale]
+    workers = min(len(jobs), workers or os.cpu_count() or 1)
+    if workers > 1:  # one map per process, one native thread each (as the benchmark workers)
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        with ProcessPoolExecutor(workers, initializer=_one_thread) as ex:
+            futs = {ex.submit(_build_one, *j): k for k, j in enumerate(jobs)}
+            for f in as_completed(futs):
+                env, key = stale[futs[f]]
+                m, info = f.result()
+                save_map(m, paths[env])
+                atomic_write_text(out / f"{env}.json", json.dumps({**info, "key": key}, indent=1))
+                pb.update()
+    else:
+        for (env, key), j in zip(stale, jobs):
+            m, info = _build_one(*j)
+            save_map(m, paths[env])
+            atomic_write_text(out / f"{env}.json", json.dumps({**info, "key": key}, indent=1))
+            pb.update()
     pb.close()
     return paths
 
 
-def reference_map(env: str, maps_dir: str | Path = "maps") -> OccupancyMap:
+def _one_thread() -> None:
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+
+
+def _build_one(env: str, seed: int, resolution: float, source: MapSource, env_file: str | None):
+    return build_reference_map(env, seed, resolution, source, env_file)
+
+
+def reference_map(env: str, maps_dir: str | Path = "maps", env_file: str | None = None) -> OccupancyMap:
     p = Path(maps_dir) / f"{env}.yaml"
     if not p.exists():
-        build_reference_maps(maps_dir, envs=(env,))
+        build_reference_maps(maps_dir, envs=(env,), env_files={env: env_file} if env_file else None)
     return load_map(p)

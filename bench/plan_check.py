@@ -22,14 +22,54 @@ class PlanCheck:
     cells: int = 0
     skipped: list[str] = field(default_factory=list)
     missing: list[str] = field(default_factory=list)
+    maps: dict[str, str] = field(default_factory=dict)  # environment -> 'current', 'to build', 'found'
+    poor_maps: list[str] = field(default_factory=list)  # maps below the stated quality, with why
 
     @property
     def ok(self) -> bool:
         return not self.missing
 
 
+def _sequence_envs(ds: DatasetConfig) -> dict[str, tuple[str, str | None]] | None:
+    """``{sequence: (environment, floor-plan file or None)}`` as far as known before running (None: the
+    path is absent; environments of converted sources are not known before conversion: '')."""
+    from ragnnarok.sim.builtin import BUILTIN, builtin_path
+
+    if ds.kind == DatasetKind.SIMULATE:
+        from ragnnarok.sim.dataset import resolve_environments
+
+        files = resolve_environments(ds.environments)
+        return {f"{e}_t{i:02d}": (e, f) for e, f in files.items() for i in range(ds.trials)}
+    if ds.kind == DatasetKind.PRESET:
+        from ragnnarok.sim.builtin import make_preset
+        from ragnnarok.sim.dataset import trial_name
+
+        return {trial_name(t): (t.environment, str(builtin_path(t.environment)))
+                for t in make_preset(ds.preset, ds.seed).trials if t.split in ds.groups}
+    names = _sequence_names(ds)
+    if names is None:
+        return None
+    if ds.kind == DatasetKind.NATIVE:
+        from ragnnarok.data import store
+
+        p = Path(ds.path)
+        out = {}
+        for n in names:
+            q = p if store.is_sequence_dir(p) else p / f"{n}{store.SUFFIX}"
+            try:
+                env = store.load(q).meta.environment
+            except Exception:  # noqa: BLE001  (unreadable: the run will say so)
+                env = ""
+            out[n] = (env, str(builtin_path(env)) if env in BUILTIN else None)
+        return out
+    return {n: ("", None) for n in names}
+
+
 def _sequence_names(ds: DatasetConfig) -> list[str] | None:
     """Sequence names of a dataset as far as they are known before running (None: path absent)."""
+    if ds.kind == DatasetKind.SIMULATE:
+        envs = _sequence_envs(ds)
+        return None if envs is None else list(envs)
     if ds.kind == DatasetKind.PRESET:
         from ragnnarok.sim.builtin import make_preset
         from ragnnarok.sim.dataset import trial_name
@@ -73,9 +113,14 @@ def check_matrix(cfg: MatrixConfig) -> PlanCheck:
             if path and not Path(path).exists():
                 (out.skipped if ds.optional and what == "path" else out.missing).append(
                     f"dataset {ds.name}: {what} {path} does not exist")
-        names = _sequence_names(ds)
-        if names is None:
+        try:
+            envs = _sequence_envs(ds)
+        except Exception as e:  # noqa: BLE001  (a glob that matches nothing, a file that is no plan)
+            out.missing.append(f"dataset {ds.name}: {e}")
             continue
+        if envs is None:
+            continue
+        names = list(envs)
         if ds.sequences is not None:
             import fnmatch
 
@@ -86,7 +131,34 @@ def check_matrix(cfg: MatrixConfig) -> PlanCheck:
             mine_be = [b for b in bes if (ds.backends is None or b.family in ds.backends) and b.applies_to(name)]
             with_clouds = sum(b.spec.needs_clouds for b in mine_be)
             out.cells += len(mine_fe) * (1 + with_clouds) + (len(mine_be) - with_clouds)
+            if ds.map == "reference" and any(b.spec.needs_map for b in mine_be):
+                _check_map(cfg, out, ds.name, name, *envs[name])
     return out
+
+
+def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, env_file: str | None) -> None:
+    """Record whether ``env``'s reference map is current, will be built, or cannot exist (missing)."""
+    import json
+
+    from bench.maps import map_key, map_quality
+
+    if not env or env in out.maps:
+        return
+    side = Path(cfg.maps_dir) / f"{env}.json"
+    have = (Path(cfg.maps_dir) / f"{env}.yaml").exists()
+    info = json.loads(side.read_text()) if side.exists() else {}
+    if env_file:
+        current = have and info.get("key") == map_key(env, cfg.seed, 0.05, "slam", env_file)
+        out.maps[env] = "current" if current else "to build"
+    elif have:
+        out.maps[env] = "found"
+    else:
+        out.missing.append(f"dataset {ds}: {seq} is in environment {env!r}, which has no reference map in "
+                           f"{cfg.maps_dir} and no floor plan to build one, so its map-based cells could not run")
+        return
+    why = map_quality(info) if out.maps[env] != "to build" else []
+    if why:
+        out.poor_maps.append(f"{env}: " + "; ".join(why))
 
 
 def check_plan(cfg: MatrixConfig, show_config: bool = False) -> str:
@@ -99,6 +171,9 @@ def check_plan(cfg: MatrixConfig, show_config: bool = False) -> str:
              f"front ends ({len(c.frontends)}): {', '.join(c.frontends)}",
              f"back ends ({len(c.backends)}): {', '.join(c.backends) or '-'}",
              f"results: {Path(cfg.results_dir) / cfg.name}; cache: {cfg.cache_dir}"]
+    if c.maps:
+        lines.append("reference maps: " + ", ".join(f"{e} ({st})" for e, st in sorted(c.maps.items())))
+    lines += [f"reference map below quality: {m}" for m in c.poor_maps]
     lines += [f"skipped: {s}" for s in c.skipped]
     lines += [f"missing (the run would fail): {m}" for m in c.missing]
     if show_config:

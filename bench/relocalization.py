@@ -93,11 +93,12 @@ def aggregate(win: pd.DataFrame, labels: list[str] | None = None) -> pd.DataFram
 
 
 def basin(win: pd.DataFrame) -> pd.DataFrame:
-    """Success rate (trial-bootstrap CI) per front end, back end and initial error magnitude."""
+    """Success rate (trial-bootstrap CI) per front end, back end, group and initial error magnitude."""
     rows = []
-    for (fe, be, mm, md), d in win.groupby(["frontend", "backend", "magnitude_m", "magnitude_deg"]):
+    for (fe, be, g, mm, md), d in win.groupby(["frontend", "backend", "group", "magnitude_m", "magnitude_deg"]):
         m, lo, hi = bootstrap_mean_ci(d.success.to_numpy(), d.sequence.to_numpy())
-        rows.append({"frontend": fe, "backend": be, "magnitude_m": mm, "magnitude_deg": md, "windows": len(d),
+        rows.append({"frontend": fe, "backend": be, "group": g, "magnitude_m": mm, "magnitude_deg": md,
+                     "windows": len(d),
                      "trials": d.sequence.nunique(),
                      "success_rate": m, "success_lo": lo, "success_hi": hi})
     return pd.DataFrame(rows)
@@ -195,15 +196,17 @@ def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figure
                      f"{fmt_number(r.ate_locked_m, 3)} | {fmt_number(r.ate_all_m, 3)} | {fmt_number(r.rte_all_m, 4)} | "
                      f"{r.locked_share:.1%} | {r.lost_share:.1%} |")
     mags = sorted(set(zip(b.magnitude_m, b.magnitude_deg)))
-    bl = ["| front end | back end | " + " | ".join(f"{m:g} m / {d:g} deg" for m, d in mags) + " |",
-          "|---|---|" + "---|" * len(mags)]
-    for (fe, be), d in sorted(b.groupby(["frontend", "backend"]),
-                              key=lambda kv: (labels.index(kv[0][0]) if kv[0][0] in labels else 99, kv[0][1])):
+    bl = ["| front end | back end | group | " + " | ".join(f"{m:g} m / {d:g} deg" for m, d in mags) + " |",
+          "|---|---|---|" + "---|" * len(mags)]
+    order = group_order(list(b.group))
+    for (fe, be, g), d in sorted(b.groupby(["frontend", "backend", "group"]),
+                                 key=lambda kv: (labels.index(kv[0][0]) if kv[0][0] in labels else 99, kv[0][1],
+                                                 order.index(kv[0][2]))):
         cells = []
         for m, dd in mags:
             x = d[(d.magnitude_m == m) & (d.magnitude_deg == dd)]
             cells.append(f"{x.success_rate.iloc[0]:.0%} ({_ci(x.iloc[0])})" if len(x) else "-")
-        bl.append(f"| {fe} | {be} | " + " | ".join(cells) + " |")
+        bl.append(f"| {fe} | {be} | {g} | " + " | ".join(cells) + " |")
     checks = paired_checks(win)
     answer = verdict(win)
     md = ["# Re-acquisition (Table III under a discriminating protocol)", "", f"Protocols: {protos}.", "",
@@ -211,7 +214,7 @@ def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figure
     if answer:
         md += ["## Does the paper's ordering appear?", ""] + [f"- {x}" for x in answer] + [""]
     md += ["## Re-acquisition", ""] + lines + ["", "## Convergence basin: re-acquired share by initial "
-                                                               "error (all groups; 95 % CI over trials)", ""] + bl
+                                                               "error, per group (95 % CI over trials)", ""] + bl
     md += ["", "## Paired comparisons", ""] + [f"- {c}" for c in checks]
     atomic_write_text(out / "relocalization.md", "\n".join(md) + "\n")
     tex = ["\\begin{tabular}{lllrrrrr}", "\\hline",
@@ -231,7 +234,7 @@ def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figure
     if answer:
         report += ["**Does the paper's ordering (RaGNNarok re-acquires more often than Naive) appear?**", ""] + \
             [f"- {x}" for x in answer] + [""]
-    report += lines + ["", "Convergence basin (re-acquired share by initial error, "
+    report += lines + ["", "Convergence basin (re-acquired share by initial error, per group, "
                                                           "95 % CI over trials):", ""] + bl
     report += ["", "Paired comparisons (same restarts):", ""] + [f"- {c}" for c in checks]
     return report
@@ -257,10 +260,12 @@ def basin_figure(b: pd.DataFrame, stem: Path, labels: list[str]) -> None:
     import matplotlib.pyplot as plt
 
     bes = list(dict.fromkeys(b.backend))
+    groups = group_order(list(b.group)) if "group" in b else [None]
     col = _colors(labels + sorted(set(b.frontend) - set(labels)))
-    fig, axes = plt.subplots(1, len(bes), figsize=(5.2 * len(bes), 3.8), squeeze=False, sharey=True)
-    for ax, be in zip(axes[0], bes):
-        d = b[b.backend == be]
+    fig, axes = plt.subplots(len(groups), len(bes), figsize=(5.2 * len(bes), 3.8 * len(groups)), squeeze=False,
+                             sharey=True)
+    for ax, (g, be) in zip(axes.ravel(), [(g, be) for g in groups for be in bes]):
+        d = b[(b.backend == be) & ((b.group == g) if g is not None else True)]
         ticks = sorted(set(zip(d.magnitude_m, d.magnitude_deg)))
         pos = {m: k for k, (m, _) in enumerate(ticks)}  # evenly spaced levels; front ends dodged sideways
         fes_here = [x for x in col if x in set(d.frontend)]
@@ -271,11 +276,14 @@ def basin_figure(b: pd.DataFrame, stem: Path, labels: list[str]) -> None:
                         yerr=[x.success_rate - x.success_lo, x.success_hi - x.success_rate],
                         marker="o", ms=4, capsize=2, lw=1.2, color=col[fe], label=fe)
         ax.set_xticks(range(len(ticks)), [f"{m:g} m\n{dd:g} deg" for m, dd in ticks], fontsize=8)
-        ax.set_title(be, fontsize=10)
+        trials = int(d.trials.max()) if "trials" in d and len(d) else 0
+        ax.set_title(f"{be}" + (f", {g} ({trials} trial{'s' if trials != 1 else ''})" if g is not None else ""),
+                     fontsize=10)
         ax.set_xlabel("initial error")
         ax.set_ylim(-0.02, 1.02)
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("re-acquired share")
+    for row in axes:
+        row[0].set_ylabel("re-acquired share")
     axes[0][-1].legend(fontsize=7, loc="upper right")
     _save(fig, stem)
     plt.close(fig)
@@ -321,7 +329,8 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
     The section (``relocalization.{md,csv,tex}``, ``basin.csv`` and its part of ``report.md``) is a
     function of the restart windows alone, so a change to how verdicts are drawn reaches a run's
     results without recomputing a cell or needing its cache. The figures are left as they are (they
-    show rates, which do not change). Returns the files rewritten."""
+    show rates, which do not change), except the convergence basin's, which is drawn from the windows
+    alone. Returns the files rewritten."""
     run_dir = Path(run_dir)
     report = run_dir / "report.md"
     text = report.read_text() if report.exists() else None
@@ -333,6 +342,9 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
         labels = list(dict.fromkeys(pd.read_csv(old).frontend)) if old.exists() else list(dict.fromkeys(win.frontend))
         lines = write_relocalization(win, out, labels, figures=False)
         written += [out / f"relocalization.{x}" for x in ("md", "csv", "tex")] + [out / "basin.csv"]
+        if (out / "basin.png").exists():  # the basin figure shows the windows alone; the per-trial one needs the cache
+            basin_figure(basin(win), out / "basin", labels)
+            written += [out / "basin.png", out / "basin.svg"]
         if text is None:
             continue
         head = f"### Re-acquisition from wrong starts (Table III, discriminating protocol): [`md`]({out.name}/"

@@ -388,6 +388,49 @@ def compute_time(records: list[CellRecord], out: Path | None = None) -> list[str
     return lines
 
 
+def reference_map_lines(envs: list[str], maps_dir: str) -> list[str]:
+    """The quality of each reference map the dataset localizes in: the mapping run's errors and the
+    map against the map of the same scans at the true poses, flagged below the stated quality; with
+    several maps, their distribution."""
+    import json
+
+    from bench.maps import MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_MAP_F1, map_quality
+
+    rows = []
+    for env in envs:
+        side = Path(maps_dir) / f"{env}.json"
+        if not side.exists():
+            continue
+        info = json.loads(side.read_text())
+        q = info.get("quality") or {}
+        rows.append({"environment": env, "ate": info.get("slam_ate_mean_m", float("nan")),
+                     "heading": info.get("slam_heading_mean_deg", float("nan")),
+                     "f1": q.get("f1_vs_true_poses", float("nan")), "chamfer": q.get("chamfer_vs_true_poses_m", float("nan")),
+                     "ratio": q.get("occupied_cells", np.nan) / max(q.get("occupied_cells_true_poses", 0), 1) if q else np.nan,
+                     "flag": "; ".join(map_quality(info)) or ("ok" if q else "not scored (built before map scoring)")})
+    if not rows:
+        return []
+    df = pd.DataFrame(rows)
+    out = [f"Reference maps (lidar SLAM on each environment's mapping trial; quality against the map of the same "
+           f"scans at the true poses; flagged below F1 {MIN_MAP_F1}, above {MAX_CELL_RATIO}x the occupied cells or "
+           f"{MAX_MAP_HEADING_DEG} deg mean heading error):", ""]
+    if len(df) > 6:
+        f = df[np.isfinite(df.f1)]
+        flagged = df[~df.flag.isin(["ok"])]
+        out += [f"- {len(df)} maps: F1 median {f.f1.median():.2f} (range {f.f1.min():.2f}-{f.f1.max():.2f}), occupied "
+                f"cells median {f.ratio.median():.2f}x the true-pose map (max {f.ratio.max():.2f}x), heading error median "
+                f"{df.heading.median():.2f} deg (max {df.heading.max():.2f}); {len(flagged)} flagged"
+                + (": " + ", ".join(f"{r.environment} ({r.flag})" for r in flagged.itertuples()) if len(flagged) else "")
+                + ".", ""]
+        return out
+    out += ["| environment | mapping ATE m | heading error deg | F1 vs true-pose map | Chamfer m | occupied cells ratio | "
+            "quality |", "|---|---|---|---|---|---|---|"]
+    for r in df.itertuples():
+        out.append(f"| {r.environment} | {fmt_number(r.ate, 3)} | {fmt_number(r.heading, 2)} | {fmt_number(r.f1, 2)} | "
+                   f"{fmt_number(r.chamfer, 3)} | {fmt_number(r.ratio, 2)} | {r.flag} |")
+    return out + [""]
+
+
 def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]], refs: list[SequenceRef],
                  cache: Cache, summary: Any, artifact_paths: dict[str, list[Path]], progress: bool = True) -> Path:
     run_dir = Path(run_dir)
@@ -448,6 +491,8 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
                   "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} "
                                                    f"({sum(r.group == g for r in mine)} sequences)"
                                                    for g, e in groups.items()) + ".", ""]
+        if ds.map == "reference":
+            lines += reference_map_lines(sorted({r.environment for r in mine}), cfg.maps_dir)
         pcr = pointcloud_records(recs, cache)
         t2 = per_seq = None
         simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
@@ -499,6 +544,17 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
             if cfg.figures:
                 lines += [f"![convergence basin]({ds.name}/basin.png) ([svg]({ds.name}/basin.svg))", "",
                           f"![per-trial distributions]({ds.name}/per_trial.png) ([svg]({ds.name}/per_trial.svg))", ""]
+        env_of = {r.name: r.environment for r in mine}
+        if len(set(env_of.values())) >= 3:
+            from bench.generalisation import environment_claims, write_generalisation
+            from bench.table3 import per_sequence
+
+            tps = per_sequence([r for r in trs if r.localizer and "/" not in r.backend]) if trs else None
+            gl = write_generalisation(environment_claims(env_of, per_seq, tps, win if not win.empty else None),
+                                      out, ds.name, cfg.figures)
+            if gl:
+                lines += ["### Generalisation across environments (the environment as the unit): "
+                          f"[`md`]({ds.name}/generalisation.md), [`csv`]({ds.name}/generalisation.csv)", ""] + gl + [""]
         ml = _maps_section(recs, by_name, cfg, cache, out, cfg.figures)
         if ml:
             lines += ["### Maps from front-end clouds vs the reference map (Figure 7)", "",

@@ -85,7 +85,10 @@ def environment_info() -> dict[str, Any]:
                                            check=True).stdout.strip())
     except (OSError, subprocess.CalledProcessError):
         git = {"commit": None, "dirty": None}
+    lock = Path(__file__).resolve().parents[1] / "requirements.lock"
+    lock_sha = __import__("hashlib").sha256(lock.read_bytes()).hexdigest() if lock.exists() else None
     return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
+            "requirements_lock_sha256": lock_sha,
             "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
                         "cpus": os.cpu_count()}}
 
@@ -278,10 +281,11 @@ class Runner:
         ref_envs = sorted({r.environment for r in refs if r.map_mode == "reference"})
         if ref_envs:
             from bench.maps import build_reference_maps
-            from ragnnarok.sim.builtin import BUILTIN
 
-            build_reference_maps(cfg.maps_dir, cfg.seed, envs=tuple(e for e in ref_envs if e in BUILTIN),
-                                 progress=bool(self.progress))
+            env_files = {r.environment: r.environment_file for r in refs
+                         if r.map_mode == "reference" and r.environment_file}
+            build_reference_maps(cfg.maps_dir, cfg.seed, envs=tuple(sorted(env_files)), progress=bool(self.progress),
+                                 env_files=env_files, workers=getattr(self.executor, "workers", None))
             for env in ref_envs:
                 if (Path(cfg.maps_dir) / f"{env}.yaml").exists():
                     map_digest[env] = _map_digest(cfg.maps_dir, env)

@@ -155,7 +155,9 @@ def ordering_checks(table: pd.DataFrame, per_seq: pd.DataFrame | None = None) ->
         return float(m["ate_tr_mean"].iloc[0]) if len(m) else float("nan")
 
     ekfs = list(dict.fromkeys(table.loc[table["localizer"], "backend"])) if len(table) else []
-    for g in ("seen", "unseen"):
+    from ragnnarok.eval.table2 import group_order
+
+    for g in group_order(list(table.group)) if len(table) else []:
         o = table[(table.frontend == "odometry") & (table.group == g)]
         for backend in ekfs:
             a = get("ragnnarok", g, backend)

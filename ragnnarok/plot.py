@@ -57,3 +57,49 @@ def plot_frame(seq: Sequence, index: int, out: str | Path, layout_segments: np.n
     fig.savefig(out, dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     return out
+
+
+#: Colours of the simulator's materials in plan figures.
+MATERIAL_COLORS = {"concrete": "0.25", "plasterboard": "tab:olive", "glass": "tab:cyan", "metal": "tab:red",
+                   "wood": "tab:brown"}
+
+
+def plot_environment(env, out: str | Path | None = None, ax=None, title: str | None = None):
+    """Draw a floor plan (a :class:`ragnnarok.sim.environment.Environment`): walls and furniture by
+    material, point scatterers as dots, movable objects dashed; world frame, metres. Saves a PNG
+    to ``out`` when given; returns the axes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    own = ax is None
+    if own:
+        x0, y0, x1, y1 = env.realise().bounds()
+        w = 7.0
+        fig, ax = plt.subplots(figsize=(w, max(2.5, w * (y1 - y0) / max(x1 - x0, 1e-6))))
+    seen = set()
+    for mat, poly in env.walls:
+        name = mat.name.lower()
+        ax.plot(poly[:, 0], poly[:, 1], color=MATERIAL_COLORS[name], lw=2.0,
+                label=name if name not in seen else None)
+        seen.add(name)
+    for b in env.boxes:
+        name = b.material.name.lower()
+        c = np.vstack([b.corners(), b.corners()[:1]])
+        ax.plot(c[:, 0], c[:, 1], color=MATERIAL_COLORS[name], lw=1.0, ls="--" if b.movable else "-",
+                label=name if name not in seen else None)
+        seen.add(name)
+    if env.points:
+        p = np.array([q.position for q in env.points])
+        ax.scatter(p[:, 0], p[:, 1], s=6, c="tab:red", label="point scatterers")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title or env.name, fontsize=9)
+    ax.legend(fontsize=6, loc="upper right", framealpha=0.8)
+    if own and out is not None:
+        fig.tight_layout()
+        fig.savefig(out, dpi=110)
+        plt.close(fig)
+    return ax

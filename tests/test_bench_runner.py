@@ -384,13 +384,18 @@ def test_a_signal_to_the_whole_process_group_stops_busy_workers_at_once(tmp_path
 
 
 def test_sigterm_on_an_in_process_bench_removes_its_staging_folder(tiny_dataset, tmp_path):
-    """--workers 1 runs the cells in the bench's own process: SIGTERM still unwinds cleanly."""
-    stage = tmp_path / "results" / ".t.partial"
+    """--workers 1 runs the cells in the bench's own process: SIGTERM still unwinds cleanly. The staging
+    folder is the process's own (``.t.<pid>-<random>.partial``)."""
     _, proc = _start_bench(tiny_dataset, tmp_path, 1, stderr=subprocess.PIPE, text=True)
     t0 = time.time()
-    while time.time() - t0 < 120 and not (stage / "config.yaml").exists():
+
+    def staged() -> list[Path]:
+        return [p for p in (tmp_path / "results").glob(f".t.{proc.pid}-*.partial") if (p / "config.yaml").exists()]
+
+    while time.time() - t0 < 120 and not staged():
         time.sleep(0.05)
-    assert (stage / "config.yaml").exists(), "the bench never started"
+    assert staged(), "the bench never started"
+    stage = staged()[0]
     time.sleep(0.5)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)

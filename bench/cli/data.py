@@ -32,12 +32,32 @@ def simulate(
     out: Path = typer.Option(Path("data"), help="Parent folder; the dataset goes to OUT/<preset>/."),
     seed: int = typer.Option(0, help="Base seed; each trial's seed derives from it, the environment and trial."),
     workers: Optional[int] = typer.Option(None, min=1, help="Parallel processes (default: all cores)."),
+    env: Optional[list[str]] = typer.Option(None, "--env", help="Simulate in these floor plans instead of a preset: "
+                                            "environment YAML files, globs or built-in names (repeatable); the "
+                                            "preset's realism settings apply."),
+    trials: int = typer.Option(1, min=1, max=1000, help="With --env: trials per floor plan."),
+    frames: int = typer.Option(600, min=20, max=10_000_000, help="With --env: frames per trial (20 Hz)."),
+    name: str = typer.Option("custom", help="With --env: the dataset's folder name under OUT."),
 ) -> None:
-    """Simulate a preset into OUT/<preset>/ (resumable) and print its statistics."""
+    """Simulate a preset into OUT/<preset>/, or trials in your own floor plans (--env) into OUT/<name>/
+    (resumable), and print the statistics."""
     from ragnnarok.data.atomic import atomic_write_text
     from ragnnarok.sim.builtin import PRESETS, make_preset
-    from ragnnarok.sim.dataset import dataset_stats, format_stats, generate, load_dataset
+    from ragnnarok.sim.dataset import (dataset_stats, format_stats, generate, load_dataset, resolve_environments,
+                                       simulate_environments)
 
+    if env:
+        from bench.runner import check_name
+
+        files = resolve_environments(list(env))
+        root = out / check_name(name, "--name")
+        typer.echo(f"{name}: {len(files)} floor plans x {trials} trials x {frames} frames\n-> {root}")
+        summary = simulate_environments(name, files, trials, frames, root, seed, workers=workers)
+        stats = dataset_stats(load_dataset(root))
+        atomic_write_text(root / "stats.json", json.dumps(stats, indent=1))
+        typer.echo(format_stats(stats))
+        typer.echo(f"simulated {summary['simulated']} trials, {summary['skipped']} already complete")
+        return
     if preset not in PRESETS:
         raise typer.BadParameter(f"{preset!r} is not a preset; allowed: {list(PRESETS)}", param_hint="--preset")
     p = make_preset(preset, seed)
@@ -137,3 +157,32 @@ def info(path: Path = typer.Argument(..., help="Any readable sequence source (se
     from ragnnarok.data.loaders import describe
 
     typer.echo(json.dumps(describe(path, calibration), indent=1, default=str))
+
+
+@app.command("generate-plans")
+def generate_plans_cmd(
+    n: int = typer.Option(30, min=1, max=10_000, help="How many floor plans."),
+    seed: int = typer.Option(0, min=0, help="Base seed: plan i comes from the seed sequence (seed, i)."),
+    out: Path = typer.Option(Path("plans"), help="Folder for <prefix>_<i>.yaml (+ .png and index.csv)."),
+    prefix: str = typer.Option("plan", help="Name prefix of the plans."),
+    figures: bool = typer.Option(True, help="Also draw each plan as a PNG."),
+) -> None:
+    """Generate seeded procedural floor plans (offices, rooms, halls) in the simulator's format: files
+    you can open, plot, edit and simulate (`simulate --env`, a matrix's `kind: simulate`)."""
+    import pandas as pd
+
+    from bench.runner import check_name
+    from ragnnarok.data.atomic import atomic_write_text
+    from ragnnarok.plot import plot_environment
+    from ragnnarok.sim.floorplan import generate_plans, plan_stats
+
+    check_name(prefix, "--prefix")
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for env in generate_plans(n, seed, prefix):
+        env.save(out / f"{env.name}.yaml")
+        if figures:
+            plot_environment(env, out / f"{env.name}.png", title=f"{env.name}: {env.description}")
+        rows.append({"name": env.name, "description": env.description, **plan_stats(env)})
+    atomic_write_text(out / "index.csv", pd.DataFrame(rows).round(2).to_csv(index=False))
+    typer.echo(f"{n} floor plans in {out} (index.csv lists their sizes and materials)")

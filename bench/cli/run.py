@@ -65,7 +65,8 @@ def bench_cmd(
     matrix: str = typer.Argument(..., help="A matrix YAML file, or a shipped matrix by name: 'quick' (CI and demo), "
                                            "'paper' (the paper's tables), 'paper_core' (the same without RadCloud and "
                                            "RadarHD, about half the time), 'real' (the real laser logs), "
-                                           "'baselines' (RadCloud and RadarHD beside RaGNNarok)."),
+                                           "'baselines' (RadCloud and RadarHD beside RaGNNarok), 'generalisation' (the "
+                                           "paper's claims over 32 floor plans)."),
     executor: ExecutorKind = typer.Option(ExecutorKind.LOCAL, help="'local' (processes on this machine) or 'ray' "
                                                                    "(a Ray cluster)."),
     workers: Optional[int] = typer.Option(None, min=1, help="Local: parallel processes (default: all cores); "
@@ -75,16 +76,26 @@ def bench_cmd(
     run_name: Optional[str] = typer.Option(None, help="Results go to <results_dir>/<run-name>/ (default: the matrix name)."),
     cache_dir: Optional[Path] = typer.Option(None, help="Override the matrix's cache folder."),
     results_dir: Optional[Path] = typer.Option(None, help="Override the matrix's results folder."),
+    maps_dir: Optional[Path] = typer.Option(None, help="Override the matrix's reference-map folder."),
+    data_root: Optional[Path] = typer.Option(None, help="Override the matrix's folder for simulated data."),
     check: bool = typer.Option(False, "--check", help="Validate and expand the matrix, print the plan (cells, "
                                                       "skips, missing inputs), run nothing; exit 1 if an input is missing."),
     show_config: bool = typer.Option(False, "--show-config", help="With --check: also print the expanded config."),
+    quick: bool = typer.Option(False, "--quick", help="A shipped matrix's CI slice (<name>_quick), where it has one."),
 ) -> None:
     """Run a benchmark matrix: datasets x front ends x back ends, cached and resumable; writes
     results/<run>/ (tidy CSV/Parquet per cell, Tables I-III in Markdown/CSV/LaTeX next to the
     paper's, figures, report.md). An unchanged rerun does no work; a killed run resumes."""
-    from bench.config import load_matrix, with_overrides
+    from bench.config import builtin_matrices, load_matrix, with_overrides
 
-    cfg = with_overrides(load_matrix(matrix), cache_dir=cache_dir, results_dir=results_dir)
+    if quick:
+        if f"{matrix}_quick" not in builtin_matrices():
+            raise typer.BadParameter(f"{matrix!r} has no quick slice; shipped slices: "
+                                     f"{sorted(m[:-6] for m in builtin_matrices() if m.endswith('_quick'))}",
+                                     param_hint="--quick")
+        matrix = f"{matrix}_quick"
+    cfg = with_overrides(load_matrix(matrix), cache_dir=cache_dir, results_dir=results_dir, maps_dir=maps_dir,
+                         data_root=data_root)
     if check:
         from bench.plan_check import check_matrix, check_plan
 
@@ -115,12 +126,26 @@ def build_maps(
     out: Path = typer.Option(Path("maps"), help="Folder for <env>.yaml + <env>.pgm (ROS map_server)."),
     seed: int = typer.Option(0, help="Base seed of the mapping trials."),
     force: bool = typer.Option(False, help="Rebuild maps that exist."),
+    env: Optional[list[str]] = typer.Option(None, "--env", help="Floor plans to map (YAML files, globs or built-in "
+                                            "names; repeatable). Default: the built-in environments."),
 ) -> None:
-    """Reference lidar maps per environment from a dedicated mapping trial (the paper's hector maps)."""
-    from bench.maps import build_reference_maps
+    """Reference lidar maps per environment from a dedicated mapping trial (the paper's hector maps),
+    each scored against the map of the same scans at the true poses."""
+    import json
 
-    for env, p in build_reference_maps(out, seed, force=force).items():
-        typer.echo(f"{env}: {p}")
+    from bench.maps import build_reference_maps, map_quality
+    from ragnnarok.sim.dataset import resolve_environments
+
+    files = resolve_environments(list(env)) if env else None
+    envs = tuple(files) if files else None
+    kw = {"envs": envs, "env_files": files} if files else {}
+    for name, p in build_reference_maps(out, seed, force=force, progress=True, **kw).items():
+        info = json.loads(p.with_suffix(".json").read_text())
+        q = info.get("quality") or {}
+        flag = "; ".join(map_quality(info))
+        typer.echo(f"{name}: {p} (F1 against the true-pose map {q.get('f1_vs_true_poses', float('nan')):.2f}, "
+                   f"heading error {info.get('slam_heading_mean_deg', float('nan')):.2f} deg"
+                   + (f"; BELOW QUALITY: {flag})" if flag else ")"))
 
 
 @app.command("eval-pointclouds")

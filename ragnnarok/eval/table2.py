@@ -159,7 +159,7 @@ def ordering_checks(table: pd.DataFrame, per_seq: pd.DataFrame | None = None) ->
         m = table[(table.frontend == fe) & (table.group == g)]
         return float(m[c].iloc[0]) if len(m) else float("nan")
 
-    for g in ("seen", "unseen"):
+    for g in group_order(list(table.group)):
         for c in ("chamfer_mean", "hausdorff_mean"):
             for fe, name in BASELINES.items():
                 a, b = get("ragnnarok", g, c), get(fe, g, c)

@@ -44,16 +44,19 @@ def _is_complete(path: Path, spec: TrialSpec) -> bool:
             and m.get("generator_version") == generator_version())
 
 
-def _run_one(spec: TrialSpec, out: str) -> tuple[str, dict[str, float], float]:
+def _run_one(spec: TrialSpec, out: str, env_file: str | None = None) -> tuple[str, dict[str, float], float]:
     timing: dict[str, float] = {}
     t0 = time.perf_counter()
-    seq = simulate_trial(load_environment(spec.environment), spec, SimConfig(), timing)
+    seq = simulate_trial(load_environment(env_file or spec.environment), spec, SimConfig(), timing)
     store.save(seq, Path(out) / trial_name(spec))
     return trial_name(spec), timing, time.perf_counter() - t0
 
 
-def generate(preset: Preset, out: str | Path, workers: int | None = None, progress: bool = True) -> dict[str, Any]:
-    """Simulate every trial of ``preset`` into ``out``; returns a summary with timings."""
+def generate(preset: Preset, out: str | Path, workers: int | None = None, progress: bool = True,
+             env_files: dict[str, str] | None = None) -> dict[str, Any]:
+    """Simulate every trial of ``preset`` into ``out``; returns a summary with timings. ``env_files``
+    maps a trial's environment name to its floor-plan file (built-in names need none)."""
+    env_files = env_files or {}
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     todo = [s for s in preset.trials if not _is_complete(out / f"{trial_name(s)}{store.SUFFIX}", s)]
@@ -65,12 +68,12 @@ def generate(preset: Preset, out: str | Path, workers: int | None = None, progre
     if todo:
         if workers == 1:
             for s in todo:
-                name, tm, _ = _run_one(s, str(out))
+                name, tm, _ = _run_one(s, str(out), env_files.get(s.environment))
                 timings[name] = tm
                 bar.update(s.n_frames)
         else:
             with ProcessPoolExecutor(workers) as ex:
-                futs = {ex.submit(_run_one, s, str(out)): s for s in todo}
+                futs = {ex.submit(_run_one, s, str(out), env_files.get(s.environment)): s for s in todo}
                 for f in as_completed(futs):
                     name, tm, _ = f.result()
                     timings[name] = tm
@@ -79,9 +82,69 @@ def generate(preset: Preset, out: str | Path, workers: int | None = None, progre
     index = {"preset": preset.name, "description": preset.description, "generator_version": generator_version(),
              "trials": [dict(asdict(s), name=trial_name(s)) for s in preset.trials],
              "sim_config": SimConfig().to_dict()}
+    if env_files:
+        index["environment_files"] = {k: {"path": str(v), "sha256": environment_digest(v)} for k, v in env_files.items()}
     atomic_write_text(out / "dataset.json", json.dumps(index, indent=1, default=str))
     return {"simulated": len(todo), "skipped": len(preset.trials) - len(todo), "wall_s": time.perf_counter() - t0,
             "workers": workers, "timings": timings}
+
+
+def environment_digest(path: str | Path) -> str:
+    """SHA-256 of a floor-plan file's bytes: an edited plan is simulated again."""
+    import hashlib
+
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def resolve_environments(entries: list[str]) -> dict[str, str]:
+    """``{environment name: floor-plan file}`` for built-in names and YAML files or globs (sorted);
+    a pattern that matches nothing, a file that is no floor plan, or two plans of one name are a
+    :class:`DataError` naming the entry."""
+    import glob
+
+    from ragnnarok.sim.builtin import BUILTIN, builtin_path
+    from ragnnarok.sim.environment import Environment
+
+    out: dict[str, str] = {}
+    for e in entries:
+        files = [str(builtin_path(e))] if e in BUILTIN else sorted(glob.glob(e))
+        if not files:
+            raise DataError("no floor-plan file matches", source=e)
+        for f in files:
+            name = e if e in BUILTIN else Environment.load(f).name
+            if e not in BUILTIN and name in BUILTIN:
+                raise DataError(f"the floor plan is named {name!r}, a built-in environment's name; rename it (its "
+                                "'name:' key) so its data and map do not take the built-in's place", source=f)
+            if name in out and out[name] != f:
+                raise DataError(f"two floor plans are named {name!r} ({out[name]} and {f})", source=e)
+            out[name] = f
+    return out
+
+
+def simulate_environments(name: str, env_files: dict[str, str], trials: int, frames: int, out: str | Path,
+                          seed: int = 0, people: int = 2, split: str = "test", workers: int | None = None,
+                          progress: bool = True) -> dict[str, Any]:
+    """Simulate ``trials`` trials of ``frames`` frames in each floor plan into ``out`` (resumable), with
+    the paper preset's realism (the default :class:`SimConfig`). Trial ``i`` of plan ``e`` is seeded
+    by ``trial_seed(seed, e, i)``; a plan whose file changed since its trials were simulated is
+    simulated again."""
+    import shutil
+
+    from ragnnarok.sim.builtin import BUILTIN
+    from ragnnarok.sim.simulator import trial_seed
+
+    out = Path(out)
+    index_file = out / "dataset.json"
+    old = json.loads(index_file.read_text()).get("environment_files", {}) if index_file.exists() else {}
+    for env, info in old.items():  # an edited plan: its trials are stale
+        if env in env_files and info.get("sha256") != environment_digest(env_files[env]):
+            for p in out.glob(f"{env}_t*{store.SUFFIX}"):
+                shutil.rmtree(p, ignore_errors=True)
+    specs = tuple(TrialSpec(env, i, frames, trial_seed(seed, env, i), people, split)
+                  for env in env_files for i in range(trials))
+    preset = Preset(name, specs, f"{name}: {len(env_files)} floor plans x {trials} trials x {frames} frames")
+    files = {k: v for k, v in env_files.items() if k not in BUILTIN}
+    return generate(preset, out, workers, progress, env_files=files or None)
 
 
 def load_dataset(root: str | Path, split: str | None = None, environment: str | None = None) -> list[Sequence]:

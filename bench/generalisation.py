@@ -1,0 +1,172 @@
+"""Does a claim hold across floor plans? Verdicts with the environment as the unit of replication.
+
+The trials of one environment share its floor plan, so a claim about unseen environments is tested
+over environments: each environment's trials are averaged into one paired difference (RaGNNarok
+minus the other front end), and the verdict is an exact sign test over environments with a
+bootstrap interval that resamples environments (:func:`ragnnarok.stats.paired_comparison`). The
+claims are the paper's: Table II's ordering (Chamfer), tracking (ATE), re-acquisition from
+kidnapped starts by initial error (and pooled at 1 m or more), and perturbed starts.
+
+Inputs are the per-trial tables the report already builds: Table II's per-sequence rows, Table
+III's :func:`bench.table3.per_sequence` and the restart windows (:func:`bench.relocalization.window_table`),
+each with a sequence-to-environment map.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ragnnarok.data.atomic import atomic_write_text
+from ragnnarok.stats import PairedComparison, paired_comparison
+
+#: Fewer environments than this in a group: no environment-level section (a sign test over two
+#: environments cannot reach 0.05).
+MIN_ENVIRONMENTS = 3
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim tested over environments: ``diff`` holds the per-environment mean difference."""
+
+    group: str
+    claim: str
+    metric: str
+    higher_is_better: bool
+    diff: pd.Series  # index: environment
+    test: PairedComparison
+
+    @property
+    def holds(self) -> str:
+        """The verdict in the direction of the test (the side more environments favour; the mean
+        difference only breaks a tie, since one environment can dominate a mean)."""
+        a, b, d = self.test.a_better, self.test.b_better, self.test.mean_diff
+        if a == b:
+            good = (d > 0) if self.higher_is_better else (d < 0)
+            if d == 0:
+                return "no difference"
+        else:
+            good = a > b
+        if self.test.significant:
+            return "holds" if good else "is reversed"
+        return "points the paper's way, not significantly" if good else "does not hold, not significantly"
+
+
+def _per_env(x: pd.DataFrame, value: str, env_of: dict[str, str]) -> pd.Series:
+    e = x.sequence.map(env_of)
+    return x.assign(environment=e).groupby("environment")[value].mean()
+
+
+def _compare(group: str, claim: str, metric: str, a: pd.Series, b: pd.Series, higher: bool) -> Claim | None:
+    j = a.index.intersection(b.index)
+    if len(j) < MIN_ENVIRONMENTS:
+        return None
+    x, y = a.loc[j].to_numpy(float), b.loc[j].to_numpy(float)
+    pc = paired_comparison(x, y, higher_is_better=higher, unit="environments")
+    return Claim(group, claim, metric, higher, pd.Series(x - y, index=j), pc)
+
+
+def environment_claims(env_of: dict[str, str], pc_per_seq: pd.DataFrame | None, traj_per_seq: pd.DataFrame | None,
+                       win: pd.DataFrame | None, ref: str = "ragnnarok", base: str = "naive") -> list[Claim]:
+    """Every claim of ``ref`` against ``base`` that has at least :data:`MIN_ENVIRONMENTS`
+    environments in a group, tested over environments."""
+    out: list[Claim] = []
+    groups: list[str] = []
+    for t in (pc_per_seq, traj_per_seq, win):
+        if t is not None and len(t):
+            groups += list(t.group)
+    from ragnnarok.eval.table2 import group_order
+
+    for g in group_order(groups):
+        if pc_per_seq is not None and len(pc_per_seq):
+            p = pc_per_seq[pc_per_seq.group == g]
+            c = _compare(g, "Table II: RaGNNarok's clouds are closer to the lidar than Naive's", "chamfer_mean",
+                         _per_env(p[p.frontend == ref], "chamfer_mean", env_of),
+                         _per_env(p[p.frontend == base], "chamfer_mean", env_of), False)
+            out += [c] if c else []
+        if traj_per_seq is not None and len(traj_per_seq):
+            t = traj_per_seq[traj_per_seq.group == g]
+            for be in dict.fromkeys(t.backend):
+                tb = t[t.backend == be]
+                c = _compare(g, f"tracking ({be}): RaGNNarok's ATE is below Naive's", "ate_tr_mean",
+                             _per_env(tb[tb.frontend == ref], "ate_tr_mean", env_of),
+                             _per_env(tb[tb.frontend == base], "ate_tr_mean", env_of), False)
+                out += [c] if c else []
+        if win is not None and len(win):
+            w = win[win.group == g]
+            for be in dict.fromkeys(w.backend):
+                wb = w[w.backend == be]
+                proto = str(wb.protocol.iloc[0]) if "protocol" in wb else ""
+                slices = [("all starts", wb)]
+                if proto == "kidnapped":
+                    slices += [(f"{m:g} m / {d:g} deg", s) for (m, d), s in wb.groupby(["magnitude_m", "magnitude_deg"])]
+                    slices.append(("1 m or more", wb[wb.magnitude_m >= 1.0]))
+                for name, s in slices:
+                    if s.empty:
+                        continue
+                    env = lambda x: x.groupby("environment").success.mean()  # noqa: E731
+                    c = _compare(g, f"{be}: RaGNNarok re-acquires more often than Naive ({name})", "success",
+                                 env(s[s.frontend == ref]), env(s[s.frontend == base]), True)
+                    out += [c] if c else []
+    return out
+
+
+def claims_table(claims: list[Claim]) -> pd.DataFrame:
+    return pd.DataFrame([{"group": c.group, "claim": c.claim, "metric": c.metric, "environments": c.test.n,
+                          "ragnnarok_better": c.test.a_better, "naive_better": c.test.b_better,
+                          "mean_difference": c.test.mean_diff, "ci_lo": c.test.ci[0], "ci_hi": c.test.ci[1],
+                          "sign_test_p": c.test.p, "verdict": c.holds} for c in claims])
+
+
+def claims_figure(claims: list[Claim], stem: Path) -> None:
+    """Per-environment differences (RaGNNarok - Naive), one row per claim: the spread across plans."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bench.palette import save_figure
+
+    fig, ax = plt.subplots(figsize=(8.5, 0.42 * len(claims) + 1.2))
+    rng = np.random.default_rng(0)
+    for k, c in enumerate(claims):
+        d = c.diff.to_numpy(float)
+        sign = 1.0 if c.higher_is_better else -1.0  # plot "RaGNNarok better" to the right
+        scale = np.nanmax(np.abs(d)) or 1.0
+        y = k + rng.uniform(-0.15, 0.15, len(d))
+        ax.scatter(sign * d / scale, y, s=10, c=np.where(sign * d > 0, "tab:green", "tab:red"), alpha=0.8)
+        ax.plot([sign * c.test.mean_diff / scale], [k], "k|", ms=14)
+    ax.axvline(0, color="0.4", lw=0.8)
+    ax.set_yticks(range(len(claims)), [f"{c.group}: {c.claim[:70]} (p = {c.test.p:.2g})" for c in claims], fontsize=7)
+    ax.set_xlabel("per-environment difference, scaled per row (right: RaGNNarok better; |: mean)")
+    ax.invert_yaxis()
+    ax.grid(alpha=0.3, axis="x")
+    fig.tight_layout()
+    save_figure(fig, stem, dpi=110)
+    plt.close(fig)
+
+
+def write_generalisation(claims: list[Claim], out: Path, dataset: str, figures: bool = True) -> list[str]:
+    """``generalisation.{csv,md}`` (and the figure); returns the report's lines (empty without claims)."""
+    if not claims:
+        return []
+    t = claims_table(claims)
+    atomic_write_text(out / "generalisation.csv", t.to_csv(index=False))
+    lines = ["Each environment's trials are averaged into one paired difference (RaGNNarok - Naive); the "
+             "verdict is an exact sign test over environments (the unit of replication for a claim about unseen "
+             "floor plans), with a bootstrap 95 % CI of the mean difference that resamples environments.", "",
+             "| group | claim | environments | RaGNNarok / Naive better | mean difference [95 % CI] | sign test p | "
+             "verdict |", "|---|---|---|---|---|---|---|"]
+    for c in claims:
+        lines.append(f"| {c.group} | {c.claim} | {c.test.n} | {c.test.a_better} / {c.test.b_better} | "
+                     f"{c.test.mean_diff:+.3g} [{c.test.ci[0]:+.3g}, {c.test.ci[1]:+.3g}] | {c.test.p:.2g} | "
+                     f"{c.holds} |")
+    atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")
+    if figures:
+        claims_figure(claims, out / "generalisation")
+        lines += ["", f"![per-environment differences]({dataset}/generalisation.png) "
+                      f"([svg]({dataset}/generalisation.svg))"]
+    return lines

@@ -1,0 +1,232 @@
+"""Procedural floor plans, custom environments from a file to a report, map quality, and claims tested
+with the environment as the unit."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from bench.config import ConfigError, parse_matrix
+from bench.executors import LocalExecutor
+from bench.runner import Runner
+from ragnnarok.sim.environment import Environment, Material
+from ragnnarok.sim.floorplan import FloorPlanConfig, generate_plan, generate_plans, plan_stats
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+# ---------------------------------------------------------------------------------------- the plans
+
+def test_a_plan_is_a_pure_function_of_its_seed_and_round_trips_through_yaml(tmp_path):
+    a, b = generate_plan(11), generate_plan(11)
+    assert a.to_dict() == b.to_dict()
+    assert generate_plan(12).to_dict() != a.to_dict()
+    a.save(tmp_path / "p.yaml")
+    back = Environment.load(tmp_path / "p.yaml")
+    assert back.to_dict() == a.to_dict()
+
+
+def test_generated_plans_are_connected_span_the_builtins_and_use_every_material():
+    from ragnnarok.sim.motion import build_roadmap
+
+    plans = generate_plans(12, seed=3)
+    stats = pd.DataFrame([plan_stats(p) for p in plans])
+    cfg = FloorPlanConfig()
+    assert stats.width_m.between(*cfg.width_m).all() and stats.depth_m.between(*cfg.depth_m).all()
+    assert stats.area_m2.min() < 176 and stats.area_m2.max() > 264  # below and above the built-ins' areas
+    styles = {p.description.split("(")[1].split(",")[0] for p in plans}
+    assert styles == {"offices", "rooms", "hall"}
+    used = {m for p in plans for m, _ in p.walls} | {b.material for p in plans for b in p.boxes}
+    assert used == set(Material)
+    for p in plans:  # the robot can drive: a roadmap covering a good share of the floor
+        rm = build_roadmap(p.realise())
+        free = len(rm.nodes) * 0.4 ** 2
+        assert free > 0.25 * plan_stats(p)["area_m2"], p.name
+
+
+def test_the_shipped_plans_are_what_the_generator_makes():
+    """bench/plans/ holds exactly `generate-plans --n 30 --seed 0`: a user can regenerate and compare."""
+    shipped = sorted((ROOT / "bench" / "plans").glob("plan_*.yaml"))
+    assert len(shipped) == 30
+    made = {p.name: p.to_dict() for p in generate_plans(30, seed=0)}
+    for f in shipped:
+        assert Environment.load(f).to_dict() == made[f.stem], f.name
+
+
+# ------------------------------------------------------------------------ custom environments end to end
+
+def _tiny_plan(tmp: Path, seed: int = 5) -> Path:
+    env = generate_plan(seed, name="my_plan", cfg=FloorPlanConfig(width_m=(10.0, 11.0), depth_m=(8.0, 9.0)))
+    p = tmp / "my_plan.yaml"
+    env.save(p)
+    return p
+
+
+def _ros_map_of(env: Environment, stem: Path, res: float = 0.05) -> Path:
+    """A ROS map_server map (YAML + PGM) with ``env``'s walls drawn in, as a user's CAD-drawn map would be."""
+    from PIL import Image
+
+    layout = env.realise()
+    x0, y0, x1, y1 = layout.bounds()
+    x0, y0 = x0 - 0.5, y0 - 0.5
+    w, h = int((x1 - x0 + 0.5) / res) + 1, int((y1 - y0 + 0.5) / res) + 1
+    img = np.full((h, w), 254, np.uint8)
+    n_walls = sum(len(p) - 1 for _, p in env.walls)
+    for (ax, ay), (bx, by) in layout.seg[:n_walls]:
+        t = np.linspace(0, 1, int(np.hypot(bx - ax, by - ay) / (0.5 * res)) + 2)
+        img[h - 1 - np.round((ay + t * (by - ay) - y0) / res).astype(int),
+            np.round((ax + t * (bx - ax) - x0) / res).astype(int)] = 0
+    Image.fromarray(img).save(stem.with_suffix(".pgm"))
+    stem.with_suffix(".yaml").write_text(yaml.safe_dump({
+        "image": stem.with_suffix(".pgm").name, "resolution": res, "origin": [x0, y0, 0.0], "negate": 0,
+        "occupied_thresh": 0.65, "free_thresh": 0.196}))
+    return stem.with_suffix(".yaml")
+
+
+def _custom_matrix(tmp: Path, plan: Path, **kw) -> dict:
+    return {"name": "mine", "cache_dir": str(tmp / "cache"), "results_dir": str(tmp / "results"),
+            "maps_dir": str(tmp / "maps"), "data_root": str(tmp / "data"),
+            "datasets": [{"name": "mine", "kind": "simulate", "environments": [str(plan)], "trials": 1,
+                          "frames": 200, **kw}],
+            "frontends": [{"name": "naive"}, {"name": "lidar"}], "backends": [{"kind": "ekf"}]}
+
+
+@pytest.mark.slow
+def test_a_users_ros_map_goes_from_a_file_to_a_report(tmp_path):
+    """The walkthrough of docs/custom-environments.md: a ROS map -> import-map -> a matrix -> --check ->
+    the run (its reference map built on demand) -> the report; an edited plan is current no more."""
+    ros = _ros_map_of(generate_plan(5, cfg=FloorPlanConfig(width_m=(10.0, 11.0), depth_m=(8.0, 9.0))),
+                      tmp_path / "office_map")
+    plan = tmp_path / "my_plan.yaml"
+    p = subprocess.run([sys.executable, "-m", "bench.cli", "import-map", str(ros), str(plan)], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    doc = yaml.safe_load(plan.read_text())
+    doc["name"] = "my_plan"
+    plan.write_text(yaml.safe_dump(doc))
+    m = tmp_path / "m.yaml"
+    m.write_text(yaml.safe_dump(_custom_matrix(tmp_path, plan)))
+    check = subprocess.run([sys.executable, "-m", "bench.cli", "bench", str(m), "--check"], cwd=ROOT,
+                           capture_output=True, text=True)
+    assert check.returncode == 0 and "reference maps: my_plan (to build)" in check.stdout, check.stdout
+    run = subprocess.run([sys.executable, "-m", "bench.cli", "bench", str(m), "--workers", "1"], cwd=ROOT,
+                         capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, run.stderr
+    cells = pd.read_csv(tmp_path / "results" / "mine" / "cells.csv")
+    assert (cells.status == "ok").all() and len(cells) == 4
+    ekf = cells[cells.backend == "ekf[p2p]"]
+    assert ekf.ate_tr_mean.notna().all() and (ekf.ate_tr_mean < 1.0).all()
+    info = json.loads((tmp_path / "maps" / "my_plan.json").read_text())
+    assert info["quality"]["f1_vs_true_poses"] > 0.5 and "below_quality" in info
+    report = (tmp_path / "results" / "mine" / "report.md").read_text()
+    assert "| my_plan |" in report and "F1 vs true-pose map" in report
+    check = subprocess.run([sys.executable, "-m", "bench.cli", "bench", str(m), "--check"], cwd=ROOT,
+                           capture_output=True, text=True)
+    assert "reference maps: my_plan (current)" in check.stdout
+    # an edited plan is simulated and mapped again: its old map is no longer current
+    env = Environment.load(plan)
+    env.boxes = env.boxes[1:]
+    env.save(plan)
+    check = subprocess.run([sys.executable, "-m", "bench.cli", "bench", str(m), "--check"], cwd=ROOT,
+                           capture_output=True, text=True)
+    assert "reference maps: my_plan (to build)" in check.stdout
+
+
+def test_check_refuses_map_based_cells_without_a_map_or_a_plan(tiny_dataset, tmp_path):
+    """A native dataset in an environment with no map and no floor plan: --check says so and fails."""
+    from bench.plan_check import check_matrix, check_plan
+
+    import shutil
+
+    src = next(Path(tiny_dataset).glob("env1_office_t00*"))
+    seqs = tmp_path / "seqs"
+    seqs.mkdir()
+    shutil.copytree(src, seqs / src.name)
+    meta = json.loads((seqs / src.name / "meta.json").read_text())
+    meta["meta"]["environment"] = "somewhere_else"
+    (seqs / src.name / "meta.json").write_text(json.dumps(meta))
+    cfg = parse_matrix({"name": "n", "maps_dir": str(tmp_path / "maps"), "results_dir": str(tmp_path / "r"),
+                        "datasets": [{"name": "n", "kind": "native", "path": str(seqs)}],
+                        "frontends": [{"name": "naive"}], "backends": [{"kind": "ekf"}]})
+    c = check_matrix(cfg)
+    assert not c.ok and any("'somewhere_else'" in m and "no reference map" in m for m in c.missing)
+    assert "missing (the run would fail)" in check_plan(cfg)
+
+
+def test_a_simulate_dataset_needs_plans_that_exist(tmp_path):
+    with pytest.raises(ConfigError, match="environments: required"):
+        parse_matrix({"name": "x", "datasets": [{"name": "d", "kind": "simulate"}], "frontends": [{"name": "naive"}]})
+    from bench.plan_check import check_matrix
+
+    cfg = parse_matrix({"name": "x", "datasets": [{"name": "d", "kind": "simulate",
+                                                  "environments": [str(tmp_path / "none_*.yaml")]}],
+                        "frontends": [{"name": "naive"}]})
+    assert any("no floor-plan file matches" in m for m in check_matrix(cfg).missing)
+
+
+def test_simulate_cli_takes_a_plan_file(tmp_path):
+    plan = _tiny_plan(tmp_path)
+    p = subprocess.run([sys.executable, "-m", "bench.cli", "simulate", "--env", str(plan), "--trials", "1",
+                        "--frames", "40", "--out", str(tmp_path / "data"), "--name", "mine", "--workers", "1"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    idx = json.loads((tmp_path / "data" / "mine" / "dataset.json").read_text())
+    assert [t["name"] for t in idx["trials"]] == ["my_plan_t00"]
+    assert idx["environment_files"]["my_plan"]["path"] == str(plan)
+
+
+# ------------------------------------------------------------------------------- environment-level tests
+
+def test_claims_are_tested_over_environments_not_trials():
+    """Ten environments: RaGNNarok better in 9 of them by a small margin, worse in one by a lot. Over
+    environments that is significant by the sign test (9 vs 1: p = 0.021); and one environment with a
+    huge number of trials cannot outvote the others."""
+    from bench.generalisation import environment_claims
+
+    rows, env_of = [], {}
+    for e in range(10):
+        n_trials = 50 if e == 0 else 2
+        for t in range(n_trials):
+            seq = f"env{e}_t{t:02d}"
+            env_of[seq] = f"env{e}"
+            naive = 0.5
+            rag = 2.0 if e == 0 else 0.45  # env0: RaGNNarok far worse, over 50 trials
+            rows += [{"frontend": "ragnnarok", "group": "unseen", "sequence": seq, "chamfer_mean": rag},
+                     {"frontend": "naive", "group": "unseen", "sequence": seq, "chamfer_mean": naive}]
+    per_seq = pd.DataFrame(rows)
+    [c] = environment_claims(env_of, per_seq, None, None)
+    assert c.test.n == 10 and (c.test.a_better, c.test.b_better) == (9, 1)
+    assert c.test.significant and c.test.p == pytest.approx(0.0215, abs=1e-3) and c.holds == "holds"
+    assert c.test.unit == "environments" and "over 10 environments" in c.test.verdict("RaGNNarok", "Naive")
+    # a pooled trial-level mean says the opposite (env0's 50 trials dominate): the unit matters
+    pooled = per_seq.groupby("frontend").chamfer_mean.mean()
+    assert pooled["ragnnarok"] > pooled["naive"]
+
+
+@pytest.mark.slow
+def test_the_generalisation_quick_slice_runs_from_the_cli_and_reports_each_claim(tmp_path):
+    dirs = [f"--{k}" for k in ("cache-dir", "results-dir", "maps-dir", "data-root")]
+    args = [x for k in dirs for x in (k, str(tmp_path / k[2:]))]
+    base = [sys.executable, "-m", "bench.cli", "bench", "generalisation", "--quick", *args]
+    p = subprocess.run(base + ["--check"], cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0 and "matrix generalisation_quick: 36 cells" in p.stdout, p.stdout + p.stderr
+    assert "plan_000 (to build)" in p.stdout
+    p = subprocess.run(base, cwd=ROOT, capture_output=True, text=True, timeout=1200)
+    assert p.returncode == 0, p.stderr
+    out = tmp_path / "results-dir" / "generalisation_quick"
+    claims = pd.read_csv(out / "generalisation" / "generalisation.csv")
+    assert set(claims.environments) == {3}
+    kinds = " ".join(claims.claim)
+    assert "Table II" in kinds and "tracking" in kinds and "kidnapped" in kinds and "perturbed_start" in kinds
+    assert "1 m or more" in kinds
+    assert (claims.sign_test_p >= 0.25 - 1e-9).all()  # three environments cannot give a significant sign test
+    report = (out / "report.md").read_text()
+    assert "Generalisation across environments" in report and "| plan_002 |" in report
+    assert (out / "generalisation" / "generalisation.png").exists()
