@@ -175,7 +175,7 @@ def verdict(win: pd.DataFrame, ref: str = "ragnnarok", base: str = "naive") -> l
 
 
 def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figures: bool = True,
-                         per_trial_ate: pd.DataFrame | None = None) -> list[str]:
+                         per_trial_ate: pd.DataFrame | None = None, weak: dict[str, str] | None = None) -> list[str]:
     """``relocalization.{md,csv,tex}``, ``basin.csv``, ``windows.csv.gz`` and the figures; returns the
     report's lines for this section (empty when there are no protocol cells)."""
     if win.empty:
@@ -207,7 +207,9 @@ def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figure
             x = d[(d.magnitude_m == m) & (d.magnitude_deg == dd)]
             cells.append(f"{x.success_rate.iloc[0]:.0%} ({_ci(x.iloc[0])})" if len(x) else "-")
         bl.append(f"| {fe} | {be} | {g} | " + " | ".join(cells) + " |")
-    checks = paired_checks(win)
+    from bench.baseline_strength import mark
+
+    checks = [mark(c, weak or {})[0] for c in paired_checks(win)]
     answer = verdict(win)
     md = ["# Re-acquisition (Table III under a discriminating protocol)", "", f"Protocols: {protos}.", "",
           CONVENTIONS, ""]
@@ -285,6 +287,7 @@ def basin_figure(b: pd.DataFrame, stem: Path, labels: list[str]) -> None:
     for row in axes:
         row[0].set_ylabel("re-acquired share")
     axes[0][-1].legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
     _save(fig, stem)
     plt.close(fig)
 
@@ -323,6 +326,21 @@ def per_trial_figure(win: pd.DataFrame, stem: Path, labels: list[str], per_trial
     plt.close(fig)
 
 
+def _weak_of(out: Path) -> dict[str, str]:
+    """Baselines below their published strength in a finished run's dataset folder (its Table II on
+    simulated radar, the shipped checkpoints' training samples)."""
+    from bench.baseline_strength import BASELINE_ROWS, strength_labels
+
+    t2 = out / "table2.csv"
+    if not t2.exists() or "The paper (real data" not in (out / "table2.md").read_text():
+        return {}
+    ckpt = Path(__file__).resolve().parents[1] / "ragnnarok" / "models" / "checkpoints"
+    table = pd.read_csv(t2)
+    paths = {lab: [ckpt / f"{str(lab).split('[')[0]}_sim_paper" / "model"] for lab in set(table.frontend)
+             if str(lab).split("[")[0] in BASELINE_ROWS}
+    return strength_labels(table, paths)
+
+
 def rederive_report(run_dir: str | Path) -> list[Path]:
     """Rewrite a finished run's re-acquisition section from its own ``windows.csv.gz`` files.
 
@@ -340,7 +358,7 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
         win = pd.read_csv(wfile)
         old = out / "relocalization.csv"
         labels = list(dict.fromkeys(pd.read_csv(old).frontend)) if old.exists() else list(dict.fromkeys(win.frontend))
-        lines = write_relocalization(win, out, labels, figures=False)
+        lines = write_relocalization(win, out, labels, figures=False, weak=_weak_of(out))
         written += [out / f"relocalization.{x}" for x in ("md", "csv", "tex")] + [out / "basin.csv"]
         if (out / "basin.png").exists():  # the basin figure shows the windows alone; the per-trial one needs the cache
             basin_figure(basin(win), out / "basin", labels)

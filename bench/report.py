@@ -18,6 +18,7 @@ from tqdm import tqdm
 
 from bench.cache import Cache, key_of
 from bench.records import POINTCLOUD, CellRecord
+from bench.baseline_strength import mark, strength_labels
 from bench.relocalization import paired_checks, window_table, write_relocalization
 from bench.config import MatrixConfig
 from bench.datasets import SequenceRef
@@ -477,6 +478,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
     datasets = [d for d in datasets if d.name not in followers]
     differences: list[str] = []
     agreements: list[str] = []
+    not_judged: list[str] = []  # lines about a baseline below its published strength
     steps = tqdm(datasets, desc="report", disable=not progress or not sys.stderr.isatty())
     for ds in steps:
         recs = [r for r in records if r.dataset == ds.name]
@@ -495,6 +497,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
             lines += reference_map_lines(sorted({r.environment for r in mine}), cfg.maps_dir)
         pcr = pointcloud_records(recs, cache)
         t2 = per_seq = None
+        weak: dict[str, str] = {}  # baselines below their published strength (bench/baseline_strength.py)
         simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
         labels = [f.label or f.name for f in cfg.frontends] + ["odometry"]
         # a table with nothing to compare (the lidar scored against itself) is left out
@@ -504,6 +507,10 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
                                             "train_environments": "see 'Models' below"}, paper_rows=simulated_radar)
             lines += [f"### Point-cloud quality (Table II): [`md`]({ds.name}/table2.md), [`csv`]({ds.name}/table2.csv), "
                       f"[`tex`]({ds.name}/table2.tex)", ""] + _table_body(out / "table2.md")
+            weak = strength_labels(t2, artifact_paths) if simulated_radar else {}
+            for label, why in weak.items():
+                lines += [f"**{label} is not at its published strength** ({why}): its rows stand, and no ordering "
+                          "verdict is drawn from it (every line comparing with it says so).", ""]
             strided = stride_notes(pcr, cfg)
             if strided:
                 lines += ["Front ends run on a stride:", ""] + strided + [""]
@@ -536,7 +543,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
             from bench.table3 import per_sequence
 
             rl = write_relocalization(win, out, labels, cfg.figures,
-                                      per_sequence([r for r in trs if r.localizer]) if trs else None)
+                                      per_sequence([r for r in trs if r.localizer]) if trs else None, weak)
             lines += [f"### Re-acquisition from wrong starts (Table III, discriminating protocol): "
                       f"[`md`]({ds.name}/relocalization.md), [`csv`]({ds.name}/relocalization.csv), "
                       f"[`tex`]({ds.name}/relocalization.tex); one row per restart: `{ds.name}/windows.csv.gz`", ""]
@@ -567,7 +574,8 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
         checks = ((t2_checks(t2, per_seq) if t2 is not None else []) + (t3_checks(t3, _ps(trs)) if t3 is not None else [])
                   + paired_checks(win))
         for c in checks:
-            (differences if "NOT" in c else agreements).append(f"- `{ds.name}`: {c}")
+            c, named = mark(c, weak)
+            (not_judged if named else differences if "NOT" in c else agreements).append(f"- `{ds.name}`: {c}")
     if cfg.latency.enabled:
         lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
         lines += latency_table(cfg, cache, run_dir) + [""]
@@ -586,6 +594,9 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
               "", f"**Seeds**: {'; '.join(seeds)}; every front end's own seed is in `config.yaml`.", "",
               "**Where our ordering differs from the paper's** (no row is hidden):", ""] + (differences or ["- none found"])
     lines += ["", "**Where it agrees**, and the seen-to-unseen gaps:", ""] + (agreements or ["- none"])
+    if not_judged:
+        lines += ["", "**Not judged**: comparisons with a baseline below its published strength (labelled above):",
+                  ""] + not_judged
     lines += ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
               "named above. Side-by-side paper rows are in each table's file."]
     atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
