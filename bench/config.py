@@ -28,8 +28,37 @@ from localizers.protocols import ProtocolConfig, TrackingProtocol
 from ragnnarok.data.rosbag import BagTopics
 from ragnnarok.config import StrictConfig, choice, format_validation_error, is_path_field
 
-#: The folder that relative paths in the shipped matrices resolve against (the project root).
+#: The folder that relative input paths in the shipped matrices resolve against: the project root of a
+#: checkout, or the installed package's parent (where ``bench/plans`` and the checkpoints are).
 PROJECT_ROOT = Path(__file__).resolve().parents[1]
+#: The fixtures' place as the shipped matrices name it.
+FIXTURES_PREFIX = "../shared/fixtures"
+
+
+def is_checkout(root: Path = PROJECT_ROOT) -> bool:
+    """Whether the package runs from a project checkout (its pyproject.toml beside it), not an install."""
+    return (root / "pyproject.toml").exists() and (root / "bench" / "config.py").exists()
+
+
+def workdir() -> Path:
+    """Where a shipped matrix writes its data, cache, maps and results: ``RAGNNAROK_HOME`` if set, else
+    the project root of a checkout, else the current folder (an installed package never writes into
+    site-packages)."""
+    import os
+
+    home = os.environ.get("RAGNNAROK_HOME")
+    if home:
+        return Path(home).expanduser().resolve()
+    return PROJECT_ROOT if is_checkout() else Path.cwd().resolve()
+
+
+def fixtures_dir() -> Path:
+    """The real fixtures' folder: ``RAGNNAROK_FIXTURES`` if set, else ``../shared/fixtures`` beside the
+    project root (the checkout's default)."""
+    import os
+
+    env = os.environ.get("RAGNNAROK_FIXTURES")
+    return Path(env).expanduser().resolve() if env else (PROJECT_ROOT / FIXTURES_PREFIX).resolve()
 
 
 class ConfigError(ValueError):
@@ -224,7 +253,29 @@ def load_matrix(path_or_name: str | Path) -> MatrixConfig:
         raise ConfigError(f"{p}: expected a mapping at the top level, found {type(doc).__name__}")
     if "base_dir" in doc:
         raise ConfigError(f"{p}: base_dir: set by the loader (the matrix file's folder), not in the file")
+    if base == PROJECT_ROOT and str(path_or_name) in shipped:
+        doc = _shipped_paths(doc)
     return parse_matrix({**doc, "base_dir": str(base)}, str(p))
+
+
+def _shipped_paths(doc: dict[str, Any]) -> dict[str, Any]:
+    """A shipped matrix's paths: outputs under :func:`workdir`, fixtures under :func:`fixtures_dir`."""
+    out = dict(doc)
+    for k, default in (("data_root", "data"), ("cache_dir", "cache"), ("maps_dir", "maps"), ("results_dir", "results")):
+        v = out.get(k, default)
+        if isinstance(v, str) and not Path(v).is_absolute():
+            out[k] = str(workdir() / v)
+
+    def fix(v: Any) -> Any:
+        if isinstance(v, str) and v.startswith(FIXTURES_PREFIX + "/"):
+            return str(fixtures_dir() / v[len(FIXTURES_PREFIX) + 1:])
+        if isinstance(v, dict):
+            return {k: fix(x) for k, x in v.items()}
+        if isinstance(v, list):
+            return [fix(x) for x in v]
+        return v
+
+    return {k: (fix(v) if k in ("datasets", "frontends") else v) for k, v in out.items()}
 
 
 def _abs(base: Path, v: str | None) -> str | None:

@@ -18,7 +18,9 @@ from bench.executors import make_executor
 from bench.runner import Runner, RunSummary
 
 #: Where the authors' checkpoints lie in a checkout with ``../shared`` beside it.
-DEFAULT_AUTHORS_FOLDER = PROJECT_ROOT.parent / "shared" / "fixtures" / "authors_checkpoints"
+from bench.config import fixtures_dir  # noqa: E402
+
+DEFAULT_AUTHORS_FOLDER = fixtures_dir() / "authors_checkpoints"
 
 AUTHORS_CHECKPOINTS = {
     "authors_final": "RaGNNarok_final_RaGNNarok_ds.pth",

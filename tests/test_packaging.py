@@ -68,3 +68,52 @@ def test_every_result_records_the_lock_it_was_made_with():
 
     assert environment_info()["requirements_lock_sha256"] == hashlib.sha256(
         (ROOT / "requirements.lock").read_bytes()).hexdigest()
+
+
+def test_the_installed_wheel_runs_from_an_empty_folder_and_writes_nothing_into_site_packages(tmp_path):
+    """`pip wheel .`, installed (without its dependencies: they come from this environment) into a
+    fresh virtualenv, run from an empty folder: a shipped matrix plans to write under that folder and
+    finds the fixtures where RAGNNAROK_FIXTURES says; a small matrix runs; site-packages is unchanged."""
+    import os
+    import site
+    import subprocess
+    import sys
+
+    wheels = tmp_path / "wheels"
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", str(ROOT),
+                    "-w", str(wheels)], check=True, capture_output=True)
+    [whl] = wheels.glob("ragnnarok_bench-*.whl")
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    vpy = venv / "bin" / "python"
+    sp = subprocess.run([str(vpy), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                        capture_output=True, text=True, check=True).stdout.strip()
+    # this environment's packages, but not its editable checkout (a .pth path is no site dir: the
+    # editable finder's own .pth inside it is not read)
+    (Path(sp) / "deps.pth").write_text(site.getsitepackages()[0] + "\n")
+    subprocess.run([str(venv / "bin" / "pip"), "install", "-q", "--no-deps", str(whl)], check=True,
+                   capture_output=True)
+    before = sorted(p.relative_to(sp) for p in Path(sp).rglob("*") if "__pycache__" not in p.parts)
+    work = tmp_path / "empty"
+    work.mkdir()
+    env = {**os.environ, "RAGNNAROK_FIXTURES": str(ROOT.parent / "shared" / "fixtures")}
+    env.pop("RAGNNAROK_HOME", None)
+    cli = [str(venv / "bin" / "ragnnarok")]
+    p = subprocess.run(cli + ["bench", "generalisation", "--quick", "--check"], cwd=work, env=env,
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert f"results: {work}/results/generalisation_quick; cache: {work}/cache" in p.stdout
+    where = subprocess.run([str(vpy), "-c", "import bench, sys; print(bench.__file__)"], cwd=work,
+                           capture_output=True, text=True).stdout
+    assert where.startswith(sp), where  # the installed package, not the checkout
+    m = work / "m.yaml"
+    m.write_text(yaml_text := (
+        "name: tiny\ndatasets:\n  - {name: plans, kind: simulate, environments: [env1_office], trials: 1, frames: 40}\n"
+        "frontends: [{name: naive}]\nbackends: [{kind: dead_reckoning}]\n"))
+    assert yaml_text
+    p = subprocess.run(cli + ["bench", str(m), "--workers", "1"], cwd=work, env=env, capture_output=True, text=True,
+                       timeout=600)
+    assert p.returncode == 0, p.stderr
+    assert (work / "results" / "tiny" / "report.md").exists() and (work / "data" / "plans").is_dir()
+    after = sorted(p.relative_to(sp) for p in Path(sp).rglob("*") if "__pycache__" not in p.parts)
+    assert after == before, "the run wrote into site-packages"

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import logging
 import sys
+from pathlib import Path
+from typing import Optional
 
 import typer
 from typer.core import TyperGroup
@@ -71,8 +73,19 @@ app = typer.Typer(help="RaGNNarok radar localization and SLAM benchmarking suite
 
 @app.callback()
 def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at INFO level."),
-          debug: bool = typer.Option(False, "--debug", help="Show the full traceback of an error.")) -> None:
+          debug: bool = typer.Option(False, "--debug", help="Show the full traceback of an error."),
+          workdir: Optional[Path] = typer.Option(None, "--workdir", help="Where shipped matrices write data, cache, "
+                                                 "maps and results (default: RAGNNAROK_HOME, else the project root "
+                                                 "of a checkout, else the current folder)."),
+          fixtures: Optional[Path] = typer.Option(None, "--fixtures", help="The real fixtures' folder (default: "
+                                                  "RAGNNAROK_FIXTURES, else ../shared/fixtures beside the project).")) -> None:
+    import os
+
     _STATE["debug"] = debug
+    if workdir is not None:
+        os.environ["RAGNNAROK_HOME"] = str(workdir.resolve())
+    if fixtures is not None:
+        os.environ["RAGNNAROK_FIXTURES"] = str(fixtures.resolve())
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
 
 
