@@ -329,11 +329,23 @@ def _absolute_paths(cfg: MatrixConfig) -> MatrixConfig:
     def env_entry(e: str) -> str:
         return e if e in BUILTIN else str(_abs(base, e))
 
+    from localizers.backends.discovery import available_backends
+
+    bspecs = available_backends()
+    bes = []
+    for be in cfg.backends:  # path fields of back-end configs (an external back end's folder) too
+        spec = bspecs.get(be.kind)
+        if spec is None:
+            bes.append(be)
+            continue
+        bes.append(be.model_copy(update={"params": {k: (_abs(base, v) if isinstance(v, str) and
+                                                        is_path_field(spec.config_cls, k) else v)
+                                                    for k, v in be.params.items()}}))
     dss = [d.model_copy(update={"path": _abs(base, d.path), "calibration": _abs(base, d.calibration),
                                 "environments": [env_entry(e) for e in d.environments] if d.environments else None})
            for d in cfg.datasets]
     dirs = {k: _abs(base, getattr(cfg, k)) for k in ("data_root", "cache_dir", "maps_dir", "results_dir")}
-    return cfg.model_copy(update={"frontends": fes, "datasets": dss, "base_dir": str(base), **dirs})
+    return cfg.model_copy(update={"frontends": fes, "backends": bes, "datasets": dss, "base_dir": str(base), **dirs})
 
 
 def with_overrides(cfg: MatrixConfig, **dirs: str | Path | None) -> MatrixConfig:

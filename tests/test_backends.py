@@ -204,3 +204,72 @@ def test_slam_on_intel_log_removes_drift(tmp_path):
     # keyframes, the loop closures (GNC's rejected ones too) and the revisit factors
     m = res.metrics
     assert graph.size() == m["keyframes"] - 1 + m["scan_factors"] + m["loop_closures"] + m["revisit_factors"]
+
+
+@pytest.mark.parametrize("fmt", ["tum", "kitti", "euroc"])
+def test_an_external_trajectory_scores_like_the_back_end_that_made_it(tiny_dataset, tmp_path, fmt):
+    """Dead reckoning's own trajectories, written by evo's file writers in each format, scored through a
+    matrix by the `external` back end: every trajectory metric equals dead reckoning's own."""
+    from pathlib import Path
+
+    import pandas as pd
+    from evo.core.trajectory import PoseTrajectory3D
+    from evo.tools import file_interface
+
+    from bench.config import parse_matrix
+    from bench.executors import LocalExecutor
+    from bench.runner import Runner
+    from localizers.backends.dead_reckoning import dead_reckoning
+    from ragnnarok.data import store
+
+    root = Path(__file__).resolve().parents[1]
+    base = {"cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+            "maps_dir": str(root / "maps"),
+            "datasets": [{"name": "tiny", "kind": "native", "path": str(tiny_dataset), "sequences": ["*_t00"]}],
+            "frontends": [{"name": "naive"}]}
+    Runner(parse_matrix({**base, "name": "dr", "backends": [{"kind": "dead_reckoning"}]}), LocalExecutor(1),
+           progress=False).run()
+    files = tmp_path / "theirs"
+    files.mkdir()
+    for p in sorted(Path(tiny_dataset).glob("*_t00*")):
+        seq = store.load(p)
+        poses = dead_reckoning(seq)
+        h = 0.5 * poses[:, 2]
+        xyz = np.column_stack([poses[:, :2], np.zeros(len(poses))])
+        quat = np.column_stack([np.cos(h), np.zeros(len(h)), np.zeros(len(h)), np.sin(h)])  # w x y z
+        traj = PoseTrajectory3D(xyz, quat, np.asarray(seq.t, float))
+        out = files / f"{seq.meta.name}.txt"
+        if fmt == "tum":
+            file_interface.write_tum_trajectory_file(str(out), traj)
+        elif fmt == "kitti":
+            file_interface.write_kitti_poses_file(str(out), traj)
+        else:  # EuRoC's ground-truth CSV: timestamp in ns, position, quaternion w x y z
+            rows = np.column_stack([np.round(np.asarray(seq.t) * 1e9), xyz, quat])
+            out.write_text("#timestamp, p_x, p_y, p_z, q_w, q_x, q_y, q_z\n"
+                           + "\n".join(",".join(f"{v:.9f}" for v in r) for r in rows) + "\n")
+    Runner(parse_matrix({**base, "name": "ext", "backends": [
+        {"kind": "external", "params": {"folder": str(files), "format": fmt, "name": "mine", "align": "none"}}]}),
+        LocalExecutor(1), progress=False).run()
+    dr = pd.read_csv(tmp_path / "results" / "dr" / "cells.csv").set_index("sequence")
+    ext = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("sequence")
+    dr = dr[dr.backend == "dead_reckoning"]
+    ext = ext[ext.backend == "external[mine]"]
+    assert len(ext) == len(dr) >= 1 and (ext.status == "ok").all()
+    assert (ext.matched_share == 1.0).all()
+    for col in ("ate_tr_mean", "ate_tr_rmse", "ate_hd_mean_deg", "rte_tr_mean", "rpe_tr_mean"):
+        if col in dr:
+            np.testing.assert_allclose(ext[col], dr.loc[ext.index, col], rtol=0, atol=1e-6, err_msg=col)
+
+
+def test_an_external_trajectory_matches_frames_by_time_and_marks_the_rest_lost():
+    from localizers.backends.external import match_to_frames
+
+    t = np.arange(0, 10, 0.05)
+    est_t = np.arange(0, 5, 0.1) + 0.01  # 10 Hz, half the run, 10 ms late
+    est = np.column_stack([est_t, 2 * est_t, np.full(len(est_t), 3.1)])
+    poses, lost = match_to_frames(est_t, est, t, 0.05)
+    inside = t <= est_t[-1] + 0.05
+    assert not lost[inside].any() and lost[~inside].all()
+    within = (t > est_t[0]) & (t < est_t[-1])
+    np.testing.assert_allclose(poses[within, 0], t[within], atol=1e-9)
+    assert np.allclose(poses[~inside], poses[inside][-1])  # the last pose held where it is lost

@@ -5,6 +5,7 @@ from __future__ import annotations
 from localizers.backends.dead_reckoning import DeadReckoning, DeadReckoningConfig
 from localizers.backends.ekf import EKF_REPORTS, EKFConfig, EKFLocalizer
 from localizers.backends.mapping import GroundTruthMapping, MappingConfig
+from localizers.backends.external import ExternalConfig, ExternalTrajectory
 from localizers.backends.registry import register_backend
 from localizers.backends.slam import SLAM_REPORTS, PoseGraphSLAM, SLAMConfig
 
@@ -18,4 +19,6 @@ register_backend("ekf", EKFConfig, needs_map=True, localizer=True, reports=EKF_R
 register_backend("dead_reckoning", DeadReckoningConfig, needs_clouds=False)(DeadReckoning)
 register_backend("slam", SLAMConfig, builds_map=True, reports=SLAM_REPORTS,
                  label=lambda cfg: f"slam[{cfg.mode}]")(PoseGraphSLAM)
+register_backend("external", ExternalConfig, needs_clouds=False, reports=("matched_share",),
+                 label=lambda cfg: f"external[{cfg.name}]")(ExternalTrajectory)
 register_backend("mapping", MappingConfig, trajectory=False, builds_map=True)(GroundTruthMapping)
