@@ -56,3 +56,42 @@ def test_equal_to_evo(tmp_path):
     assert np.allclose(ours.rpe_tr, rpe_se2(est, gt)[0]) and np.allclose(ours.rpe_hd, rpe_se2(est, gt)[1])
     assert np.isclose(summarise(ours).rpe_tr_mean, rpe_se2(est, gt)[0].mean())
     assert not np.allclose(ours.rpe_tr, ours.rte_tr, atol=1e-3)
+
+
+def test_export_for_evo_reproduces_the_suites_ate_through_evos_api(tiny_dataset, tmp_path):
+    """`ragnnarok export RUN --format evo`: evo's own APE (no alignment, translation part) on the exported
+    files equals the ATE in the run's cells.csv, for every estimate."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import pandas as pd
+    from evo.core import metrics, sync
+    from evo.tools import file_interface
+
+    from bench.config import parse_matrix
+    from bench.executors import LocalExecutor
+    from bench.runner import Runner
+
+    root = Path(__file__).resolve().parents[1]
+    Runner(parse_matrix({"name": "ex", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+                         "maps_dir": str(root / "maps"),
+                         "datasets": [{"name": "tiny", "kind": "native", "path": str(tiny_dataset),
+                                       "sequences": ["*_t00"]}],
+                         "frontends": [{"name": "naive"}, {"name": "lidar"}],
+                         "backends": [{"kind": "ekf"}, {"kind": "dead_reckoning"}]}),
+           LocalExecutor(1), progress=False).run()
+    out = tmp_path / "evo"
+    p = subprocess.run([sys.executable, "-m", "bench.cli", "export", str(tmp_path / "results" / "ex"), "--out", str(out),
+                        "--format", "evo"], cwd=root, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    index = pd.read_csv(out / "index.csv")
+    assert len(index) >= 3 and index.ate_tr_mean.notna().all()
+    for r in index.itertuples():
+        gt = file_interface.read_tum_trajectory_file(str(out / r.ground_truth_file))
+        est = file_interface.read_tum_trajectory_file(str(out / r.estimate_file))
+        gt, est = sync.associate_trajectories(gt, est)
+        ape = metrics.APE(metrics.PoseRelation.translation_part)
+        ape.process_data((gt, est))
+        assert ape.get_statistic(metrics.StatisticsType.mean) == pytest.approx(r.ate_tr_mean, abs=1e-6), r.estimate
+    assert (out / "evo_commands.sh").read_text().count("evo_ape tum") == len(index)

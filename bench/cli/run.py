@@ -285,3 +285,19 @@ def cache_verify(cache_dir: Path = typer.Option(Path("cache"), help="The cache f
     typer.echo(f"{cache_dir}: {n} entries, {bad} bad")
     if bad:
         raise typer.Exit(1)
+
+
+class ExportFormat(str, Enum):
+    EVO = "evo"
+
+
+@app.command("export")
+def export(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. results/quick."),
+           out: Path = typer.Option(..., help="Folder for the exported files."),
+           format: ExportFormat = typer.Option(ExportFormat.EVO, help="'evo': TUM files, index.csv, evo_ape commands.")) -> None:
+    """Export a run's trajectories for the ecosystem: ground truth and every estimate as evo-ready TUM
+    files, with the evo_ape commands that reproduce the suite's ATE."""
+    from bench.export import export_evo
+
+    index = export_evo(run_dir, out)
+    typer.echo(f"{index}: {sum(1 for _ in open(index)) - 1} trajectories; evo commands in {out / 'evo_commands.sh'}")
