@@ -288,10 +288,18 @@ def _table_body(md_file: Path) -> list[str]:
 
 
 def _rel(p: Path | str) -> str:
-    try:
-        return str(Path(p).resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(p)
+    """A path as a committed report shows it: relative to the project (``shared/fixtures/...`` for the
+    fixtures), never one machine's absolute path."""
+    from bench.config import PROJECT_ROOT, fixtures_dir
+
+    q = Path(p).resolve()
+    for base, prefix in ((fixtures_dir(), "shared/fixtures"), (PROJECT_ROOT, ""), (Path.cwd().resolve(), "")):
+        try:
+            rel = q.relative_to(base)
+        except ValueError:
+            continue
+        return f"{prefix}/{rel}" if prefix else str(rel)
+    return str(p)
 
 
 def training_notes(artifact_paths: dict[str, list[Path]]) -> list[str]:
@@ -489,7 +497,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
         for r in mine:
             groups.setdefault(r.group, set()).add(r.environment)
         lines += [f"## Dataset `{ds.name}` ({ds.kind.value}{': ' + ds.preset if ds.preset else ''}"
-                  f"{': ' + str(ds.path) if ds.path else ''})", "",
+                  f"{': ' + _rel(ds.path) if ds.path else ''})", "",
                   "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} "
                                                    f"({sum(r.group == g for r in mine)} sequences)"
                                                    for g, e in groups.items()) + ".", ""]

@@ -25,7 +25,6 @@ from pathlib import Path
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
-_CLI = "import sys; sys.path.insert(0, sys.argv.pop(1)); from bench.cli import main; main()"
 TIMING = r"latency|wall|_s$|_ms_per_frame"
 
 

@@ -37,7 +37,6 @@ LOGS = ROOT.parent / "shared" / "fixtures" / "real_lidar"
 # one SLAM run in the checkout given as argv[1]; prints its metrics as JSON and saves the poses
 _RUN = """
 import json, sys, time
-sys.path.insert(0, sys.argv[1])
 import numpy as np
 from ragnnarok.odometry import drifted_odometry
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig

@@ -17,7 +17,6 @@ from pathlib import Path
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from ragnnarok.models.image_training import dice_bce  # noqa: E402
 from ragnnarok.models.radarhd import RadarHDUNet  # noqa: E402

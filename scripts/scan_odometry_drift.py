@@ -32,7 +32,6 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 LOGS = ROOT.parent / "shared" / "fixtures" / "real_lidar"
 DRIFTS = ((0.0, 0.0), (0.02, 0.01), (0.04, 0.02))
 START_ERROR_RAD = 0.015  # 0.02 rad/m of heading drift over a 0.75 m keyframe step

@@ -27,10 +27,14 @@ class Robust(str, Enum):
     NONE = "none"
 
 
-class Engine(str, Enum):
-    P2P = "p2p"
-    KISS = "kiss"
-    OPEN3D = "open3d"
+def _engines() -> dict[str, str]:
+    from localizers.icp.base import ENGINES  # the one place ICP engines are named
+
+    return {k.upper(): k for k in ENGINES}
+
+
+#: ICP engines, from ``localizers.icp.base.ENGINES`` (the CLI adds none of its own).
+Engine = Enum("Engine", _engines(), type=str)
 
 
 def _split(s: str, what: str) -> list[str]:
@@ -238,7 +242,7 @@ def slam(
 def localize_log(
     log: Path = typer.Argument(..., help="A CARMEN log."),
     out: Path = typer.Option(Path("results/real_lidar"), help="Output folder."),
-    icp: Engine = typer.Option(Engine.P2P, help="ICP engine: p2p, kiss, open3d."),
+    icp: Engine = typer.Option(Engine.P2P, help="ICP engine: " + ", ".join(e.value for e in Engine) + "."),
     nn: str = typer.Option("kdtree", help="p2p nearest neighbours: 'grid' (precomputed field) or 'kdtree'."),
     drift: bool = typer.Option(True, help="Predict with drifted odometry (see `slam`)."),
     seed: int = typer.Option(0, help="Seed of the drift noise."),
