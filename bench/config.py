@@ -186,10 +186,12 @@ class BackendVariant(_Sweepable):
     """A registered back end (``ragnnarok backends`` lists them); ``params`` are its config's fields
     (nested ones as mappings, e.g. ``icp: {engine: kiss}``); ``sweep`` as for front ends;
     ``sequences``: glob patterns of sequence names to run it on (default: all); ``protocol``:
-    how a localizer is started and scored (``tracking``, ``perturbed_start``, ``kidnapped``)."""
+    how a localizer is started and scored (``tracking``, ``perturbed_start``, ``kidnapped``);
+    ``preset``: named settings (``bench/presets/<kind>/<name>.yaml``) that ``params`` override."""
 
     kind: str
     label: str | None = None
+    preset: str | None = None  # named settings (bench/presets/<kind>/<name>.yaml) under this entry's params
     sequences: list[str] | None = None
     protocol: ProtocolConfig = Field(default_factory=TrackingProtocol)
 
@@ -372,6 +374,14 @@ def _suffix(chosen: dict[str, Any]) -> str:
     return "[" + ",".join(f"{k}={v}" for k, v in chosen.items()) + "]" if chosen else ""
 
 
+def _deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``over`` on top; nested mappings merge key by key."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
 def _set_nested(d: dict[str, Any], dotted: str, value: Any) -> dict[str, Any]:
     """``d`` with ``a.b.c = value`` (sweeps may name nested fields, e.g. ``icp.engine``)."""
     head, _, rest = dotted.partition(".")
@@ -454,6 +464,14 @@ def expand_backend(be: BackendVariant, where: str = "backends") -> list[Resolved
     if be.kind not in specs:
         raise ConfigError(f"{where}.kind: unknown back end {be.kind!r}; allowed: {sorted(specs)}")
     spec = specs[be.kind]
+    if be.preset is not None:
+        from bench.presets import preset_params
+
+        try:
+            base = preset_params(be.kind, be.preset)
+        except ValueError as e:
+            raise ConfigError(f"{where}.preset: {e}") from None
+        be = be.model_copy(update={"params": _deep_merge(base, be.params), "preset": None})
     if be.protocol.kind != "tracking" and not spec.localizer:
         raise ConfigError(f"{where}.protocol: {be.protocol.kind!r} applies to localizers only; back end "
                           f"{be.kind!r} is not one (protocols apply to: {sorted(k for k, s in specs.items() if s.localizer)})")

@@ -18,6 +18,7 @@ import numpy as np
 from localizers.backends.ekf import EKFConfig, EKFLocalizer
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
 from localizers.core.metrics import TrajectorySummary, per_frame_errors, summarise
+from bench.presets import preset_params
 from localizers.icp.base import ICPConfig
 from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
 from localizers.tools.map_server import save_map
@@ -91,11 +92,8 @@ def slam_on_log(log: str | Path, out: str | Path, cfg: SLAMConfig = SLAMConfig()
     return result
 
 
-#: EKF settings for logs with one scan every ~3 s: motion-proportional process noise, more ICP
-#: iterations than at 20 Hz, and odometry increments as the motion model.
-SPARSE_LOG_EKF = EKFConfig(icp=ICPConfig(max_correspondence_m=0.5, trim_ratio=0.8, min_pairs=20, max_iterations=20),
-                           yaw_rate_source="wheel", q_motion=(0.2, 0.2), r_sigma=(0.1, 0.1, 0.05),
-                           motion_model="odometry_increment")
+#: EKF settings for logs with one scan every ~3 s (bench/presets/ekf/sparse_log.yaml).
+SPARSE_LOG_EKF = EKFConfig(**preset_params("ekf", "sparse_log"))
 
 
 def localize_on_log(log: str | Path, out: str | Path, cfg: EKFConfig = SPARSE_LOG_EKF, drift: bool = True,

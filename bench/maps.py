@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Literal
 
 from bench.cache import key_of
+from bench.presets import preset_params
 from localizers.mapping.occupancy import MapperConfig, OccupancyMap, build_map
 from localizers.tools.map_server import load_map, save_map
 from ragnnarok.codehash import code_digest
@@ -31,31 +32,11 @@ from ragnnarok.sim.simulator import TrialSpec, generator_version, simulate_trial
 MAPPING_TRIAL = 99
 MapSource = Literal["slam", "ground_truth"]
 
-#: The odometry model of SLAM on the simulator's wheel odometry (bench/maps_eval.py; the paper and quick
-#: matrices set the same in their YAML): no bias state, the sigmas the real-log defaults had before theirs
-#: were set to the real matrix's odometry with the bias state.
-SIMULATOR_ODOMETRY = {"odom_bias": False, "odom_sigma_base": (0.02, 0.02, 0.01), "odom_sigma_per_m": (0.05, 0.05, 0.12)}
-
-#: SLAM on the simulator (bench/maps_eval.py, the reference maps; the matrices set the same in their YAML):
-#: its odometry model, no revisit factors and the loop search at every keyframe (SLAMConfig's
-#: revisit_factors and loop_every 2 came later, chosen on the real Intel log), so the simulator's maps
-#: and matrices stay as they were built.
-SIMULATOR_SLAM = {**SIMULATOR_ODOMETRY, "revisit_factors": False, "loop_every": 1}
-
-#: The SLAM settings of the reference-map runs, pinned: one closure per keyframe, the aliasing test
-#: and the correlative loop search (SLAMConfig's defaults since they were tuned on the real laser
-#: logs, issue 13) are off here, as when the paper matrix's maps were first built. Measured on the
-#: mapping trials (mean SLAM ATE, pinned vs the new defaults): env1_office 0.020 vs 0.020 m,
-#: env2_basement 0.046 vs 0.103 m, env3_hall 0.019 vs 0.026 m. The real-log defaults make these
-#: short, well-observed simulated loops no better (env2 worse: fewer closures), so the maps, and
-#: every Table III number built on them, stay as they were. They also keep the numpy ICP loops: the
-#: compiled ones (SLAMConfig.icp_kernel) agree to rounding, which can still flip a closure and so a map.
-#: And the single-start scan factors and the odometry model they were built with: the simulator's,
-#: but with the wheel-heading sigma of then, 0.03 rad/m (the real logs' multi-start scan matching, the
-#: 0.12 rad/m heading sigma and then the odometry bias state came later).
-REFERENCE_MAP_SLAM = {"loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop_correlative_m": 0.0,
-                      "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (),
-                      **SIMULATOR_SLAM, "odom_sigma_per_m": (0.05, 0.05, 0.03)}
+#: SLAM on the simulator (bench/presets/slam/simulator.yaml) and the reference-map runs
+#: (bench/presets/slam/reference_map.yaml): named settings defined once, as YAML.
+SIMULATOR_SLAM = preset_params("slam", "simulator")
+SIMULATOR_ODOMETRY = {k: SIMULATOR_SLAM[k] for k in ("odom_bias", "odom_sigma_base", "odom_sigma_per_m")}
+REFERENCE_MAP_SLAM = preset_params("slam", "reference_map")
 
 
 #: A reference map below these is flagged in ``maps/<env>.json``, the report and ``--check``: its
@@ -92,7 +73,7 @@ def map_key(env: str, seed: int, resolution: float, source: MapSource, env_file:
     from ragnnarok.config import selected_code
 
     plan = hashlib.sha256(Path(_env_file(env, env_file)).read_bytes()).hexdigest()
-    return key_of("reference-map", env, plan, seed, resolution, source, generator_version(),
+    return key_of("reference-map", env, plan, seed, resolution, source, generator_version(), REFERENCE_MAP_SLAM,
                   code_digest(build_reference_map, "localizers.backends.slam", "localizers.mapping.occupancy",
                               *selected_code(SLAMConfig(**REFERENCE_MAP_SLAM))))
 
@@ -172,7 +153,8 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     if workers > 1:  # one map per process, one native thread each (as the benchmark workers)
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        with ProcessPoolExecutor(workers, initializer=_one_thread) as ex:
+        ex = ProcessPoolExecutor(workers, initializer=_one_thread, initargs=(os.getpid(),))
+        try:
             futs = {ex.submit(_build_one, *j): k for k, j in enumerate(jobs)}
             for f in as_completed(futs):
                 env, key = stale[futs[f]]
@@ -180,6 +162,11 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
                 save_map(m, paths[env])
                 atomic_write_text(out / f"{env}.json", json.dumps({**info, "key": key}, indent=1))
                 pb.update()
+        finally:  # Ctrl-C / SIGTERM / an error: stop the workers now, not after their maps
+            for proc in list(getattr(ex, "_processes", {}).values()):
+                if proc.is_alive():
+                    proc.terminate()
+            ex.shutdown(wait=True, cancel_futures=True)
     else:
         for (env, key), j in zip(stale, jobs):
             m, info = _build_one(*j)
@@ -190,9 +177,23 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     return paths
 
 
-def _one_thread() -> None:
+def _one_thread(parent: int) -> None:
+    """Map worker: one native thread; dies with its parent (Linux PR_SET_PDEATHSIG); SIGTERM kills it."""
+    import ctypes
+    import signal
+    import sys
+
     from threadpoolctl import threadpool_limits
 
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGKILL))
+        except OSError:  # pragma: no cover
+            pass
+    if os.getppid() != parent:
+        os._exit(1)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     threadpool_limits(1)
 
 

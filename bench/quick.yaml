@@ -41,16 +41,8 @@ backends:
     params: {icp: {engine: p2p}}
     protocol: {kind: kidnapped, magnitudes: [[0.5, 10], [1.0, 20]], directions: 4, restarts: 1, window_s: 12.0}
   - kind: dead_reckoning
-  - kind: slam          # the loop settings of the reference maps (bench/maps.py REFERENCE_MAP_SLAM): the real-log
-    # defaults (one closure per keyframe, aliasing test, correlative search) made the env2_basement mapping run worse
-    # and the simulator's wheel odometry model: no bias state, (0.02, 0.02, 0.01) + (0.05, 0.05, 0.12) per
-    # metre, the real-log defaults before the bias state (their tight sigmas are the real matrix's odometry);
-    # no revisit factors and the loop search at every keyframe (both chosen on the real Intel log after
-    # these matrices were built)
-    params: {keyframe_dist_m: 0.3, submap_keyframes: 10, loop_min_gap: 60, loop_max_per_keyframe: 3,
-             loop_ambiguity_m: 0.0, loop_correlative_m: 0.0, odom_bias: false, odom_sigma_base: [0.02, 0.02, 0.01],
-             odom_sigma_per_m: [0.05, 0.05, 0.12], revisit_factors: false,
-             loop_every: 1}
+  - kind: slam          # radar SLAM on the simulator (bench/presets/slam/radar_simulator.yaml)
+    preset: radar_simulator
     sequences: ["env1_office_t00"]
   - kind: mapping
     sequences: ["env1_office_t00"]

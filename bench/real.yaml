@@ -113,13 +113,8 @@ backends:
     params: {mode: isam2, robust: huber}
   - kind: ekf
     label: ekf[p2p]
-    # one scan every ~3 s: motion-proportional process noise, more ICP iterations, odometry increments
-    params:
-      icp: {engine: p2p, max_correspondence_m: 0.5, trim_ratio: 0.8, min_pairs: 20, max_iterations: 20}
-      yaw_rate_source: wheel
-      q_motion: [0.2, 0.2]
-      r_sigma: [0.1, 0.1, 0.05]
-      motion_model: odometry_increment
+    preset: sparse_log  # one scan every ~3 s (bench/presets/ekf/sparse_log.yaml)
+    params: {icp: {engine: p2p}}
   - kind: dead_reckoning
     label: drifted_odometry
     params: {source: odom_pose}

@@ -310,3 +310,27 @@ def test_a_cell_digests_the_icp_engine_its_config_selects_and_no_other():
         except ImportError:  # open3d where its wheel is missing
             continue
         assert type(m).__module__ in ICPConfig(engine=engine).selected_code(), engine
+
+
+def test_named_settings_are_defined_once_and_matrices_name_them():
+    """A matrix entry's `preset` is the same YAML file library code loads: the shipped matrices resolve
+    to the configs their presets define, and an unknown preset is an error naming the allowed ones."""
+    from bench.config import ConfigError, load_matrix, parse_matrix, resolve
+    from bench.logs import SPARSE_LOG_EKF
+    from bench.maps import REFERENCE_MAP_SLAM, SIMULATOR_SLAM
+    from bench.presets import available_presets, preset_params
+
+    assert set(available_presets("slam")) >= {"simulator", "reference_map", "radar_simulator"}
+    assert SIMULATOR_SLAM == preset_params("slam", "simulator")
+    assert REFERENCE_MAP_SLAM == {**preset_params("slam", "simulator"), **preset_params("slam", "reference_map")}
+    _, bes = resolve(load_matrix("quick"))
+    slam = next(b for b in bes if b.name == "slam")
+    from localizers.backends.slam import SLAMConfig
+
+    assert slam.config == SLAMConfig(**preset_params("slam", "radar_simulator"))
+    _, bes = resolve(load_matrix("real"))
+    ekf = next(b for b in bes if b.name == "ekf")
+    assert ekf.config == SPARSE_LOG_EKF.model_copy(update={"icp": SPARSE_LOG_EKF.icp.model_copy(update={"engine": "p2p"})})
+    with pytest.raises(ConfigError, match=r"backends\.0\.preset: unknown slam preset 'nope'; allowed: \["):
+        parse_matrix({"name": "x", "datasets": [{"name": "d", "kind": "preset", "preset": "quick"}],
+                      "frontends": [{"name": "naive"}], "backends": [{"kind": "slam", "preset": "nope"}]}, "m.yaml")

@@ -1,0 +1,10 @@
+# SLAM on the simulator's wheel odometry (Figure 7's radar SLAM cells, the matrices' `preset: simulator`).
+# Decision records 0002-0003: the odometry model of the simulator (no bias state; the sigmas the real-log
+# defaults had before the bias state), no revisit factors, the loop search at every keyframe.
+description: SLAM on the simulator's wheel odometry
+params:
+  odom_bias: false                       # no odometry bias state
+  odom_sigma_base: [0.02, 0.02, 0.01]     # odometry factor sigma: base (m, m, rad)
+  odom_sigma_per_m: [0.05, 0.05, 0.12]    # odometry factor sigma per metre driven and radian turned
+  revisit_factors: false                 # no second matching pass on the optimised map
+  loop_every: 1                          # search loop closures at every keyframe
