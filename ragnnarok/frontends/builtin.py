@@ -125,6 +125,11 @@ class RaGNNarokConfig(FrontEndConfig):
       torch-cluster's capped radius graph) or ``'full'`` (every pair within the radius).
     - ``compensate_latency``: move detections to the frame's time with their radar's capture
       timestamp and the odometry (a real pipeline does; off reproduces the uncompensated cloud).
+    - ``motion_source``: where the platform's motion (the velocity test's ego-velocity and the
+      grid's frame-to-frame alignment) comes from: ``'wheel'`` (the paper: wheel speed and the
+      gyro), ``'radar_doppler'`` (speed and yaw rate fitted to the radars' Doppler velocities,
+      :mod:`ragnnarok.ego_velocity`; no odometry, no IMU) or ``'radar_doppler_imu'`` (Doppler
+      speed, gyro yaw rate): for radar + IMU recordings.
     - ``output_points``: ``'detections'`` (default) keeps this frame's static detections whose
       cell the GNN calls valid, at their measured positions, in the 10-frame history ("we keep
       a list of valid detections"; about 10 per frame x 10 frames, the paper's ~109 points);
@@ -149,6 +154,7 @@ class RaGNNarokConfig(FrontEndConfig):
     grid_threshold: float = 0.5
     output_points: Literal["detections", "cells"] = "detections"
     compensate_latency: bool = True
+    motion_source: Literal["wheel", "radar_doppler", "radar_doppler_imu"] = "wheel"
 
 
 class RaGNNarok:
@@ -158,7 +164,10 @@ class RaGNNarok:
 
     def __init__(self, cfg: RaGNNarokConfig) -> None:
         self.cfg = cfg
-        self.dr = DeadReckoning(cfg.yaw_rate_source)
+        # with the Doppler alone, the yaw rate is the Doppler fit's (carried as the frame's odometry)
+        self._yaw_source = "wheel" if cfg.motion_source == "radar_doppler" else cfg.yaw_rate_source
+        self.dr = DeadReckoning(self._yaw_source)
+        self._last_motion = (0.0, 0.0)
         self.grid = OccupancyHistory(cfg.grid_resolution_m, cfg.grid_half_extent_m, cfg.grid_frames)
         self.history = DetectionHistory(cfg.history_frames)
         self._infer = None
@@ -198,12 +207,27 @@ class RaGNNarok:
         self.dr.reset()
         self.grid.reset()
         self.history.reset()
+        self._last_motion = (0.0, 0.0)
+
+    def _with_radar_motion(self, frame: Frame) -> Frame:
+        """``frame`` with its odometry replaced by the motion fitted to its Doppler velocities (the
+        last fit held where a frame has too few detections)."""
+        import dataclasses
+
+        from ragnnarok.ego_velocity import frame_base_motion
+
+        fit = frame_base_motion(frame, use_gyro=self.cfg.motion_source == "radar_doppler_imu")
+        if fit.ok:
+            self._last_motion = (float(fit.params[0]), float(fit.params[1]))
+        return dataclasses.replace(frame, odom=np.array(self._last_motion))
 
     def process(self, frame: Frame) -> FrontEndOutput:
         cfg = self.cfg
+        if cfg.motion_source != "wheel":
+            frame = self._with_radar_motion(frame)
         T = self.dr.update(frame)
         v = float(frame.odom[0])  # type: ignore[index]  (DeadReckoning checked it exists)
-        w = frame_yaw_rate(frame, cfg.yaw_rate_source)
+        w = frame_yaw_rate(frame, self._yaw_source)
         pre = preprocess(frame, v, w, cfg.min_range_m, cfg.velocity_threshold_mps, cfg.velocity_test,
                          cfg.compensate_latency)
         sel = pre.keep_range & pre.static
