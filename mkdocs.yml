@@ -67,6 +67,7 @@ nav:
       - decisions/0009-self-verifying-cache-entries.md
       - decisions/0010-reference-map-quality.md
       - decisions/0011-procedural-floor-plans.md
+      - decisions/0012-reference-maps-use-the-real-log-slam.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

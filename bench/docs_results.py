@@ -206,11 +206,35 @@ def models(root: Path) -> list[str]:
     return out
 
 
+def generalisation(root: Path) -> list[str]:
+    """The claims tested over environments (``results/generalisation``) and its maps' quality."""
+    d = root / "results" / "generalisation" / "generalisation"
+    g = d / "generalisation.csv"
+    if not g.exists():
+        return []
+    t = pd.read_csv(g)
+    t = t[t.group == "unseen"]
+    parts = [f"{r.claim}: {r.verdict} ({r.ragnnarok_better} vs {r.naive_better} environments, sign test p = "
+             f"{r.sign_test_p:.2g}; mean difference {r.mean_difference:+.3g} [{r.ci_lo:+.3g}, {r.ci_hi:+.3g}])"
+             for r in t.itertuples()]
+    out = [f"- **Generalisation over {int(t.environments.max())} unseen environments** "
+           "(`results/generalisation/generalisation/generalisation.csv`, `ragnnarok bench generalisation`; the "
+           "environment is the unit): " + "; ".join(parts) + "."]
+    q = d / "reference_maps.csv"
+    if q.exists():
+        m = pd.read_csv(q)
+        out.append(f"  - Reference maps (`results/generalisation/generalisation/reference_maps.csv`): {len(m)} maps, F1 against the true-pose "
+                   f"map median {m.f1.median():.2f} (min {m.f1.min():.2f}), heading error median "
+                   f"{m.heading_deg.median():.2f} deg (max {m.heading_deg.max():.2f}), {int((m.flag != 'ok').sum())} "
+                   "flagged below the stated quality.")
+    return out
+
+
 def section(root: Path = ROOT) -> str:
     lines = [BEGIN, ""]
     # not `runs`: a run's cell counts and wall time change with every rerun (running the main job before
     # the tests would fail tests/test_readme.py); timings in the docs name their own measurement
-    for part in (simulator, paper, real, models):
+    for part in (simulator, paper, generalisation, real, models):
         lines += part(root)
     lines += ["", END]
     return "\n".join(lines)

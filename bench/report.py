@@ -397,7 +397,7 @@ def compute_time(records: list[CellRecord], out: Path | None = None) -> list[str
     return lines
 
 
-def reference_map_lines(envs: list[str], maps_dir: str) -> list[str]:
+def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = None) -> list[str]:
     """The quality of each reference map the dataset localizes in: the mapping run's errors and the
     map against the map of the same scans at the true poses, flagged below the stated quality; with
     several maps, their distribution."""
@@ -420,6 +420,9 @@ def reference_map_lines(envs: list[str], maps_dir: str) -> list[str]:
     if not rows:
         return []
     df = pd.DataFrame(rows)
+    if out_csv is not None:
+        atomic_write_text(out_csv, df.rename(columns={"ate": "mapping_ate_m", "heading": "heading_deg",
+                                                      "chamfer": "chamfer_m", "ratio": "cell_ratio"}).to_csv(index=False))
     out = [f"Reference maps (lidar SLAM on each environment's mapping trial; quality against the map of the same "
            f"scans at the true poses; flagged below F1 {MIN_MAP_F1}, above {MAX_CELL_RATIO}x the occupied cells or "
            f"{MAX_MAP_HEADING_DEG} deg mean heading error):", ""]
@@ -454,6 +457,9 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
              "`metrics.parquet` (tidy: one row per cell and metric), `cells/*.json`.", "",
              f"Cells: {summary.cells} ({summary.computed} computed in this run, {summary.cached} from the cache, "
              f"{summary.failed} failed).", ""]
+    summary_at = len(lines)  # the summary goes here once the sections below have drawn their verdicts
+    top: list[str] = []  # the summary's lines: each dataset's headline verdicts
+    top_figure: str | None = None
     failed = [r for r in records if r.status == "failed"]
     if failed:
         lines += ["## Failed cells", ""] + [f"- `{r.cell_id}`: {r.error}" for r in failed] + [""]
@@ -502,7 +508,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
                                                    f"({sum(r.group == g for r in mine)} sequences)"
                                                    for g, e in groups.items()) + ".", ""]
         if ds.map == "reference":
-            lines += reference_map_lines(sorted({r.environment for r in mine}), cfg.maps_dir)
+            lines += reference_map_lines(sorted({r.environment for r in mine}), cfg.maps_dir, out / "reference_maps.csv")
         pcr = pointcloud_records(recs, cache)
         t2 = per_seq = None
         weak: dict[str, str] = {}  # baselines below their published strength (bench/baseline_strength.py)
@@ -584,6 +590,9 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
         for c in checks:
             c, named = mark(c, weak)
             (not_judged if named else differences if "NOT" in c else agreements).append(f"- `{ds.name}`: {c}")
+        top += _headline(ds.name, checks, win, out)
+        if top_figure is None and cfg.figures and (out / "basin.png").exists():
+            top_figure = f"![convergence basin]({ds.name}/basin.png)"
     if cfg.latency.enabled:
         lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
         lines += latency_table(cfg, cache, run_dir) + [""]
@@ -607,5 +616,32 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
                   ""] + not_judged
     lines += ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
               "named above. Side-by-side paper rows are in each table's file."]
+    if top:
+        head = ["## Summary", "", "The paper's claims as this run's tests judge them (the full lines, with every "
+                "comparison, are in the sections below and in \"What to know before citing these numbers\"):", ""]
+        lines[summary_at:summary_at] = head + top + ([""] + [top_figure] if top_figure else []) + [""]
     atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
     return run_dir / "report.md"
+
+
+def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> list[str]:
+    """A dataset's headline verdicts: RaGNNarok against Naive in Table II, tracking and re-acquisition
+    (the tests' own lines, shortened to their verdict), and the claims tested over environments."""
+    from bench.relocalization import verdict
+
+    keep = []
+    for c in checks:
+        if "Naive's" not in c or "unseen" not in c.split(":")[0]:
+            continue
+        keep.append(c.split("; paired")[0].split("; Wilcoxon")[0].split(" (RaGNNarok better")[0]
+                    + ("" if "not significant" in c else " (significant)" if "significant" in c else ""))
+    for v in verdict(win) if not win.empty else []:
+        if v.startswith("unseen"):
+            keep.append(v.split(" By initial error")[0])
+    g = out / "generalisation.csv"
+    if g.exists():
+        t = pd.read_csv(g)
+        for r in t[t.group == "unseen"].itertuples():
+            keep.append(f"over {r.environments} environments, {r.claim}: {r.verdict} "
+                        f"({r.ragnnarok_better} vs {r.naive_better}, sign test p = {r.sign_test_p:.2g})")
+    return [f"- `{dataset}`: {k}" for k in keep]

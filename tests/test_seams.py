@@ -322,7 +322,7 @@ def test_named_settings_are_defined_once_and_matrices_name_them():
 
     assert set(available_presets("slam")) >= {"simulator", "reference_map", "radar_simulator"}
     assert SIMULATOR_SLAM == preset_params("slam", "simulator")
-    assert REFERENCE_MAP_SLAM == {**preset_params("slam", "simulator"), **preset_params("slam", "reference_map")}
+    assert REFERENCE_MAP_SLAM == preset_params("slam", "reference_map")
     _, bes = resolve(load_matrix("quick"))
     slam = next(b for b in bes if b.name == "slam")
     from localizers.backends.slam import SLAMConfig
