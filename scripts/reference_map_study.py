@@ -22,16 +22,20 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.maps import REFERENCE_MAP_SLAM, SIMULATOR_ODOMETRY, mapping_trial
+from bench.maps import SIMULATOR_ODOMETRY, SIMULATOR_SLAM, mapping_trial
 from bench.config import PROJECT_ROOT
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.sim.builtin import BUILTIN
 
-#: The candidates: the pinned settings; the real-log defaults (aliasing test, correlative loop search,
+#: The candidates: the pinned settings (PINNED); the real-log defaults (aliasing test, correlative loop search,
 #: multi-start scan factors, revisit factors, GNC) with the simulator's odometry model; and the
 #: real-log defaults as they are (with the odometry bias state).
+#: The reference-map settings before decision 0012 (then bench/maps.REFERENCE_MAP_SLAM).
+PINNED = {**SIMULATOR_SLAM, "loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop_correlative_m": 0.0,
+          "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (), "odom_sigma_per_m": (0.05, 0.05, 0.03)}
+
 CANDIDATES = {
-    "pinned": REFERENCE_MAP_SLAM,
+    "pinned": PINNED,
     "simulator+revisits": {**SIMULATOR_ODOMETRY},
     "real_log_defaults": {},
 }
