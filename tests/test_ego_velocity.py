@@ -101,3 +101,39 @@ def test_ragnnarok_runs_on_the_real_ti_bag_without_odometry():
     assert len(speeds) > 0.95 * seq.n_frames
     assert np.percentile(np.abs(speeds), 25) < 0.05 and np.percentile(np.abs(speeds), 90) > 0.8  # stands, then walks
     assert np.median([f.residual_rms for f in fits if f.ok]) < 0.1
+
+
+def test_radar_inertial_odometry_tracks_as_well_as_the_wheels():
+    """rio[radar_imu] (Doppler speed + gyro, no wheels) against wheel dead reckoning on a simulated
+    trial: its ATE is no worse; the Doppler-only yaw rate (radars 0.15 m off centre) drifts more."""
+    import ragnnarok.sim.builtin as b
+    from localizers.backends.base import BackEndInputs
+    from localizers.backends.dead_reckoning import DeadReckoning
+    from localizers.backends.rio import RadarInertialOdometry, RIOConfig
+    from localizers.core.metrics import per_frame_errors, summarise
+    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
+
+    seq = simulate_trial(b.load_environment("env1_office"), TrialSpec("env1_office", 3, 600, 11, 2, "test"))
+    ate = {}
+    for name, be in (("wheel", DeadReckoning()), ("rio", RadarInertialOdometry()),
+                     ("doppler_only", RadarInertialOdometry(RIOConfig(source="radar")))):
+        ate[name] = summarise(per_frame_errors(be.run(BackEndInputs(seq)).poses, seq.pose_gt)).ate_tr_mean
+    assert ate["rio"] <= 1.1 * ate["wheel"], ate
+    assert ate["doppler_only"] > ate["rio"]
+
+
+def test_radar_inertial_odometry_runs_on_the_real_ti_bag():
+    from conftest import fixture_path
+
+    from bench.config import load_matrix
+    from localizers.backends.base import BackEndInputs
+    from localizers.backends.rio import RadarInertialOdometry
+    from ragnnarok.data.loaders import load_any
+
+    fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
+    ds = next(d for d in load_matrix("real").datasets if d.name == "ti_radar_bag")
+    seq = load_any(ds.path, calibration=ds.calibration, topics=ds.topics)
+    res = RadarInertialOdometry().run(BackEndInputs(seq))
+    path = float(np.linalg.norm(np.diff(res.poses[:, :2], axis=0), axis=1).sum())
+    assert np.isfinite(res.poses).all() and 10.0 < path < 60.0  # about 20 s of walking at 1.1-1.4 m/s
+    assert res.metrics["doppler_rejected_share"] < 0.2

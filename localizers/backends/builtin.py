@@ -7,6 +7,7 @@ from localizers.backends.ekf import EKF_REPORTS, EKFConfig, EKFLocalizer
 from localizers.backends.mapping import GroundTruthMapping, MappingConfig
 from localizers.backends.external import ExternalConfig, ExternalTrajectory
 from localizers.backends.registry import register_backend
+from localizers.backends.rio import RIOConfig, RadarInertialOdometry
 from localizers.backends.slam import SLAM_REPORTS, PoseGraphSLAM, SLAMConfig
 
 def _ekf_label(cfg: EKFConfig) -> str:
@@ -21,4 +22,6 @@ register_backend("slam", SLAMConfig, builds_map=True, reports=SLAM_REPORTS,
                  label=lambda cfg: f"slam[{cfg.mode}]")(PoseGraphSLAM)
 register_backend("external", ExternalConfig, needs_clouds=False, reports=("matched_share",),
                  label=lambda cfg: f"external[{cfg.name}]")(ExternalTrajectory)
+register_backend("rio", RIOConfig, needs_clouds=False, reports=("doppler_rejected_share",),
+                 label=lambda cfg: f"rio[{cfg.source}]")(RadarInertialOdometry)
 register_backend("mapping", MappingConfig, trajectory=False, builds_map=True)(GroundTruthMapping)
