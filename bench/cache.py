@@ -146,22 +146,17 @@ class Cache:
     # -------------------------------------------------------------------- reading
     def get_json(self, stage: str, key: str) -> dict[str, Any] | None:
         """The stored document (its digest field removed), or None when absent or untrustworthy."""
-        p = self.path(stage, key, "json")
-        if not p.exists():
-            return None
-        try:
-            return read_json_entry(p)
-        except CacheEntryError as e:
-            self.quarantine(p, str(e))
-            return None
+        return self._get(self.path(stage, key, "json"), read_json_entry)
 
     def get_arrays(self, stage: str, key: str) -> dict[str, np.ndarray] | None:
         """The stored arrays, or None when absent or untrustworthy."""
-        p = self.path(stage, key, "npz")
+        return self._get(self.path(stage, key, "npz"), read_arrays_entry)
+
+    def _get(self, p: Path, read):
         if not p.exists():
             return None
         try:
-            return read_arrays_entry(p)
+            return read(p)
         except CacheEntryError as e:
             self.quarantine(p, str(e))
             return None

@@ -81,20 +81,19 @@ def environment_claims(env_of: dict[str, str], pc_per_seq: pd.DataFrame | None, 
     from ragnnarok.eval.table2 import group_order
 
     for g in group_order(groups):
+        def lower(t: pd.DataFrame, claim: str, metric: str) -> None:
+            """A claim that RaGNNarok's per-environment ``metric`` is below Naive's."""
+            c = _compare(g, claim, metric, _per_env(t[t.frontend == ref], metric, env_of),
+                         _per_env(t[t.frontend == base], metric, env_of), False)
+            out.extend([c] if c else [])
+
         if pc_per_seq is not None and len(pc_per_seq):
-            p = pc_per_seq[pc_per_seq.group == g]
-            c = _compare(g, "Table II: RaGNNarok's clouds are closer to the lidar than Naive's", "chamfer_mean",
-                         _per_env(p[p.frontend == ref], "chamfer_mean", env_of),
-                         _per_env(p[p.frontend == base], "chamfer_mean", env_of), False)
-            out += [c] if c else []
+            lower(pc_per_seq[pc_per_seq.group == g], "Table II: RaGNNarok's clouds are closer to the lidar than "
+                  "Naive's", "chamfer_mean")
         if traj_per_seq is not None and len(traj_per_seq):
             t = traj_per_seq[traj_per_seq.group == g]
             for be in dict.fromkeys(t.backend):
-                tb = t[t.backend == be]
-                c = _compare(g, f"tracking ({be}): RaGNNarok's ATE is below Naive's", "ate_tr_mean",
-                             _per_env(tb[tb.frontend == ref], "ate_tr_mean", env_of),
-                             _per_env(tb[tb.frontend == base], "ate_tr_mean", env_of), False)
-                out += [c] if c else []
+                lower(t[t.backend == be], f"tracking ({be}): RaGNNarok's ATE is below Naive's", "ate_tr_mean")
         if win is not None and len(win):
             w = win[win.group == g]
             for be in dict.fromkeys(w.backend):
