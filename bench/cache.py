@@ -238,3 +238,35 @@ def verify_entry(p: Path) -> str | None:
     except CacheEntryError as e:
         return str(e)
     return None
+
+
+def reachable_keys(results_dirs: list[Path]) -> set[str]:
+    """The cell and front-end keys that the runs under ``results_dirs`` (``<dir>/<run>/cells/*.json``) use."""
+    keys: set[str] = set()
+    for d in results_dirs:
+        for rec in Path(d).glob("*/cells/*.json"):
+            try:
+                doc = json.loads(rec.read_text())
+            except (OSError, ValueError):
+                continue
+            keys.update(k for k in (doc.get("key"), doc.get("frontend_key")) if k and k != "-")
+    return keys
+
+
+def collect_garbage(cache: Cache, results_dirs: list[Path], dry_run: bool = False) -> tuple[int, int, int]:
+    """Remove the ``cells`` and ``frontend`` entries no run under ``results_dirs`` uses (datasets,
+    digests and locks stay). Returns ``(entries kept, entries removed, bytes removed)``."""
+    keep = reachable_keys(results_dirs)
+    kept = removed = size = 0
+    for stage in ("cells", "frontend"):
+        for f in sorted((cache.root / stage).rglob("*")) if (cache.root / stage).exists() else []:
+            if not f.is_file():
+                continue
+            if f.name.split(".")[0] in keep:
+                kept += 1
+                continue
+            removed += 1
+            size += f.stat().st_size
+            if not dry_run:
+                f.unlink()
+    return kept, removed, size

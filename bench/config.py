@@ -422,13 +422,36 @@ class ResolvedBackend:
         return self.sequences is None or any(fnmatch.fnmatch(sequence, p) for p in self.sequences)
 
 
+#: Bounds on every number in a front end's or back end's params: no real run needs a count above
+#: ten million or a magnitude above a million (m, s, rad, or a ratio), so a typo fails at --check.
+MAX_PARAM_COUNT = 10_000_000
+MAX_PARAM_MAGNITUDE = 1e6
+
+
+def _check_bounds(value: Any, path: str) -> None:
+    if isinstance(value, bool):
+        return
+    if isinstance(value, int) and abs(value) > MAX_PARAM_COUNT:
+        raise ConfigError(f"{path}: {value} is beyond any real run (counts are at most {MAX_PARAM_COUNT:,})")
+    if isinstance(value, float) and abs(value) > MAX_PARAM_MAGNITUDE:
+        raise ConfigError(f"{path}: {value:g} is beyond any real run (magnitudes are at most {MAX_PARAM_MAGNITUDE:g})")
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _check_bounds(v, f"{path}.{k}")
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            _check_bounds(v, f"{path}.{i}")
+
+
 def _validate(cls: type, params: dict[str, Any], where: str) -> Any:
     """``where`` is ``"<src>: <key path>"``; errors name the full key path below it."""
     src, _, path = where.rpartition(": ")
     try:
-        return cls.model_validate(params)
+        cfg = cls.model_validate(params)
     except ValidationError as e:
         raise ConfigError(format_validation_error(src or where, e, f"invalid {cls.__name__}", cls, path)) from None
+    _check_bounds(cfg.model_dump(mode="python"), where)
+    return cfg
 
 
 def expand_frontend(fe: FrontEndVariant, where: str = "frontends") -> list[ResolvedFrontEnd]:

@@ -364,3 +364,28 @@ def test_disk_full_error_is_a_disk_full():
 
     e = disk_full([Path("/")], "/tmp/x/y.json")
     assert isinstance(e, DiskFull) and e.errno == 28 and "/tmp/x" in e.strerror and "free" in e.strerror
+
+
+def test_cache_gc_removes_only_what_no_run_uses(clean, tmp_path):
+    """Entries of the run in the results folder stay (a rerun computes nothing); an entry no run
+    refers to goes, with its size said."""
+    import shutil
+
+    doc = _copy_cache(clean, tmp_path)
+    shutil.copytree(clean[1] / "results", tmp_path / "results")
+    orphan = tmp_path / "cache" / "cells" / "ff" / ("f" * 64 + ".json")
+    orphan.parent.mkdir(parents=True, exist_ok=True)
+    orphan.write_text("{}")
+    p = subprocess.run([sys.executable, "-m", "bench.cli", "cache-gc", "--cache-dir", str(tmp_path / "cache"),
+                        "--results-dir", str(tmp_path / "results")], cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0 and "removed 1 (0.0 MB)" in p.stdout, p.stdout + p.stderr
+    assert not orphan.exists()
+    s = run(doc)
+    assert s.computed == 0 and s.failed == 0  # everything the run uses is still there
+
+
+def test_counts_in_front_end_and_back_end_params_are_bounded(tiny_dataset, tmp_path):
+    doc = small(tiny_dataset, tmp_path, backends=[{"kind": "ekf", "params": {"icp": {"max_iterations": 10**13}}}])
+    with pytest.raises(ConfigError, match=r"backends\.0\.params\.icp\.max_iterations: 10000000000000 is beyond any "
+                                          r"real run \(counts are at most 10,000,000\)"):
+        parse_matrix(doc, "m.yaml")

@@ -305,3 +305,16 @@ def export(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.
 
     index = export_evo(run_dir, out)
     typer.echo(f"{index}: {sum(1 for _ in open(index)) - 1} trajectories; evo commands in {out / 'evo_commands.sh'}")
+
+
+@app.command("cache-gc")
+def cache_gc(cache_dir: Path = typer.Option(Path("cache"), help="The cache folder."),
+             results_dir: list[Path] = typer.Option([Path("results")], "--results-dir",
+                                                    help="Results folders whose runs' cells are kept (repeatable)."),
+             dry_run: bool = typer.Option(False, "--dry-run", help="Say what would go, remove nothing.")) -> None:
+    """Remove the cache's cell and front-end entries that no run in the results folders uses, with sizes."""
+    from bench.cache import Cache, collect_garbage
+
+    kept, removed, size = collect_garbage(Cache(cache_dir), list(results_dir), dry_run)
+    verb = "would remove" if dry_run else "removed"
+    typer.echo(f"{cache_dir}: kept {kept} entries, {verb} {removed} ({size / 1e6:.1f} MB)")
