@@ -625,16 +625,20 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
 
 
 def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> list[str]:
-    """A dataset's headline verdicts: RaGNNarok against Naive in Table II, tracking and re-acquisition
-    (the tests' own lines, shortened to their verdict), and the claims tested over environments."""
+    """A dataset's headline verdicts: RaGNNarok against Naive in Table II and tracking (each check
+    cut to its claim and the test's verdict), re-acquisition (the ordering verdicts), and the claims
+    tested over environments."""
+    import re
+
     from bench.relocalization import verdict
 
     keep = []
     for c in checks:
-        if "Naive's" not in c or "unseen" not in c.split(":")[0]:
+        if "Naive's" not in c or not c.startswith("unseen") or "re-acquisition rate" in c:
             continue
-        keep.append(c.split("; paired")[0].split("; Wilcoxon")[0].split(" (RaGNNarok better")[0]
-                    + ("" if "not significant" in c else " (significant)" if "significant" in c else ""))
+        m = re.match(r"^(.*?\(paper: [a-z]+\))[;.] (not significant|significant): paired (.+?) over (\d+) (\w+) "
+                     r"p = ([^ ]+)", c)
+        keep.append(f"{m[1]}: {m[2]} ({m[3]} over {m[4]} {m[5]}, p = {m[6]})" if m else c)
     for v in verdict(win) if not win.empty else []:
         if v.startswith("unseen"):
             keep.append(v.split(" By initial error")[0])
