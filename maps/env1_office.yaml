@@ -1,8 +1,8 @@
 image: env1_office.pgm
 resolution: 0.05
 origin:
-- -1.2088127589667232
-- -1.3645232345099487
+- -1.1076398439406088
+- -1.104708076157553
 - 0.0
 negate: 0
 occupied_thresh: 0.65
