@@ -28,6 +28,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 frontends:
 - params: {}
   sweep: {}
@@ -89,6 +94,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -98,6 +104,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -107,6 +114,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     magnitudes:
@@ -129,6 +137,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     magnitudes:
@@ -150,30 +159,15 @@ backends:
   sweep: {}
   kind: dead_reckoning
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
-- params:
-    keyframe_dist_m: 0.3
-    submap_keyframes: 10
-    loop_min_gap: 60
-    loop_max_per_keyframe: 3
-    loop_ambiguity_m: 0.0
-    loop_correlative_m: 0.0
-    odom_bias: false
-    odom_sigma_base:
-    - 0.02
-    - 0.02
-    - 0.01
-    odom_sigma_per_m:
-    - 0.05
-    - 0.05
-    - 0.12
-    revisit_factors: false
-    loop_every: 1
+- params: {}
   sweep: {}
   kind: slam
   label: null
+  preset: radar_simulator
   sequences:
   - env1_office_t00
   protocol:
@@ -182,6 +176,7 @@ backends:
   sweep: {}
   kind: mapping
   label: null
+  preset: null
   sequences:
   - env1_office_t00
   protocol:
@@ -224,6 +219,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: false
     family: ragnnarok_velocity
   - label: ragnnarok_grid
@@ -247,6 +243,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: false
     family: ragnnarok_grid
   - label: ragnnarok
@@ -270,6 +267,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: false
     family: ragnnarok
   - label: ragnnarok[authors_final]
@@ -293,6 +291,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: true
     family: ragnnarok[authors_final]
   - label: ragnnarok[authors_paper_era]
@@ -316,6 +315,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: true
     family: ragnnarok[authors_paper_era]
   - label: radcloud

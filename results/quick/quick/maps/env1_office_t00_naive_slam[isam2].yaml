@@ -1,8 +1,8 @@
 image: env1_office_t00_naive_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -5.02063708713679
-- -2.638398730018568
+- -5.020637087186778
+- -2.6383987300700733
 - 0.0
 negate: 0
 occupied_thresh: 0.65

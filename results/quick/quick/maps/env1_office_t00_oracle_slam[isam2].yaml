@@ -1,8 +1,8 @@
 image: env1_office_t00_oracle_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -1.1962100001173317
-- -1.11426762254455
+- -1.1962100002615284
+- -1.114267622478895
 - 0.0
 negate: 0
 occupied_thresh: 0.65

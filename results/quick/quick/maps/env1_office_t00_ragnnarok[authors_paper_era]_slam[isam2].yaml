@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok[authors_paper_era]_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -1.0933046869856353
-- -1.2414613585491505
+- -1.093304686987456
+- -1.2414613585429324
 - 0.0
 negate: 0
 occupied_thresh: 0.65
