@@ -212,7 +212,7 @@ def test_matrix_entries_are_strict(tiny_dataset, tmp_path, backend, expected):
 LAYERS = {
     "ragnnarok": set(),  # the package's own __init__ (its version)
     "ragnnarok.config": set(), "ragnnarok.geometry": set(), "ragnnarok.codehash": set(), "ragnnarok.stats": set(),
-    "ragnnarok.plugins": set(),
+    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(),
     "ragnnarok.data": {"ragnnarok.config", "ragnnarok.geometry"},
     "ragnnarok.odometry": {"ragnnarok.data", "ragnnarok.geometry"},
     "ragnnarok.sim": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.codehash"},
@@ -221,12 +221,13 @@ LAYERS = {
     "ragnnarok.models": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
                          "ragnnarok.pipeline", "ragnnarok.adc", "ragnnarok.codehash"},
     "ragnnarok.frontends": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
-                            "ragnnarok.pipeline", "ragnnarok.models", "ragnnarok.adc", "ragnnarok.plugins"},
+                            "ragnnarok.pipeline", "ragnnarok.models", "ragnnarok.adc", "ragnnarok.plugins",
+                            "ragnnarok.ego_velocity"},
     "ragnnarok.eval": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.frontends", "ragnnarok.models", "ragnnarok.pipeline",
                        "ragnnarok.stats"},
     "ragnnarok.plot": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
     "localizers": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.stats",
-                   "ragnnarok.plugins"},
+                   "ragnnarok.plugins", "ragnnarok.ego_velocity"},
     "bench": {"ragnnarok", "localizers"},
 }
 

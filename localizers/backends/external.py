@@ -30,7 +30,7 @@ class ExternalConfig(BackEndConfig):
     """``folder``: where the files are; ``pattern``: a file's name from the sequence's
     (``{sequence}``); ``name``: the system's name in the tables (``external[<name>]``)."""
 
-    folder: PathStr
+    folder: PathStr = "trajectories"
     pattern: str = "{sequence}.txt"
     format: Literal["tum", "kitti", "euroc"] = "tum"
     name: str = Field("external", pattern=r"^[A-Za-z0-9._-]+$")
