@@ -120,6 +120,15 @@ def claims_table(claims: list[Claim]) -> pd.DataFrame:
                           "sign_test_p": c.test.p, "verdict": c.holds} for c in claims])
 
 
+def _short(claim: str) -> str:
+    """A claim as a figure's row label."""
+    for long, short in (("RaGNNarok re-acquires more often than Naive", "re-acquisition"),
+                        ("RaGNNarok's ATE is below Naive's", "ATE"),
+                        ("RaGNNarok's clouds are closer to the lidar than Naive's", "Chamfer")):
+        claim = claim.replace(long, short)
+    return claim
+
+
 def claims_figure(claims: list[Claim], stem: Path) -> None:
     """Per-environment differences (RaGNNarok - Naive), one row per claim: the spread across plans."""
     import matplotlib
@@ -139,7 +148,7 @@ def claims_figure(claims: list[Claim], stem: Path) -> None:
         ax.scatter(sign * d / scale, y, s=10, c=np.where(sign * d > 0, "tab:green", "tab:red"), alpha=0.8)
         ax.plot([sign * c.test.mean_diff / scale], [k], "k|", ms=14)
     ax.axvline(0, color="0.4", lw=0.8)
-    ax.set_yticks(range(len(claims)), [f"{c.group}: {c.claim[:70]} (p = {c.test.p:.2g})" for c in claims], fontsize=7)
+    ax.set_yticks(range(len(claims)), [f"{c.group}: {_short(c.claim)} (p = {c.test.p:.2g})" for c in claims], fontsize=7)
     ax.set_xlabel("per-environment difference, scaled per row (right: RaGNNarok better; |: mean)")
     ax.invert_yaxis()
     ax.grid(alpha=0.3, axis="x")
@@ -169,3 +178,24 @@ def write_generalisation(claims: list[Claim], out: Path, dataset: str, figures: 
         lines += ["", f"![per-environment differences]({dataset}/generalisation.png) "
                       f"([svg]({dataset}/generalisation.svg))"]
     return lines
+
+
+def rederive_generalisation(run_dir: str | Path) -> list[Path]:
+    """Rewrite a finished run's environment-level claims (``generalisation.{csv,md}`` and the figure)
+    from its own committed tables: Table II's ``per_sequence.csv``, the tracking cells' ATE in
+    ``cells.csv`` and the restart windows. No cache is needed."""
+    run_dir = Path(run_dir)
+    cells = pd.read_csv(run_dir / "cells.csv")
+    written: list[Path] = []
+    for g in sorted(run_dir.glob("*/generalisation.csv")):
+        out = g.parent
+        ds = out.name
+        mine = cells[(cells.dataset == ds) & (cells.status == "ok")]
+        env_of = dict(zip(mine.sequence, mine.environment))
+        pc = pd.read_csv(out / "per_sequence.csv") if (out / "per_sequence.csv").exists() else None
+        tr = mine[(mine.protocol == "tracking") & mine.backend.str.startswith("ekf") & mine.ate_tr_mean.notna()]
+        tps = tr[["frontend", "backend", "group", "sequence", "ate_tr_mean"]]
+        win = pd.read_csv(out / "windows.csv.gz") if (out / "windows.csv.gz").exists() else None
+        write_generalisation(environment_claims(env_of, pc, tps, win), out, ds, figures=(out / "generalisation.png").exists())
+        written += [out / "generalisation.csv", out / "generalisation.md", out / "generalisation.png"]
+    return written

@@ -230,3 +230,21 @@ def test_the_generalisation_quick_slice_runs_from_the_cli_and_reports_each_claim
     report = (out / "report.md").read_text()
     assert "Generalisation across environments" in report and "| plan_002 |" in report
     assert (out / "generalisation" / "generalisation.png").exists()
+
+
+def test_the_committed_generalisation_claims_follow_from_the_committed_tables(tmp_path):
+    """The environment-level claims are a pure function of the run's own tables (Table II per trial,
+    the tracking cells, the restart windows): derived again from the committed files they are the
+    committed generalisation.csv, to the byte."""
+    import shutil
+
+    from bench.generalisation import rederive_generalisation
+
+    src = ROOT / "results" / "generalisation"
+    if not (src / "generalisation" / "generalisation.csv").exists():
+        pytest.skip("no committed generalisation run")
+    run = tmp_path / "run"
+    shutil.copytree(src, run, ignore=shutil.ignore_patterns("trajectories", "cells"))
+    rederive_generalisation(run)
+    for f in ("generalisation.csv", "generalisation.md"):
+        assert (run / "generalisation" / f).read_bytes() == (src / "generalisation" / f).read_bytes(), f

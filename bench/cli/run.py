@@ -266,7 +266,9 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
 
     if not (run_dir / "report.md").exists():
         raise FileNotFoundError(f"{run_dir}: not a finished run (no report.md)")
-    written = rederive_report(run_dir)
+    from bench.generalisation import rederive_generalisation
+
+    written = rederive_report(run_dir) + rederive_generalisation(run_dir)
     typer.echo(f"{run_dir}: {len(written)} files rewritten" if written else f"{run_dir}: no windows.csv.gz to derive from")
 
 
