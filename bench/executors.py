@@ -118,7 +118,7 @@ class LocalExecutor:
                 got = list(self._pool_run(fn, tasks, [i], 1))
                 for j, res, err, died in got:
                     if died is not None:
-                        yield j, None, f"its worker died, and again when it ran alone ({died})"
+                        yield j, None, f"its worker died, and again when it ran alone ({died[0]})"
                     else:
                         yield j, res, err
                 continue
@@ -127,14 +127,14 @@ class LocalExecutor:
                     todo.remove(i)
                     yield i, res, err
                 else:  # the pool broke: every task in flight is a suspect; the queued ones run again
-                    suspects = [j for j in self._in_flight if j in todo]
+                    suspects = [j for j in died[1] if j in todo]
                     todo = [j for j in todo if j not in suspects]
                     break
 
     def _pool_run(self, fn, tasks, order: list[int], workers: int):
         """Run ``tasks[i]`` for ``i`` in ``order`` on a fresh pool of ``workers``, at most ``workers`` in
         flight. Yields ``(i, result, error, None)``; when a worker dies, yields one
-        ``(i, None, None, why)`` and stops, leaving the tasks then in flight in ``self._in_flight``."""
+        ``(i, None, None, (why, the tasks then in flight))`` and stops."""
         from concurrent.futures import FIRST_COMPLETED, wait
         from concurrent.futures.process import BrokenProcessPool
 
@@ -156,8 +156,7 @@ class LocalExecutor:
                         try:
                             yield i, f.result(), None, None
                         except BrokenProcessPool:
-                            self._in_flight = [i, *running.values()]
-                            yield i, None, None, _death_of(list(procs.values()))
+                            yield i, None, None, (_death_of(list(procs.values())), [i, *running.values()])
                             return
                         except Exception as e:  # noqa: BLE001
                             yield i, None, f"{type(e).__name__}: {e}", None

@@ -11,6 +11,7 @@ that front end's key and so reruns only its cells.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import io
 import json
 import logging
@@ -86,7 +87,7 @@ def environment_info() -> dict[str, Any]:
     except (OSError, subprocess.CalledProcessError):
         git = {"commit": None, "dirty": None}
     lock = Path(__file__).resolve().parents[1] / "requirements.lock"
-    lock_sha = __import__("hashlib").sha256(lock.read_bytes()).hexdigest() if lock.exists() else None
+    lock_sha = hashlib.sha256(lock.read_bytes()).hexdigest() if lock.exists() else None
     return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
             "requirements_lock_sha256": lock_sha,
             "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
@@ -119,13 +120,18 @@ class DiskFull(OSError):
     """The disk under the results or cache folder is full; the message names the folder and its free space."""
 
 
-def _free(path: Path) -> str:
+def _free_bytes(path: Path) -> int:
+    """Free bytes on the disk of ``path`` (or of its nearest existing parent)."""
     import shutil
 
     p = Path(path)
     while not p.exists() and p != p.parent:
         p = p.parent
-    free = shutil.disk_usage(p).free
+    return shutil.disk_usage(p).free
+
+
+def _free(path: Path) -> str:
+    free = _free_bytes(path)
     for unit in ("B", "kB", "MB", "GB", "TB"):
         if free < 1000 or unit == "TB":
             return f"{free:.0f} {unit}" if unit == "B" else f"{free:.1f} {unit}"
@@ -137,16 +143,7 @@ def disk_full(folders: list[Path], filename: str | None = None) -> DiskFull:
     """A :class:`DiskFull` naming where the write failed (or the fullest of ``folders``) and the free space."""
     import errno
 
-    import shutil
-
-    if filename:
-        where = Path(filename).parent
-    else:
-        def free_of(f: Path) -> int:
-            while not f.exists() and f != f.parent:
-                f = f.parent
-            return shutil.disk_usage(f).free
-        where = min(folders, key=free_of)
+    where = Path(filename).parent if filename else min(folders, key=_free_bytes)
     return DiskFull(errno.ENOSPC, f"no space left on device writing to {where} ({_free(where)} free); "
                     "free some space and rerun: finished cells are kept")
 
