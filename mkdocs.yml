@@ -68,6 +68,7 @@ nav:
       - decisions/0010-reference-map-quality.md
       - decisions/0011-procedural-floor-plans.md
       - decisions/0012-reference-maps-use-the-real-log-slam.md
+      - decisions/0013-runs-write-to-a-workdir.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

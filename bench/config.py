@@ -40,16 +40,33 @@ def is_checkout(root: Path = PROJECT_ROOT) -> bool:
     return (root / "pyproject.toml").exists() and (root / "bench" / "config.py").exists()
 
 
+#: A checkout's default working folder (git-ignored): runs there never overwrite the committed
+#: reference results (``results/``) and maps (``maps/``), which :func:`reference_dir` names.
+CHECKOUT_WORKDIR = "work"
+
+
 def workdir() -> Path:
-    """Where a shipped matrix writes its data, cache, maps and results: ``RAGNNAROK_HOME`` if set, else
-    the project root of a checkout, else the current folder (an installed package never writes into
-    site-packages)."""
+    """Where shipped matrices and the commands' defaults write data, cache, maps and results:
+    ``RAGNNAROK_HOME`` (``--workdir``) if set, else ``work/`` in a project checkout (so the
+    committed reference results stay as committed), else the current folder (an installed package
+    never writes into site-packages)."""
     import os
 
     home = os.environ.get("RAGNNAROK_HOME")
     if home:
         return Path(home).expanduser().resolve()
-    return PROJECT_ROOT if is_checkout() else Path.cwd().resolve()
+    return PROJECT_ROOT / CHECKOUT_WORKDIR if is_checkout() else Path.cwd().resolve()
+
+
+def in_workdir(path: Path | str | None, default: str) -> Path:
+    """``path`` as given, or ``default`` under :func:`workdir` (a command's output default)."""
+    return Path(path) if path is not None else workdir() / default
+
+
+def reference_dir() -> Path | None:
+    """The committed reference (``results/<run>/``, ``maps/``) a run is compared with and its maps
+    are seeded from: the project root of a checkout; ``None`` for an installed package."""
+    return PROJECT_ROOT if is_checkout() else None
 
 
 def fixtures_dir() -> Path:

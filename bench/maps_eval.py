@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.maps import SIMULATOR_SLAM, reference_map
+from bench.maps import reference_map
+from bench.reference_map import SIMULATOR_SLAM
 from localizers.backends.ekf import EKFConfig, EKFLocalizer
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
 from localizers.core.metrics import per_frame_errors, summarise

@@ -403,7 +403,7 @@ def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = N
     several maps, their distribution."""
     import json
 
-    from bench.maps import MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_MAP_F1, map_quality
+    from bench.reference_map import MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_MAP_F1, map_quality
 
     rows = []
     for env in envs:

@@ -24,8 +24,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from bench.compare import TIMING
+
 ROOT = Path(__file__).resolve().parents[1]
-TIMING = r"latency|wall|_s$|_ms_per_frame"
 
 
 def _run(tree: Path, matrix: Path, out: Path, workers: int) -> float:

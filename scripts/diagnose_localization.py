@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from bench.maps import mapping_trial, reference_map
+from bench.maps import reference_map
+from bench.reference_map import mapping_trial
 from localizers.backends.ekf import EKFConfig, EKFLocalizer
 from localizers.core.metrics import per_frame_errors, summarise
 from ragnnarok.data.sequence import Ragged

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.maps import SIMULATOR_ODOMETRY, SIMULATOR_SLAM, mapping_trial
+from bench.reference_map import SIMULATOR_ODOMETRY, SIMULATOR_SLAM, mapping_trial
 from bench.config import PROJECT_ROOT
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.sim.builtin import BUILTIN
@@ -94,7 +94,7 @@ def main() -> None:
 
 
 def summary(df: pd.DataFrame) -> str:
-    from bench.maps import MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_MAP_F1
+    from bench.reference_map import MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_MAP_F1
     from ragnnarok.stats import paired_comparison
 
     lines = ["# Reference-map SLAM on the mapping trials of every built-in and generated plan", "",

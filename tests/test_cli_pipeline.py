@@ -95,7 +95,7 @@ def test_shipped_matrix_from_another_folder_finds_its_files(tmp_path, monkeypatc
     assert res.exit_code == 0, res.output
     assert "ragnnarok[authors_final]" in res.output and "ragnnarok[authors_paper_era]" in res.output
     assert "authors_checkpoints" not in res.output.split("front ends")[0]  # nothing skipped for them
-    assert f"results: {ROOT / 'results' / 'quick'}" in res.output
+    assert f"results: {ROOT / 'work' / 'results' / 'quick'}" in res.output  # not the committed reference
     assert not list(tmp_path.iterdir())  # --check wrote nothing here
 
 

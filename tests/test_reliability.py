@@ -20,6 +20,7 @@ import pytest
 import yaml
 
 from bench.cache import Cache, verify_entry
+from bench.compare import read_non_timing
 from bench.config import ConfigError, load_matrix, parse_matrix
 from bench.executors import ExecutorUnavailable, LocalExecutor, RayExecutor
 from bench.runner import DiskFull, ResultsFolderBusy, Runner, results_lock
@@ -37,9 +38,7 @@ def small(tiny_dataset: Path, tmp: Path, **kw) -> dict:
 
 
 def non_timing(run_dir: Path) -> pd.Series:
-    m = pd.read_csv(run_dir / "metrics.csv")
-    m = m[~m.metric.str.contains(r"(?:_s$|_s_|wall|latency|_ms)", regex=True)]
-    return m.set_index(["cell_id", "metric"]).value.sort_index()
+    return read_non_timing(run_dir)
 
 
 def run(doc: dict, name: str | None = None):

@@ -318,7 +318,7 @@ def test_named_settings_are_defined_once_and_matrices_name_them():
     to the configs their presets define, and an unknown preset is an error naming the allowed ones."""
     from bench.config import ConfigError, load_matrix, parse_matrix, resolve
     from bench.logs import SPARSE_LOG_EKF
-    from bench.maps import REFERENCE_MAP_SLAM, SIMULATOR_SLAM
+    from bench.reference_map import REFERENCE_MAP_SLAM, SIMULATOR_SLAM
     from bench.presets import available_presets, preset_params
 
     assert set(available_presets("slam")) >= {"simulator", "reference_map", "radar_simulator"}

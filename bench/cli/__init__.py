@@ -74,9 +74,9 @@ app = typer.Typer(help="RaGNNarok radar localization and SLAM benchmarking suite
 @app.callback()
 def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at INFO level."),
           debug: bool = typer.Option(False, "--debug", help="Show the full traceback of an error."),
-          workdir: Optional[Path] = typer.Option(None, "--workdir", help="Where shipped matrices write data, cache, "
-                                                 "maps and results (default: RAGNNAROK_HOME, else the project root "
-                                                 "of a checkout, else the current folder)."),
+          workdir: Optional[Path] = typer.Option(None, "--workdir", help="Where shipped matrices and the commands write data, cache, "
+                                                 "maps and results (default: RAGNNAROK_HOME, else work/ in a project "
+                                                 "checkout, else the current folder)."),
           fixtures: Optional[Path] = typer.Option(None, "--fixtures", help="The real fixtures' folder (default: "
                                                   "RAGNNAROK_FIXTURES, else ../shared/fixtures beside the project).")) -> None:
     import os

@@ -10,6 +10,7 @@ from typing import Optional
 import typer
 
 from bench.cli import app
+from bench.cli._paths import wd
 
 
 class OutputFormat(str, Enum):
@@ -29,7 +30,7 @@ class WallMaterial(str, Enum):
 def simulate(
     preset: str = typer.Option("quick", help="Simulation preset: 'quick' (4 short trials, CI/demo) or 'paper' "
                                              "(33 trials, 57,641 frames)."),
-    out: Path = typer.Option(Path("data"), help="Parent folder; the dataset goes to OUT/<preset>/."),
+    out: Path = typer.Option(wd("data"), help="Parent folder; the dataset goes to OUT/<preset>/."),
     seed: int = typer.Option(0, help="Base seed; each trial's seed derives from it, the environment and trial."),
     workers: Optional[int] = typer.Option(None, min=1, help="Parallel processes (default: all cores)."),
     env: Optional[list[str]] = typer.Option(None, "--env", help="Simulate in these floor plans instead of a preset: "

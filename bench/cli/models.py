@@ -8,13 +8,14 @@ from pathlib import Path
 import typer
 
 from bench.cli import app
+from bench.cli._paths import wd
 from bench.evaluate import DEFAULT_AUTHORS_FOLDER as DEFAULT_FIXTURES
 from bench.evaluate import authors_checkpoints as _authors_checkpoints
 
 
 @app.command()
 def train(
-    dataset: Path = typer.Option(Path("data/paper"), help="Dataset folder from `ragnnarok simulate` (uses its "
+    dataset: Path = typer.Option(wd("data/paper"), help="Dataset folder from `ragnnarok simulate` (uses its "
                                                           "'train' and 'val' splits: environment 2 only)."),
     out: Path = typer.Option(..., help="Output folder: model.pth (best validation loss), training_log.csv, "
                                       "train_config.yaml, summary.json."),
@@ -32,7 +33,7 @@ def train(
     graph_mode: str = typer.Option("knn", help="'knn' (nearest 32 within 10 m) or 'full' radius graph."),
     resume: bool = typer.Option(False, help="radcloud/radarhd: continue from OUT/train_state.pt (a killed run resumes "
                                             "after its last finished epoch)."),
-    cache_dir: Path = typer.Option(Path("cache"), help="radarhd: where rendered input frames are cached."),
+    cache_dir: Path = typer.Option(wd("cache"), help="radarhd: where rendered input frames are cached."),
 ) -> None:
     """Train a model on the training environment's train split, validating on its val split."""
     from ragnnarok.models.gnn_data import GraphSet, LabelAgreement, build_graphs
@@ -86,8 +87,8 @@ def train(
 
 @app.command("eval-gnn")
 def eval_gnn(
-    dataset: Path = typer.Option(Path("data/paper"), help="Dataset folder; its 'test' trials are used."),
-    out: Path = typer.Option(Path("results/gnn_checkpoints"), help="Output folder."),
+    dataset: Path = typer.Option(wd("data/paper"), help="Dataset folder; its 'test' trials are used."),
+    out: Path = typer.Option(wd("results/gnn_checkpoints"), help="Output folder."),
     authors_checkpoints: Path = typer.Option(DEFAULT_FIXTURES, help="Folder with the authors' checkpoints."),
 ) -> None:
     """Node-level precision/recall/F1 of our checkpoint and the authors' on the test environments,
@@ -119,7 +120,7 @@ def eval_gnn(
 
 
 @app.command("bench-latency")
-def bench_latency(out: Path = typer.Option(Path("results/table1_latency.md"), help="Markdown output.")) -> None:
+def bench_latency(out: Path = typer.Option(wd("results/table1_latency.md"), help="Markdown output.")) -> None:
     """Per-frame inference time of RaGNNarok and RadCloud (the paper's Table I), one and all threads."""
     from bench.latency import measure, report
     from ragnnarok.data.atomic import atomic_write_text

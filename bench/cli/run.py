@@ -10,6 +10,7 @@ from typing import Optional
 import typer
 
 from bench.cli import app
+from bench.cli._paths import wd
 from bench.evaluate import DEFAULT_AUTHORS_FOLDER
 from bench.executors import ExecutorKind
 
@@ -120,14 +121,42 @@ def reproduce(
     is almost instant; a killed run resumes). Wall times on a 2-core machine: README."""
     if quick == paper:
         raise typer.BadParameter("pass exactly one of --quick or --paper")
+    from bench.compare import committed_reference, compare_runs
     from bench.config import load_matrix
 
-    _run_matrix(load_matrix("quick" if quick else "paper"), executor, workers, None)
+    summary, _ = _run_matrix(load_matrix("quick" if quick else "paper"), executor, workers, None)
+    ref = committed_reference(summary.run_dir)
+    if ref is not None:  # a checkout: say whether this run reproduced the committed numbers
+        cmp = compare_runs(summary.run_dir, ref)
+        typer.echo(cmp.line() if cmp.same else f"{cmp.line()} (list them: ragnnarok compare {summary.run_dir})")
+
+
+@app.command()
+def compare(
+    run: Path = typer.Argument(..., help="A run folder (results/<run>/ of a bench run)."),
+    reference: Optional[Path] = typer.Option(None, help="The run to compare with (default: the committed "
+                                                        "results/<run name>/ of the checkout)."),
+    rtol: float = typer.Option(0.0, min=0, help="Relative tolerance (default: exact)."),
+    atol: float = typer.Option(0.0, min=0, help="Absolute tolerance (default: exact)."),
+    limit: int = typer.Option(30, min=0, help="List at most this many differences of each kind."),
+) -> None:
+    """Print every non-timing value that differs between a run and a reference run (or that they
+    match); exit 1 when any differs."""
+    from bench.compare import committed_reference, compare_runs
+
+    ref = reference if reference is not None else committed_reference(run)
+    if ref is None:
+        raise typer.BadParameter(f"no committed reference for {run.name!r}; pass --reference", param_hint="--reference")
+    cmp = compare_runs(run, ref, rtol, atol)
+    for line in cmp.lines(limit):
+        typer.echo(line)
+    if not cmp.same:
+        raise typer.Exit(1)
 
 
 @app.command("build-maps")
 def build_maps(
-    out: Path = typer.Option(Path("maps"), help="Folder for <env>.yaml + <env>.pgm (ROS map_server)."),
+    out: Path = typer.Option(wd("maps"), help="Folder for <env>.yaml + <env>.pgm (ROS map_server)."),
     seed: int = typer.Option(0, help="Base seed of the mapping trials."),
     force: bool = typer.Option(False, help="Rebuild maps that exist."),
     env: Optional[list[str]] = typer.Option(None, "--env", help="Floor plans to map (YAML files, globs or built-in "
@@ -137,7 +166,8 @@ def build_maps(
     each scored against the map of the same scans at the true poses."""
     import json
 
-    from bench.maps import build_reference_maps, map_quality
+    from bench.maps import build_reference_maps
+    from bench.reference_map import map_quality
     from ragnnarok.sim.dataset import resolve_environments
 
     files = resolve_environments(list(env)) if env else None
@@ -154,14 +184,14 @@ def build_maps(
 
 @app.command("eval-pointclouds")
 def eval_pointclouds(
-    dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder (its 'val' trials are 'seen', "
+    dataset: Path = typer.Option(wd("data/quick"), help="Dataset folder (its 'val' trials are 'seen', "
                                                           "its 'test' trials 'unseen')."),
-    out: Path = typer.Option(Path("results/table2_quick"), help="Output folder for table2.{md,csv,tex,json}."),
+    out: Path = typer.Option(wd("results/table2_quick"), help="Output folder for table2.{md,csv,tex,json}."),
     frontends: str = typer.Option(FRONTENDS, help="Comma-separated registered front ends (see `ragnnarok frontends`)."),
     authors_checkpoints: Path = typer.Option(DEFAULT_AUTHORS_FOLDER, help="Folder with the authors' checkpoints; "
                                              "each found adds a 'ragnnarok' row with it. Missing: skipped."),
-    cache_dir: Path = typer.Option(Path("cache"), help="The benchmark cache folder."),
-    maps_dir: Path = typer.Option(Path("maps"), help="Reference maps folder (built on demand)."),
+    cache_dir: Path = typer.Option(wd("cache"), help="The benchmark cache folder."),
+    maps_dir: Path = typer.Option(wd("maps"), help="Reference maps folder (built on demand)."),
     workers: Optional[int] = typer.Option(None, min=1, help="Parallel processes (default: all cores)."),
 ) -> None:
     """Point-cloud quality per front end, seen vs unseen environments (the paper's Table II).
@@ -176,12 +206,12 @@ def eval_pointclouds(
 
 @app.command("eval-trajectories")
 def eval_trajectories(
-    dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder ('val' = seen, 'test' = unseen)."),
-    out: Path = typer.Option(Path("results/table3_quick"), help="Output folder."),
+    dataset: Path = typer.Option(wd("data/quick"), help="Dataset folder ('val' = seen, 'test' = unseen)."),
+    out: Path = typer.Option(wd("results/table3_quick"), help="Output folder."),
     frontends: str = typer.Option(FRONTENDS, help="Comma-separated registered front ends."),
     icp: str = typer.Option("p2p", help="Comma-separated ICP engines for the EKF: p2p, kiss, open3d."),
-    maps_dir: Path = typer.Option(Path("maps"), "--maps-dir", "--maps", help="Reference maps folder (built on demand)."),
-    cache_dir: Path = typer.Option(Path("cache"), help="The benchmark cache folder."),
+    maps_dir: Path = typer.Option(wd("maps"), "--maps-dir", "--maps", help="Reference maps folder (built on demand)."),
+    cache_dir: Path = typer.Option(wd("cache"), help="The benchmark cache folder."),
     authors_checkpoints: Path = typer.Option(DEFAULT_AUTHORS_FOLDER, help="Adds a RaGNNarok row per authors' checkpoint."),
     workers: Optional[int] = typer.Option(None, min=1, help="Parallel processes (default: all cores)."),
 ) -> None:
@@ -202,11 +232,11 @@ def eval_trajectories(
 
 @app.command("eval-maps")
 def eval_maps(
-    dataset: Path = typer.Option(Path("data/quick"), help="Dataset folder."),
+    dataset: Path = typer.Option(wd("data/quick"), help="Dataset folder."),
     sequence: Optional[str] = typer.Option(None, help="Trial name (default: the first test trial)."),
-    out: Path = typer.Option(Path("results/maps_quick"), help="Output folder."),
+    out: Path = typer.Option(wd("results/maps_quick"), help="Output folder."),
     frontends: str = typer.Option("lidar,naive,ragnnarok", help="Comma-separated front ends."),
-    maps_dir: Path = typer.Option(Path("maps"), "--maps-dir", "--maps", help="Reference maps folder."),
+    maps_dir: Path = typer.Option(wd("maps"), "--maps-dir", "--maps", help="Reference maps folder."),
 ) -> None:
     """Maps from each front end's clouds (EKF poses and radar SLAM) vs the lidar reference (Figure 7)."""
     from bench.maps_eval import evaluate_maps
@@ -221,7 +251,7 @@ def eval_maps(
 @app.command()
 def slam(
     log: Path = typer.Argument(..., help="A CARMEN log (scans, odometry, corrected poses as reference)."),
-    out: Path = typer.Option(Path("results/real_lidar"), help="Output folder."),
+    out: Path = typer.Option(wd("results/real_lidar"), help="Output folder."),
     mode: SlamMode = typer.Option(SlamMode.ISAM2, help="'isam2' (incremental) or 'batch' (Levenberg-Marquardt)."),
     robust: Robust = typer.Option(Robust.HUBER, help="'huber', 'cauchy' or 'none'."),
     drift: bool = typer.Option(True, help="Add seeded odometry drift (2 % scale, 0.01 rad/m): the fixtures' "
@@ -241,7 +271,7 @@ def slam(
 @app.command("localize-log")
 def localize_log(
     log: Path = typer.Argument(..., help="A CARMEN log."),
-    out: Path = typer.Option(Path("results/real_lidar"), help="Output folder."),
+    out: Path = typer.Option(wd("results/real_lidar"), help="Output folder."),
     icp: Engine = typer.Option(Engine.P2P, help="ICP engine: " + ", ".join(e.value for e in Engine) + "."),
     nn: str = typer.Option("kdtree", help="p2p nearest neighbours: 'grid' (precomputed field) or 'kdtree'."),
     drift: bool = typer.Option(True, help="Predict with drifted odometry (see `slam`)."),
@@ -273,7 +303,7 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
 
 
 @app.command("cache-verify")
-def cache_verify(cache_dir: Path = typer.Option(Path("cache"), help="The cache folder to check."),
+def cache_verify(cache_dir: Path = typer.Option(wd("cache"), help="The cache folder to check."),
                  quarantine: bool = typer.Option(False, help="Move every bad entry to <cache>/quarantine/.")) -> None:
     """Check every entry of a cache against its payload digest; list the bad ones (exit 1 if any)."""
     from bench.cache import Cache, verify_entry
@@ -310,8 +340,8 @@ def export(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.
 
 
 @app.command("cache-gc")
-def cache_gc(cache_dir: Path = typer.Option(Path("cache"), help="The cache folder."),
-             results_dir: list[Path] = typer.Option([Path("results")], "--results-dir",
+def cache_gc(cache_dir: Path = typer.Option(wd("cache"), help="The cache folder."),
+             results_dir: list[Path] = typer.Option(wd("results", many=True), "--results-dir",
                                                     help="Results folders whose runs' cells are kept (repeatable)."),
              dry_run: bool = typer.Option(False, "--dry-run", help="Say what would go, remove nothing.")) -> None:
     """Remove the cache's cell and front-end entries that no run in the results folders uses, with sizes."""

@@ -1,0 +1,110 @@
+"""A run in a checkout leaves the committed reference alone, and says whether it reproduced it.
+
+The committed results (``results/<run>/``) and maps (``maps/``) are the reference; runs write to
+the working folder (``work/`` in a checkout, ``--workdir`` / ``RAGNNAROK_HOME`` elsewhere), seed
+their reference maps from the committed ones where those are the same computation, and
+``ragnnarok compare`` lists the non-timing values that differ from the reference.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from bench.cli import app
+from bench.compare import compare_runs, read_non_timing
+from bench.config import PROJECT_ROOT, load_matrix
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_shipped_matrices_write_outside_the_committed_reference(monkeypatch):
+    monkeypatch.delenv("RAGNNAROK_HOME", raising=False)
+    cfg = load_matrix("quick")
+    for field, committed in (("results_dir", "results"), ("maps_dir", "maps"), ("cache_dir", "cache"),
+                             ("data_root", "data")):
+        p = Path(getattr(cfg, field)).resolve()
+        assert p != (PROJECT_ROOT / committed).resolve() and (PROJECT_ROOT / "work").resolve() in p.parents, (field, p)
+    ignored = subprocess.run(["git", "check-ignore", "-q", "work/results/quick/report.md"], cwd=ROOT)
+    assert ignored.returncode == 0, "work/ must be git-ignored"
+
+
+def test_command_defaults_follow_the_workdir(tmp_path, monkeypatch):
+    monkeypatch.setenv("RAGNNAROK_HOME", str(tmp_path))  # --workdir sets it for the process: restored after
+    r = CliRunner().invoke(app, ["--workdir", str(tmp_path / "w"), "cache-verify"])
+    assert r.exit_code == 0, r.output
+    assert str(tmp_path / "w" / "cache") in r.output
+
+
+@pytest.fixture()
+def two_copies(tmp_path):
+    """Two copies of the committed quick run (a real run's files)."""
+    src = ROOT / "results" / "quick"
+    out = []
+    for name in ("a", "b"):
+        d = tmp_path / name / "quick"
+        d.mkdir(parents=True)
+        for f in ("metrics.csv", "cells.csv"):
+            shutil.copy(src / f, d / f)
+        out.append(d)
+    return out
+
+
+def test_compare_equal_runs(two_copies):
+    a, b = two_copies
+    cmp = compare_runs(a, b)
+    assert cmp.same and cmp.compared == len(read_non_timing(b)) > 1000
+    r = CliRunner().invoke(app, ["compare", str(a), "--reference", str(b)])
+    assert r.exit_code == 0 and "all" in r.output and "equal" in r.output, r.output
+
+
+def test_compare_names_each_changed_value_and_ignores_timing(two_copies):
+    a, b = two_copies
+    m = pd.read_csv(a / "metrics.csv")
+    value = m.index[m.metric == "ate_aligned_mean"][0]
+    timing = m.index[m.metric.str.contains("latency|_ms_per_frame$|_s$")][0]
+    m.loc[value, "value"] += 1e-9  # a last-digit change is a change
+    m.loc[timing, "value"] *= 3  # compute time: never compared
+    m.to_csv(a / "metrics.csv", index=False)
+    c = pd.read_csv(a / "cells.csv")
+    c.loc[0, "status"] = "failed"
+    c.to_csv(a / "cells.csv", index=False)
+    cmp = compare_runs(a, b)
+    assert not cmp.same
+    assert list(zip(cmp.differ.cell_id, cmp.differ.metric)) == [(m.cell_id[value], "ate_aligned_mean")]
+    assert list(cmp.status.cell_id) == [c.cell_id[0]]
+    assert compare_runs(a, b, atol=1e-6).differ.empty  # within a stated tolerance
+    r = CliRunner().invoke(app, ["compare", str(a), "--reference", str(b)])
+    assert r.exit_code == 1
+    assert f"{m.cell_id[value]} ate_aligned_mean" in r.output and m.metric[timing] not in r.output
+
+
+def test_compare_refuses_a_folder_without_a_run(tmp_path, two_copies):
+    r = CliRunner().invoke(app, ["compare", str(tmp_path), "--reference", str(two_copies[1])])
+    assert r.exit_code == 1 and "not a run folder" in r.output
+
+
+def test_committed_maps_seed_the_workdir_without_a_rebuild(tmp_path, monkeypatch):
+    """The committed built-in maps carry the current key (else every fresh clone's main job would
+    rebuild them), and a run's maps folder gets byte-identical copies without building any."""
+    import bench.maps as maps
+    from bench.reference_map import map_key
+
+    env = "env1_office"
+    assert maps.reference_seed(env, map_key(env, 0, 0.05, "slam")) is not None, \
+        "maps/env1_office.json's key is stale: rebuild the committed maps (ragnnarok build-maps --out maps)"
+
+    def no_build(*a, **k):
+        raise AssertionError("built a map that the committed one provides")
+
+    monkeypatch.setattr(maps, "_build_one", no_build)
+    got = maps.build_reference_maps(tmp_path / "maps", envs=(env,))
+    for ext in (".yaml", ".pgm", ".json"):
+        assert got[env].with_suffix(ext).read_bytes() == (ROOT / "maps" / f"{env}{ext}").read_bytes()
+    assert json.loads(got[env].with_suffix(".json").read_text())["key"] == map_key(env, 0, 0.05, "slam")
