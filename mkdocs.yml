@@ -42,6 +42,7 @@ nav:
       - Data model and frames: data-model.md
       - The simulator: simulator.md
       - Your own floor plans: custom-environments.md
+      - Real radar without truth: real-radar.md
       - Reliability: reliability.md
   - Components:
       - Front ends: frontends.md
@@ -69,6 +70,7 @@ nav:
       - decisions/0011-procedural-floor-plans.md
       - decisions/0012-reference-maps-use-the-real-log-slam.md
       - decisions/0013-runs-write-to-a-workdir.md
+      - decisions/0014-label-free-metrics.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

@@ -19,10 +19,10 @@ import itertools
 from enum import Enum
 from importlib import resources
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import Field, ValidationError, model_validator
+from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
 from localizers.protocols import ProtocolConfig, TrackingProtocol
 from ragnnarok.data.rosbag import BagTopics
@@ -93,12 +93,29 @@ Name = Field(pattern=NAME_PATTERN, max_length=100)
 
 
 class DatasetKind(str, Enum):
+    """The built-in dataset kinds. A matrix's ``kind`` is one of these or the name of a dataset reader
+    registered by an installed package (``ragnnarok.datasets`` entry points)."""
+
     PRESET = "preset"  # a simulator preset, simulated into data_root/<preset>
     NATIVE = "native"  # a folder of native .rseq sequences
     CPSL = "cpsl"  # the authors' per-frame layout: a trial folder or a folder of trial folders
     CARMEN = "carmen"  # a CARMEN laser log (.log / .log.gz)
     ROSBAG = "rosbag"  # a ROS 1 or ROS 2 bag
     SIMULATE = "simulate"  # simulator trials in any floor plans (files or built-in names), data_root/<name>
+
+
+#: The kinds that simulate (every other kind names a dataset reader).
+SIMULATED_KINDS = ("preset", "simulate")
+
+
+def _dataset_kind(v: Any) -> str:
+    from ragnnarok.data.readers import available_readers
+
+    v = getattr(v, "value", v)
+    allowed = [*SIMULATED_KINDS, *available_readers()]
+    if not isinstance(v, str) or v not in allowed:
+        raise ValueError(f"unknown dataset kind {v!r}; allowed: {allowed}")
+    return v
 
 
 class OdometryDrift(StrictConfig):
@@ -120,7 +137,7 @@ class DatasetConfig(StrictConfig):
     """
 
     name: str = Name
-    kind: choice(DatasetKind)
+    kind: Annotated[str, BeforeValidator(_dataset_kind)]
     preset: str | None = None
     path: str | None = None
     seed: int = Field(0, ge=0, le=MAX_SEED)
@@ -161,19 +178,24 @@ class DatasetConfig(StrictConfig):
             if self.split not in self.groups:
                 raise ValueError(f"split: {self.split!r} has no report group in groups {self.groups}")
         elif self.environments is not None:
-            raise ValueError(f"environments: for kind 'simulate', not {self.kind.value!r}")
+            raise ValueError(f"environments: for kind 'simulate', not {self.kind!r}")
         if self.kind == DatasetKind.PRESET:
             if self.preset not in PRESETS:
                 raise ValueError(f"preset: {self.preset!r} is not a preset; allowed: {list(PRESETS)}")
         elif not self.path and self.kind != DatasetKind.SIMULATE:
-            raise ValueError(f"path: required for kind {self.kind.value!r}")
-        if self.topics is not None and self.kind != DatasetKind.ROSBAG:
-            raise ValueError(f"topics: a topic mapping is for kind 'rosbag', not {self.kind.value!r}")
-        if self.repair and self.kind.value in ("native", "rosbag", "preset", "simulate"):
-            from ragnnarok.data.loaders import NO_REPAIR
+            raise ValueError(f"path: required for kind {self.kind!r}")
+        if self.kind in SIMULATED_KINDS:
+            if self.repair:
+                raise ValueError(f"repair: not available for kind {self.kind!r}: simulated data has nothing to repair")
+            return self
+        from ragnnarok.data.readers import get_reader
 
-            raise ValueError(f"repair: not available for kind {self.kind.value!r}: "
-                             f"{NO_REPAIR.get(self.kind.value, 'simulated data has nothing to repair')}")
+        spec = get_reader(self.kind)
+        for key, given in (("topics", self.topics), ("calibration", self.calibration)):
+            if given is not None and key not in spec.options:
+                raise ValueError(f"{key}: not an option of the {self.kind!r} reader (its options: {list(spec.options)})")
+        if self.repair and spec.no_repair:
+            raise ValueError(f"repair: not available for kind {self.kind!r}: {spec.no_repair}")
         return self
 
 

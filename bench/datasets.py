@@ -105,7 +105,10 @@ def _convert(ds: DatasetConfig, cache: Cache) -> Path:
     if not src.exists():
         raise DataError("dataset path not found", source=src)
     calib = file_digest(ds.calibration) if ds.calibration else None
-    key = key_of("dataset", code_digest("ragnnarok.data.loaders", "ragnnarok.odometry", store), ds.kind.value,
+    from ragnnarok.data.readers import get_reader
+
+    spec = get_reader(ds.kind)
+    key = key_of("dataset", code_digest("ragnnarok.data.loaders", "ragnnarok.odometry", store, spec.read), ds.kind,
                  file_digest(src, cache.root), calib, ds.odometry_drift, ds.repair, ds.topics)
     folder = cache.root / "datasets" / f"{ds.name}-{key[:16]}"
     done = folder / "complete.json"
@@ -138,15 +141,11 @@ def _converted_problem(folder: Path, done: Path) -> str | None:
 
 def _convert_locked(ds: DatasetConfig, src: Path, key: str, folder: Path, done: Path) -> Path:
     from ragnnarok.data.loaders import load_any
+    from ragnnarok.data.readers import get_reader
 
-    if ds.kind == DatasetKind.CPSL and not (src / "radar_combined").is_dir():
-        sources = sorted(p for p in src.iterdir() if (p / "radar_combined").is_dir())
-        if not sources:
-            raise DataError("neither a trial in the authors' layout nor a folder of such trials", source=src)
-    else:
-        sources = [src]
+    sources = get_reader(ds.kind).recordings(src)
     for s in sources:
-        seq = load_any(s, calibration=ds.calibration, repair=ds.repair, topics=ds.topics)
+        seq = load_any(s, calibration=ds.calibration, repair=ds.repair, topics=ds.topics, kind=ds.kind)
         if ds.odometry_drift is not None:
             seq = _with_drift(seq, ds)
         store.save(seq, folder / f"{seq.meta.name}{store.SUFFIX}")

@@ -82,9 +82,13 @@ def _sequence_names(ds: DatasetConfig) -> list[str] | None:
         from ragnnarok.data import store
 
         return [p.stem] if store.is_sequence_dir(p) else [q.stem for q in sorted(p.glob(f"*{store.SUFFIX}"))]
-    if ds.kind == DatasetKind.CPSL and not (p / "radar_combined").is_dir():
-        return [q.name for q in sorted(p.iterdir()) if (q / "radar_combined").is_dir()]
-    return [p.name.split(".")[0]]
+    from ragnnarok.data.errors import DataError
+    from ragnnarok.data.readers import get_reader
+
+    try:
+        return [q.name.split(".")[0] for q in get_reader(ds.kind).recordings(p)]
+    except DataError:  # nothing readable there: the run will say so
+        return []
 
 
 def check_matrix(cfg: MatrixConfig) -> PlanCheck:

@@ -1,7 +1,7 @@
 # Real data in ../shared/fixtures: the five Radish CARMEN laser logs (lidar front end; each scan's
 # odometry, the pose its FLASER line carries, is already corrected, so seeded drift is re-integrated
 # and reported) and the real TI radar bag
-# (radar only, no ground truth: point counts and front-end latency only). Robustness (issue 13): every
+# (radar + IMU, no wheels, no ground truth: label-free metrics, radar-inertial odometry). Robustness (issue 13): every
 # log with three drift seeds at the base drift (2 % scale, 0.01 rad/m) and at twice that; EKF + ICP in
 # the corrected-pose map on the base drift, seed 0. The SLAM parameters were chosen on the Intel log only
 # (the development log); the other four are held out.
@@ -9,12 +9,14 @@ name: real
 description: >-
   Real laser logs (Radish, corrected poses as reference): GTSAM pose-graph SLAM from drifted odometry
   (three seeds x two drift strengths per log), EKF + ICP in the map built from the corrected poses, and
-  the drifted odometry itself; the real TI mmWave ROS bag through the naive radar front end.
+  the drifted odometry itself; the real TI mmWave ROS bag (radar + IMU, no ground truth) through
+  the naive and RaGNNarok front ends (motion from Doppler + gyro) and radar-inertial odometry, scored
+  with the label-free metrics.
 seed: 0
 datasets:
   - {name: intel_s0, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
   - {name: intel_s1, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
@@ -32,7 +34,7 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
   - {name: aces_s0, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
   - {name: aces_s1, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
@@ -50,7 +52,7 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
   - {name: csail_s0, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
   - {name: csail_s1, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
@@ -68,7 +70,7 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
   - {name: fhw_s0, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
   - {name: fhw_s1, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
@@ -86,7 +88,7 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
   - {name: freiburg079_s0, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
   - {name: freiburg079_s1, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
@@ -104,10 +106,13 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
   - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
      calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
-     frontends: [naive], backends: [], optional: true}
+     frontends: [naive, "ragnnarok[radar_doppler_imu]"], backends: ["rio[radar_imu]"], optional: true}
 frontends:
   - name: lidar
   - name: naive
+  - name: ragnnarok     # the platform's motion from the radar's Doppler and the gyro: the bag has no wheels
+    label: ragnnarok[radar_doppler_imu]
+    params: {motion_source: radar_doppler_imu}
 backends:
   - kind: slam
     params: {mode: isam2, robust: huber}
@@ -118,3 +123,5 @@ backends:
   - kind: dead_reckoning
     label: drifted_odometry
     params: {source: odom_pose}
+  - kind: rio           # radar-inertial odometry: Doppler speed + gyro, for the radar bag
+    params: {source: radar_imu}

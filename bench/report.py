@@ -33,6 +33,7 @@ from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
+from bench.metrics_section import registered_section
 from ragnnarok.eval.table2 import PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
 from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
@@ -48,6 +49,8 @@ def pointcloud_records(records: list[CellRecord], cache: Cache) -> list[PointClo
         if not r.ok or r.backend != POINTCLOUD:
             continue
         a = cache.get_arrays("cells", r.key)
+        if "chamfer" not in a:  # a recording without lidar: label-free metrics only
+            continue
         counts = DetectionCounts(**r.detection_counts) if r.detection_counts else None
         out.append(PointCloudRecord(r.frontend, r.sequence, r.group, r.environment,
                                     FrameMetrics(a["n_points"], a["chamfer"], a["hausdorff"], a.get("evaluated")), counts,
@@ -65,6 +68,8 @@ def trajectory_records(records: list[CellRecord], cache: Cache) -> list[Trajecto
         if not spec.trajectory:
             continue
         a = cache.get_arrays("cells", r.key)
+        if "ate_tr" not in a:  # no ground truth: label-free metrics only
+            continue
         out.append(TrajectoryRecord(r.frontend, r.backend, r.sequence, r.environment, r.group,
                                     PerFrameErrors(*(a[f] for f in PerFrameErrors.FIELDS)), a["poses"],
                                     a["lost"], {**r.metrics, **r.diagnostics}, spec.localizer))
@@ -108,7 +113,7 @@ def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg:
     from bench.maps_eval import map_panels_figure
     from localizers.tools.map_server import save_map
 
-    rows = [r for r in recs if r.ok and r.backend != POINTCLOUD and _spec(r).builds_map]
+    rows = [r for r in recs if r.ok and r.backend != POINTCLOUD and _spec(r).builds_map and "map_f1" in r.metrics]
     if not rows:
         return []
     df = map_rows(rows)
@@ -502,7 +507,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
         groups = {}
         for r in mine:
             groups.setdefault(r.group, set()).add(r.environment)
-        lines += [f"## Dataset `{ds.name}` ({ds.kind.value}{': ' + ds.preset if ds.preset else ''}"
+        lines += [f"## Dataset `{ds.name}` ({ds.kind}{': ' + ds.preset if ds.preset else ''}"
                   f"{': ' + _rel(ds.path) if ds.path else ''})", "",
                   "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} "
                                                    f"({sum(r.group == g for r in mine)} sequences)"
@@ -553,6 +558,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
             if cfg.figures:
                 lines += [f"![ATE histogram]({ds.name}/ate_histogram.png) ([svg]({ds.name}/ate_histogram.svg))", "",
                           f"![trajectories]({ds.name}/trajectories.png) ([svg]({ds.name}/trajectories.svg))", ""]
+        lines += registered_section(recs, out, ds.name, cache, cfg.figures)
         if not win.empty:
             from bench.table3 import per_sequence
 

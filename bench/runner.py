@@ -38,6 +38,7 @@ from bench.records import ODOMETRY, POINTCLOUD, CellRecord
 from ragnnarok.codehash import code_digest
 from ragnnarok.config import selected_code
 from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text
+from ragnnarok.metrics import MetricKind, available_metrics, metric_code_roots
 
 log = logging.getLogger(__name__)
 
@@ -104,6 +105,11 @@ def first_line(e: BaseException) -> str:
     text = str(e).strip().splitlines()
     line = f"{type(e).__name__}: {text[0] if text else ''}"
     return line if len(line) <= 300 else line[:299] + "…"
+
+
+def label_free(kind: MetricKind) -> bool:
+    """Whether a registered metric of ``kind`` needs no ground truth (so a cell runs without it)."""
+    return any(not s.needs_truth for s in available_metrics(kind).values())
 
 
 def _map_digest(maps_dir: str, env: str) -> str:
@@ -233,7 +239,8 @@ class Runner:
     @staticmethod
     def backend_roots(be: ResolvedBackend) -> list:
         """Where the code that computes and scores a back end's cell starts (its imports follow)."""
-        roots = [be.spec.cls, "bench.scoring", "localizers.tools.map_server", *selected_code(be.config)]
+        roots = [be.spec.cls, "bench.scoring", "localizers.tools.map_server", *selected_code(be.config),
+                 *metric_code_roots()]
         if be.spec.localizer and be.protocol.kind != "tracking":
             roots.append("localizers.protocols")
         return roots
@@ -288,7 +295,7 @@ class Runner:
                     map_digest[env] = _map_digest(cfg.maps_dir, env)
         fe_code = {fe.label: self.frontend_code(fe) for fe in fes if fe.label in artifacts}
         be_code = {be.label: self.backend_code(be) for be in bes}
-        pc_code = code_digest("bench.scoring", "ragnnarok.eval.pointcloud")
+        pc_code = code_digest("bench.scoring", "ragnnarok.eval.pointcloud", *metric_code_roots())
         tasks, cached = [], []
         by_ds = {d.name: d for d in cfg.datasets}
         for ref in refs:
@@ -343,9 +350,12 @@ class Runner:
         """Why a cell cannot be computed on this sequence (decided before running), or None."""
         be = cell.backend
         if be is None:
-            return None if task.seq.has_lidar else "no lidar scans to score the clouds against"
-        if be.spec.trajectory and not task.seq.has_ground_truth:
-            return "no ground truth to score a trajectory against"
+            return None if task.seq.has_lidar or label_free(MetricKind.POINTCLOUD) else \
+                "no lidar scans to score the clouds against, and no label-free metric applies"
+        if be.spec.trajectory and not task.seq.has_ground_truth and (be.spec.localizer or not label_free(
+                MetricKind.TRAJECTORY)):
+            return "no ground truth to start a localizer at and score it against" if be.spec.localizer else \
+                "no ground truth to score a trajectory against, and no label-free metric applies"
         return None
 
     def _add_task(self, tasks: list[Task], cached: list[CellRecord], task: Task) -> None:

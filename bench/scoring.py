@@ -25,19 +25,29 @@ class NotApplicable(Exception):
 
 
 def pointcloud_cell(run: FrontEndRun, seq: Sequence) -> tuple[CellResult, dict[str, np.ndarray]]:
+    """Table II against the lidar where there is one, and every registered point-cloud metric (only
+    the label-free ones on a recording without lidar)."""
     from ragnnarok.eval.pointcloud import detection_counts, frame_metrics, summarise
+    from ragnnarok.metrics import MetricKind, PointCloudInputs, compute_metrics
 
-    if seq.lidar.values.shape[0] == 0:
-        raise NotApplicable("no lidar scans to score the clouds against")
+    has_truth = seq.lidar.values.shape[0] > 0
+    extra = compute_metrics(MetricKind.POINTCLOUD, PointCloudInputs(run, seq), has_truth)
+    lat = np.asarray(run.latency_s)
+    timing = {"latency_median_ms": 1e3 * float(np.median(lat)) if len(lat) else float("nan"),
+              "latency_p90_ms": 1e3 * float(np.percentile(lat, 90)) if len(lat) else float("nan")}
+    if not has_truth:
+        if not extra:
+            raise NotApplicable("no lidar scans to score the clouds against, and no label-free metric applies")
+        n = np.diff(run.clouds.offsets)
+        ev = np.ones(len(n), bool) if run.evaluated is None else np.asarray(run.evaluated, bool)
+        return CellResult(metrics={**extra, **timing}), {"n_points": n, "evaluated": ev}
     fm = frame_metrics(run, seq)
     dc = detection_counts(run, seq)
-    metrics = summarise([fm])
-    lat = np.asarray(run.latency_s)
-    metrics["latency_median_ms"] = 1e3 * float(np.median(lat)) if len(lat) else float("nan")
-    metrics["latency_p90_ms"] = 1e3 * float(np.percentile(lat, 90)) if len(lat) else float("nan")
+    metrics = {**summarise([fm]), **timing}
     counts = dict(dc.__dict__) if dc is not None else None
     if dc is not None:
         metrics.update(dc.summary())
+    metrics.update(extra)
     arrays = {"n_points": fm.n_points, "chamfer": fm.chamfer, "hausdorff": fm.hausdorff, "evaluated": fm.mask()}
     return CellResult(metrics={k: float(v) for k, v in metrics.items()}, detection_counts=counts), arrays
 
@@ -59,12 +69,17 @@ def _trajectory(poses: np.ndarray, seq: Sequence) -> tuple[dict[str, float], dic
     return m, arrays
 
 
+def _registered_trajectory(poses: np.ndarray, seq: Sequence) -> dict[str, float]:
+    from ragnnarok.metrics import MetricKind, TrajectoryInputs, compute_metrics
+
+    return compute_metrics(MetricKind.TRAJECTORY, TrajectoryInputs(poses, seq.pose_gt, np.asarray(seq.t, float), seq),
+                           seq.pose_gt is not None)
+
+
 def backend_cell(be: Any, seq: Sequence, clouds: Ragged | None, map_points_world: np.ndarray | None,
                  ref_map: OccupancyMap | None, map_tolerance_m: float) -> tuple[CellResult, dict[str, np.ndarray]]:
     """Run the resolved back end ``be`` (:class:`bench.config.ResolvedBackend`) and score it."""
     spec = be.spec
-    if spec.trajectory and seq.pose_gt is None:
-        raise NotApplicable("no ground truth to score a trajectory against")
     if spec.needs_map and map_points_world is None:
         raise NotApplicable("no prior map for this sequence")
     backend = spec.build(be.config)
@@ -89,9 +104,11 @@ def backend_cell(be: Any, seq: Sequence, clouds: Ragged | None, map_points_world
             raise ValueError(f"back end {be.name!r} returned poses of shape "
                              f"{None if res.poses is None else np.asarray(res.poses).shape}, "
                              f"expected ({seq.n_frames}, 3)")
-        m, a = _trajectory(np.asarray(res.poses, float), seq)
-        metrics.update(m)
-        arrays.update(a)
+        metrics.update(_registered_trajectory(np.asarray(res.poses, float), seq))
+        if seq.pose_gt is not None:
+            m, a = _trajectory(np.asarray(res.poses, float), seq)
+            metrics.update(m)
+            arrays.update(a)
         arrays["poses"] = np.asarray(res.poses, float)
         lost = np.zeros(seq.n_frames, bool) if res.lost is None else np.asarray(res.lost, bool)
         arrays["lost"] = lost
@@ -99,9 +116,14 @@ def backend_cell(be: Any, seq: Sequence, clouds: Ragged | None, map_points_world
     if spec.builds_map:
         if res.map is None:
             raise ValueError(f"back end {be.name!r} promises a map (builds_map) and returned none")
-        if ref_map is None:
+        from ragnnarok.metrics import MapInputs, MetricKind, compute_metrics
+
+        extra = compute_metrics(MetricKind.MAP, MapInputs(res.map, ref_map, seq), ref_map is not None)
+        if ref_map is None and not extra:
             raise NotApplicable("no reference map to compare the built map with")
-        c = compare_maps(res.map, ref_map, map_tolerance_m)
-        metrics.update({f"map_{k}": float(v) for k, v in c.items()})
+        if ref_map is not None:
+            c = compare_maps(res.map, ref_map, map_tolerance_m)
+            metrics.update({f"map_{k}": float(v) for k, v in c.items()})
+        metrics.update(extra)
         arrays.update(_map_arrays(res.map))
     return CellResult(metrics=metrics, diagnostics=res.diagnostics), arrays

@@ -79,7 +79,7 @@ def test_shipped_matrices_load_and_expand(name):
     fes, bes = resolve(cfg)
     assert fes and cfg.datasets
     if name == "real":
-        assert {d.kind.value for d in cfg.datasets} == {"carmen", "rosbag"}
+        assert {d.kind for d in cfg.datasets} == {"carmen", "rosbag"}
         assert next(b for b in bes if b.name == "ekf").config.motion_model == "odometry_increment"
 
 
@@ -426,7 +426,7 @@ def test_a_bad_dataset_or_checkpoint_fails_its_cells_and_the_rest_runs(tiny_data
     assert "broken.pth" in report and "unreadable" in report and "nope.pth" in report
 
 
-def test_a_recording_without_odometry_lidar_or_truth_gets_not_applicable_cells(tmp_path):
+def test_a_recording_without_odometry_lidar_or_truth_gets_label_free_or_not_applicable_cells(tmp_path):
     from conftest import fixture_path
 
     bag = fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
@@ -437,12 +437,15 @@ def test_a_recording_without_odometry_lidar_or_truth_gets_not_applicable_cells(t
            "frontends": [{"name": "naive"}, {"name": "ragnnarok"}],
            "backends": [{"kind": "ekf"}, {"kind": "dead_reckoning"}, {"kind": "slam"}]}
     s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
-    assert s.failed == 0 and s.computed == 0
+    assert s.failed == 0 and s.computed == 1
     cells = load_cells(tmp_path / "results" / "bag").set_index("cell_id")
-    assert (cells.status == "not_applicable").all()
-    assert "no lidar scans" in cells.loc["ti/ti_mmwave_rospkg_demo/naive/pointcloud", "error"]
+    ok = cells[cells.status == "ok"]
+    assert list(ok.index) == ["ti/ti_mmwave_rospkg_demo/naive/pointcloud"]  # label-free metrics only
+    m = pd.read_csv(tmp_path / "results" / "bag" / "metrics.csv")
+    assert {"cloud.points_mean", "doppler.consistent_share_in"} <= set(m.metric) and "chamfer_mean" not in set(m.metric)
     assert "no ground truth" in cells.loc["ti/ti_mmwave_rospkg_demo/naive/ekf[p2p]", "error"]
-    assert "no ground truth" in cells.loc["ti/ti_mmwave_rospkg_demo/odometry/dead_reckoning", "error"]
+    assert "wheel odometry" in cells.loc["ti/ti_mmwave_rospkg_demo/odometry/dead_reckoning", "error"]
+    assert "wheel odometry" in cells.loc["ti/ti_mmwave_rospkg_demo/ragnnarok/pointcloud", "error"]
     assert "Not applicable" in (tmp_path / "results" / "bag" / "report.md").read_text()
 
 

@@ -212,14 +212,15 @@ def test_matrix_entries_are_strict(tiny_dataset, tmp_path, backend, expected):
 LAYERS = {
     "ragnnarok": set(),  # the package's own __init__ (its version)
     "ragnnarok.config": set(), "ragnnarok.geometry": set(), "ragnnarok.codehash": set(), "ragnnarok.stats": set(),
-    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(),
-    "ragnnarok.data": {"ragnnarok.config", "ragnnarok.geometry"},
+    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(), "ragnnarok.hardware": set(),
+    "ragnnarok.data": {"ragnnarok.config", "ragnnarok.geometry", "ragnnarok.plugins"},
+    "ragnnarok.metrics": {"ragnnarok.plugins", "ragnnarok.ego_velocity"},  # the registry and label-free metrics
     "ragnnarok.odometry": {"ragnnarok.data", "ragnnarok.geometry"},
     "ragnnarok.sim": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.codehash"},
     "ragnnarok.adc": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
     "ragnnarok.pipeline": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry"},
     "ragnnarok.models": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
-                         "ragnnarok.pipeline", "ragnnarok.adc", "ragnnarok.codehash"},
+                         "ragnnarok.pipeline", "ragnnarok.adc", "ragnnarok.codehash", "ragnnarok.hardware"},
     "ragnnarok.frontends": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
                             "ragnnarok.pipeline", "ragnnarok.models", "ragnnarok.adc", "ragnnarok.plugins",
                             "ragnnarok.ego_velocity"},

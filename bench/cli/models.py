@@ -141,6 +141,17 @@ def frontends_cmd() -> None:
 
 
 
+@app.command("metrics")
+def metrics_cmd() -> None:
+    """List registered metrics (built-in and from installed packages' entry points): kind, whether
+    each needs ground truth, what it measures."""
+    from ragnnarok.metrics import available_metrics
+
+    for name, spec in available_metrics().items():
+        typer.echo(f"{name:<14} {spec.kind.value:<11} {'needs truth' if spec.needs_truth else 'label-free':<12} "
+                   f"{spec.source:<28} {spec.description}")
+
+
 @app.command("backends")
 def backends_cmd() -> None:
     """List registered back ends (built-in and from installed packages' entry points) and what each needs."""

@@ -1,10 +1,10 @@
 # The plugin demo's matrix: both plugins beside built-ins on the quick preset (relative paths resolve
 # against this file's folder).
 name: plugin_demo
-data_root: ../../data
-cache_dir: ../../cache
-maps_dir: ../../maps
-results_dir: ../../results
+data_root: ../../work/data
+cache_dir: ../../work/cache
+maps_dir: ../../work/maps
+results_dir: ../../work/results
 datasets:
   - {name: quick, kind: preset, preset: quick}
 frontends:

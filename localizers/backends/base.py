@@ -41,10 +41,15 @@ class BackEndInputs:
     map_points_world: NDArray[np.float64] | None = None
     T_world_start: NDArray[np.float64] | None = None
 
-    def start_pose(self) -> NDArray[np.float64]:
+    def start_pose(self, origin_without_truth: bool = False) -> NDArray[np.float64]:
+        """``T_world_start`` if given, else the first ground-truth pose; without either, the origin
+        where ``origin_without_truth`` (odometry of a recording without truth: its own start frame),
+        else a ``ValueError`` (a localizer must be told where it starts)."""
         if self.T_world_start is not None:
             return np.asarray(self.T_world_start, float)
         if self.seq.pose_gt is None:
+            if origin_without_truth:
+                return np.zeros(3)
             raise ValueError(f"{self.seq.meta.name}: no ground truth for the start pose; pass T_world_start")
         return np.asarray(self.seq.pose_gt[0], float)
 

@@ -33,9 +33,11 @@ class DeadReckoning:
         if self.cfg.source == "odom_pose":
             if seq.odom_pose is None:
                 raise MissingInput(f"{seq.meta.name}: dead_reckoning source 'odom_pose' needs odometry poses")
-            poses = anchor(seq.odom_pose, inputs.start_pose())
+            poses = anchor(seq.odom_pose, inputs.start_pose(origin_without_truth=True))
         else:
-            poses = dead_reckoning(seq, inputs.start_pose(), self.cfg.yaw_rate_source)
+            if seq.odom is None:
+                raise MissingInput(f"{seq.meta.name}: dead reckoning needs wheel odometry (v, omega); this source has none")
+            poses = dead_reckoning(seq, inputs.start_pose(origin_without_truth=True), self.cfg.yaw_rate_source)
         return BackEndResult("dead_reckoning", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool))
 
 

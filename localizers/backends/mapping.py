@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 from pydantic import Field
 
+from ragnnarok.data.errors import MissingInput
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
 from localizers.mapping.occupancy import MapperConfig, build_map
 
@@ -27,7 +28,7 @@ class GroundTruthMapping:
     def run(self, inputs: BackEndInputs) -> BackEndResult:
         seq = inputs.seq
         if seq.pose_gt is None:
-            raise ValueError(f"{seq.meta.name}: mapping at ground-truth poses needs ground truth")
+            raise MissingInput(f"{seq.meta.name}: mapping at ground-truth poses needs ground truth")
         if inputs.clouds is None:
             raise ValueError(f"{seq.meta.name}: mapping needs a front end's clouds")
         m = build_map(seq.pose_gt, [inputs.clouds[i] for i in range(seq.n_frames)], self.cfg.map)

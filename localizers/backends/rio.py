@@ -53,7 +53,7 @@ class RadarInertialOdometry:
             raise MissingInput(f"{seq.meta.name}: source 'radar_imu' needs IMU samples (or use source 'radar')")
         n = 4 if gyro else 5
         kf = ExtendedKalmanFilter(dim_x=n, dim_z=1 if gyro else 2)
-        start = inputs.start_pose() if (inputs.T_world_start is not None or seq.pose_gt is not None) else np.zeros(3)
+        start = inputs.start_pose(origin_without_truth=True)
         kf.x = np.r_[start, np.zeros(n - 3)]
         kf.P = np.diag([1e-6, 1e-6, 1e-6, 1.0] + ([1.0] if not gyro else []))
         gate = chi2.ppf(cfg.gate_probability, 1 if gyro else 2)

@@ -1,4 +1,5 @@
-"""Open any supported sequence source by looking at what the path is."""
+"""The built-in dataset readers (native store, authors' layout, ROS bags, CARMEN logs) and
+:func:`load_any`, which opens a recording through its reader (:mod:`ragnnarok.data.readers`)."""
 
 from __future__ import annotations
 
@@ -6,60 +7,85 @@ from pathlib import Path
 
 from ragnnarok.data import carmen, cpsl, rosbag, store
 from ragnnarok.data.errors import DataError
+from ragnnarok.data.readers import ReadOptions, available_readers, detect_reader, get_reader, register_reader
 from ragnnarok.data.sequence import Sequence
 
 
-#: Why ``repair`` is refused for some readers (each names what to do instead).
-NO_REPAIR = {
-    "native": "a native .rseq folder is validated when it is written and has nothing to repair; repair the "
-              "source it was converted from (convert SRC DST --repair)",
-    "rosbag": "the ROS bag reader keeps every message in time order and drops none; there is nothing it could "
-              "repair (a corrupt bag is an error naming the topic and message)",
-}
+def _is_cpsl_trial(p: Path) -> bool:
+    return p.is_dir() and (p / "radar_combined").is_dir()
+
+
+def _cpsl_trials(p: Path) -> list[Path]:
+    """A trial in the authors' layout, or a folder of such trials (sorted)."""
+    if _is_cpsl_trial(p):
+        return [p]
+    trials = sorted(q for q in p.iterdir() if _is_cpsl_trial(q)) if p.is_dir() else []
+    if not trials:
+        raise DataError("neither a trial in the authors' layout nor a folder of such trials", source=p)
+    return trials
+
+
+@register_reader("native", detect=lambda p: p.is_dir() and store.is_sequence_dir(p), options=(),
+                 no_repair="a native .rseq folder is validated when it is written and has nothing to repair; "
+                           "repair the source it was converted from (convert SRC DST --repair)",
+                 description="the suite's own store: a .rseq folder")
+def read_native(path: Path, options: ReadOptions) -> Sequence:
+    return store.load(path)
+
+
+@register_reader("cpsl", detect=_is_cpsl_trial, sources=_cpsl_trials,
+                 description="the authors' per-frame layout: a trial folder, or a folder of trial folders")
+def read_cpsl(path: Path, options: ReadOptions) -> Sequence:
+    return cpsl.read(path, repair=bool(options.repair))
+
+
+@register_reader("rosbag", detect=lambda p: (p.is_dir() and (p / "metadata.yaml").exists()) or p.suffix == ".bag",
+                 options=("calibration", "topics"),
+                 no_repair="the ROS bag reader keeps every message in time order and drops none; there is nothing "
+                           "it could repair (a corrupt bag is an error naming the topic and message)",
+                 description="a ROS 1 (.bag) or ROS 2 (folder) bag: TI radar, IMU, odometry, lidar, ground truth")
+def read_rosbag(path: Path, options: ReadOptions) -> Sequence:
+    if options.topics is not None:
+        return rosbag.read_mapped(path, options.topics)
+    return rosbag.read(path, calibration=options.calibration)
+
+
+@register_reader("carmen", detect=lambda p: p.is_file() and p.name.endswith((".log", ".log.gz", ".clf", ".clf.gz")),
+                 description="a CARMEN laser log (.log, .log.gz): scans, corrected poses, raw odometry")
+def read_carmen(path: Path, options: ReadOptions) -> Sequence:
+    return carmen.read(path, repair=True if options.repair is None else options.repair)
 
 
 def load_any(path: str | Path, calibration: str | Path | None = None, repair: bool | None = None,
-             topics=None) -> Sequence:
-    """Native ``.rseq`` folder, authors' trial folder, CARMEN log (``.log``/``.gz``) or ROS bag.
+             topics=None, kind: str | None = None) -> Sequence:
+    """A recording through the reader ``kind`` (a registered dataset reader), or the one that
+    detects it: a native ``.rseq`` folder, an authors' trial folder, a CARMEN log, a ROS bag, or a
+    plugin's format.
 
     ``repair``: drop bad frames (NaN/inf, non-increasing time; each drop logged) instead of
     failing. None: the reader's default (CARMEN logs repair, since the public logs repeat
-    timestamps; the authors' layout does not). Readers that cannot repair refuse ``True``
-    with the reason (:data:`NO_REPAIR`)."""
+    timestamps; the authors' layout does not). Readers that cannot repair refuse ``True`` with
+    the reason (their spec's ``no_repair``)."""
     p = Path(path)
     if not p.exists():
         raise DataError("path not found", source=p)
-    kind = source_kind(p)
-    if repair and kind in NO_REPAIR:
-        raise ValueError(f"{p}: repair is not available for this source: {NO_REPAIR[kind]}")
-    if kind == "native":
-        return store.load(p)
-    if kind == "cpsl":
-        return cpsl.read(p, repair=bool(repair))
-    if kind == "rosbag":
-        if topics is not None:
-            return rosbag.read_mapped(p, topics)
-        return rosbag.read(p, calibration=calibration)
-    return carmen.read(p, repair=True if repair is None else repair)
+    spec = get_reader(kind) if kind is not None else _detected(p)
+    if repair and spec.no_repair:
+        raise ValueError(f"{p}: repair is not available for this source: {spec.no_repair}")
+    return spec.read(p, ReadOptions(calibration, repair, topics))
+
+
+def _detected(p: Path):
+    spec = detect_reader(p)
+    if spec is None:
+        kinds = ", ".join(f"{n} ({s.description})" for n, s in available_readers().items())
+        raise DataError(f"no dataset reader recognises this path; readers: {kinds}", source=p)
+    return spec
 
 
 def source_kind(p: str | Path) -> str:
-    """``native``, ``cpsl``, ``rosbag`` or ``carmen`` from what the path is (DataError otherwise)."""
-    p = Path(p)
-    if p.is_dir():
-        if store.is_sequence_dir(p):
-            return "native"
-        if (p / "radar_combined").is_dir():
-            return "cpsl"
-        if (p / "metadata.yaml").exists():
-            return "rosbag"
-        raise DataError("folder is neither a native sequence, a trial in the authors' layout nor a ROS 2 bag",
-                        source=p)
-    if p.suffix == ".bag":
-        return "rosbag"
-    if p.name.endswith((".log", ".log.gz", ".clf", ".clf.gz")):
-        return "carmen"
-    raise DataError("unknown file type (expected a .rseq folder, a trial folder, .bag, .log or .log.gz)", source=p)
+    """The name of the reader that detects ``p`` (DataError when none does)."""
+    return _detected(Path(p)).name
 
 
 def describe(path: str | Path, calibration: str | Path | None = None) -> dict:

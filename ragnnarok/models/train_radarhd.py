@@ -19,12 +19,15 @@ import json
 import time
 from pathlib import Path
 
+from typing import Literal
+
 import numpy as np
 from pydantic import Field
 from tqdm import tqdm
 
 from ragnnarok.adc.render import RADARHD, render_cube
 from ragnnarok.config import StrictConfig
+from ragnnarok.hardware import resolve_bf16
 from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text
 from ragnnarok.data.sequence import Sequence
 from ragnnarok.geometry import transform_points
@@ -47,7 +50,7 @@ class RadarHDTrainConfig(StrictConfig):
     min_train_s: float = Field(0.0, ge=0)  # no plateau stop before this much training (s)
     seed: int = 0
     channels_last: bool = False  # 1.2x alone; bf16 autocast is faster (results/training_benchmark.md)
-    bf16: bool = True  # bfloat16 autocast: 1.7x faster steps here
+    bf16: bool | Literal["auto"] = "auto"  # bfloat16 autocast where the CPU has native bf16 (ragnnarok.hardware)
     # start the 1x1 output conv's bias at the logit of the labels' positive share (a standard
     # prior initialisation, not in RadarHD's code): with the original one, a CPU budget of a few
     # epochs ends before the output has learnt the background (every pixel stays above 2/255)
@@ -144,12 +147,12 @@ def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
                 epochs=cfg.epochs, batch=cfg.batch, lr=cfg.lr, weight_decay=cfg.weight_decay, budget_s=cfg.budget_s,
                 plateau_share=cfg.plateau_share, min_epochs=cfg.min_epochs, min_patience=cfg.min_patience,
                 min_train_s=cfg.min_train_s, seed=cfg.seed, scale=1 / 255,
-                y_scale=1 / 255, desc="train radarhd", progress=progress, resume=resume, channels_last=cfg.channels_last, bf16=cfg.bf16)
+                y_scale=1 / 255, desc="train radarhd", progress=progress, resume=resume, channels_last=cfg.channels_last, bf16=resolve_bf16(cfg.bf16))
     from ragnnarok.models.checkpoint import load_into
 
     calib = calibrate_threshold(load_into(RadarHDUNet(), out / BEST), Xva, Yva)
     shipped = export_fp16(RadarHDUNet(), out, cfg.seed, (HISTORY + 1, 256, 64))
-    summary = {"config": cfg.model_dump(), "train_samples": len(Xtr), "val_samples": len(Xva), "sample_build_s": build_s,
+    summary = {"config": cfg.model_dump(), "bf16_used": resolve_bf16(cfg.bf16), "train_samples": len(Xtr), "val_samples": len(Xva), "sample_build_s": build_s,
                "label_positive_share": prior, **facts, **shipped, "validation_threshold": calib,
                "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))

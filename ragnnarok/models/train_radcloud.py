@@ -13,11 +13,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from typing import Literal
+
 import numpy as np
 from pydantic import Field
 
 from ragnnarok.adc.render import RADCLOUD, render_cube
 from ragnnarok.config import StrictConfig
+from ragnnarok.hardware import resolve_bf16
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.data.sequence import Sequence
 from ragnnarok.geometry import transform_points
@@ -37,7 +40,8 @@ class RadCloudTrainConfig(StrictConfig):
     min_patience: int = Field(3, ge=1)  # a plateau needs at least this many epochs without improvement
     min_train_s: float = Field(0.0, ge=0)  # no plateau stop before this much training (s)
     seed: int = 0
-    bf16: bool = True  # bfloat16 autocast: 3.1x faster steps here (results/training_benchmark.md)
+    bf16: bool | Literal["auto"] = "auto"  # bfloat16 autocast where the CPU has native bf16 (ragnnarok.hardware)
+    channels_last: bool = True  # NHWC activations: 2x faster fp32 steps here (docs/decisions/0015)
 
 
 def build_samples(seqs: list[Sequence], stride: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -60,9 +64,10 @@ def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
     facts = fit(RadCloudUNet(), (Xtr, Ytr), (Xva, Yva), dice_bce(1.0, cfg.dice_weight), out, epochs=cfg.epochs,
                 batch=cfg.batch, lr=cfg.lr, budget_s=cfg.budget_s, plateau_share=cfg.plateau_share,
                 min_epochs=cfg.min_epochs, min_patience=cfg.min_patience, min_train_s=cfg.min_train_s,
-                seed=cfg.seed, desc="train radcloud", progress=progress, resume=resume, bf16=cfg.bf16)
+                seed=cfg.seed, desc="train radcloud", progress=progress, resume=resume, bf16=resolve_bf16(cfg.bf16),
+                channels_last=cfg.channels_last)
     shipped = export_fp16(RadCloudUNet(), out, cfg.seed, tuple(Xtr.shape[1:]))
-    summary = {"config": cfg.model_dump(), "train_samples": len(Xtr), "val_samples": len(Xva), **facts, **shipped,
+    summary = {"config": cfg.model_dump(), "bf16_used": resolve_bf16(cfg.bf16), "train_samples": len(Xtr), "val_samples": len(Xva), **facts, **shipped,
                "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
     return summary

@@ -1,0 +1,115 @@
+"""The report's "Registered metrics" section: every metric registered with :mod:`ragnnarok.metrics`.
+
+A registered metric's values (``<name>.<key>`` in ``metrics.csv``) are averaged over the sequences
+of each front end, back end and group, one table per metric kind (point clouds, trajectories,
+maps), written as ``<dataset>/registered_metrics.csv`` and shown in the report. A dataset without
+ground truth (a real radar recording) gets its trajectories drawn without a reference
+(``<dataset>/label_free_trajectories.png``). Adding a metric needs no edit here.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from bench.records import POINTCLOUD, CellRecord
+from ragnnarok.data.atomic import atomic_write_text
+from ragnnarok.eval.table2 import fmt_number
+
+
+def registered_table(records: list[CellRecord]) -> pd.DataFrame:
+    """Tidy rows (frontend, backend, group, kind, metric, value, sequences) of the registered metrics,
+    the mean over a group's sequences."""
+    from ragnnarok.metrics import available_metrics
+
+    kinds = {name: spec.kind.value for name, spec in available_metrics().items()}
+    rows = [{"frontend": r.frontend, "backend": r.backend, "group": r.group, "sequence": r.sequence,
+             "kind": kinds.get(k.split(".")[0]), "metric": k, "value": v}
+            for r in records if r.ok for k, v in r.metrics.items() if k.split(".")[0] in kinds and "." in k]
+    if not rows:
+        return pd.DataFrame(columns=["frontend", "backend", "group", "kind", "metric", "value", "sequences"])
+    df = pd.DataFrame(rows)
+    keys = ["frontend", "backend", "group", "kind", "metric"]
+    out = df.groupby(keys, sort=False).agg(value=("value", "mean"), sequences=("sequence", "nunique")).reset_index()
+    return out
+
+
+def _markdown(df: pd.DataFrame, kind: str) -> list[str]:
+    sub = df[df.kind == kind]
+    if sub.empty:
+        return []
+    wide = sub.pivot_table(index=["frontend", "backend", "group"], columns="metric", values="value", sort=False)
+    cols = list(dict.fromkeys(sub.metric))
+    lines = ["| front end | back end | group | " + " | ".join(f"`{c}`" for c in cols) + " |",
+             "|---|---|---|" + "---|" * len(cols)]
+    for (fe, be, g), r in wide.iterrows():
+        be = "-" if be == POINTCLOUD else be
+        lines.append(f"| {fe} | {be} | {g} | " + " | ".join(fmt_number(r.get(c, float("nan")), 3) for c in cols) + " |")
+    return lines
+
+
+def registered_section(records: list[CellRecord], out: Path, dataset: str, cache, figures: bool = True) -> list[str]:
+    """The section's Markdown lines (empty where no registered metric produced a value)."""
+    from ragnnarok.metrics import MetricKind, available_metrics
+
+    df = registered_table(records)
+    if df.empty:
+        return []
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "registered_metrics.csv", df.to_csv(index=False))
+    specs = available_metrics()
+    lines = [f"### Registered metrics: [`csv`]({dataset}/registered_metrics.csv)", "",
+             "Each metric registered with `ragnnarok.metrics` (built in, or from an installed package's "
+             "`ragnnarok.metrics` entry point), the mean over each group's sequences. "
+             + "; ".join(f"`{n}`: {s.description}" + (" (needs ground truth)" if s.needs_truth else " (label-free)")
+                         for n, s in specs.items() if (df.metric.str.split(".").str[0] == n).any()) + ".", ""]
+    titles = {MetricKind.POINTCLOUD.value: "Point clouds", MetricKind.TRAJECTORY.value: "Trajectories",
+              MetricKind.MAP.value: "Maps"}
+    for kind, title in titles.items():
+        body = _markdown(df, kind)
+        if body:
+            lines += [f"**{title}**", ""] + body + [""]
+    fig = _label_free_trajectories(records, cache, out) if figures else None
+    if fig:
+        lines += [f"Trajectories without ground truth (no reference to draw): ![trajectories]({dataset}/{fig})", ""]
+    return lines
+
+
+def _label_free_trajectories(records: list[CellRecord], cache, out: Path) -> str | None:
+    """The poses of every tracking trajectory cell that has no ground truth, one panel per sequence."""
+    rows = []
+    for r in records:
+        if not r.ok or r.backend == POINTCLOUD or r.protocol != "tracking":
+            continue
+        a = cache.get_arrays("cells", r.key)
+        if a is not None and "poses" in a and "ate_tr" not in a:
+            rows.append((r, np.asarray(a["poses"], float)))
+    if not rows:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bench.palette import colors, save_figure
+
+    seqs = list(dict.fromkeys(r.sequence for r, _ in rows))
+    names = list(dict.fromkeys(f"{r.frontend} / {r.backend}" for r, _ in rows))
+    col = colors(names)
+    fig, axes = plt.subplots(1, len(seqs), figsize=(4.5 * len(seqs), 4.0), squeeze=False)
+    for ax, s in zip(axes[0], seqs):
+        for r, p in rows:
+            if r.sequence == s:
+                name = f"{r.frontend} / {r.backend}"
+                ax.plot(p[:, 0], p[:, 1], lw=1.0, color=col[name], label=name)
+                ax.plot(p[:1, 0], p[:1, 1], "k.", ms=5)
+        ax.set_title(s, fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.legend(fontsize=7)
+    save_figure(fig, out / "label_free_trajectories")
+    plt.close(fig)
+    return "label_free_trajectories.png"
