@@ -58,6 +58,44 @@ def simulator(root: Path) -> list[str]:
     return out
 
 
+def _paper_restarts(d: Path, run: str) -> list[str]:
+    """The paper matrix's re-acquisition rates with their trial-level verdicts, and the convergence basin."""
+    out: list[str] = []
+    rl = d / "relocalization.csv"
+    if rl.exists():
+        t = pd.read_csv(rl)
+        for be in dict.fromkeys(t.backend):
+            parts = []
+            for fe in ("naive", "ragnnarok_velocity", "ragnnarok_grid", "ragnnarok", "radcloud", "radarhd", "oracle",
+                       "lidar"):
+                r = _get(t, frontend=fe, group="unseen", backend=be)
+                if r is not None:
+                    parts.append(f"{fe} {_pct(r['success_rate'])} ({_pct(r['success_lo'])}-{_pct(r['success_hi'])})")
+            out.append(f"- **Re-acquisition, {be}** (`results/{run}/paper/relocalization.csv`; unseen, share of "
+                       "restarts re-acquired, 95 % CI over trials): " + ", ".join(parts) + ".")
+        md = (d / "relocalization.md").read_text().splitlines()
+        key = [x[2:] for x in md if x.startswith("- unseen") and "RaGNNarok's re-acquisition rate" in x and "Naive's" in x]
+        for k in key:
+            out.append(f"  - {k}")
+    b = d / "basin.csv"
+    if b.exists():
+        bb = pd.read_csv(b)
+        if "group" in bb:
+            bb = bb[bb.group == "unseen"]
+        for be in dict.fromkeys(bb.backend):
+            sub = bb[bb.backend == be]
+            mags = sorted(set(zip(sub.magnitude_m, sub.magnitude_deg)))
+            parts = []
+            for fe in ("naive", "ragnnarok", "radcloud", "radarhd", "oracle", "lidar"):
+                cells = [_get(sub, frontend=fe, magnitude_m=m, magnitude_deg=dd) for m, dd in mags]
+                if all(c is not None for c in cells):
+                    parts.append(f"{fe} " + " / ".join(_pct(c["success_rate"]) for c in cells))
+            if parts:
+                out.append(f"- **Convergence basin, {be}** (`results/{run}/paper/basin.csv`; unseen, re-acquired share at "
+                           + ", ".join(f"{m:g} m / {dd:g} deg" for m, dd in mags) + "): " + "; ".join(parts) + ".")
+    return out
+
+
 def paper(root: Path) -> list[str]:
     """The paper matrix's results: ``results/paper`` (every front end) where it exists, else
     ``results/paper_core`` (the same matrix without RadCloud and RadarHD, where someone ran only that)."""
@@ -93,38 +131,7 @@ def paper(root: Path) -> list[str]:
         rows.append(f"dead reckoning {_f(dr['ate_tr_mean'])}")
     out.append(f"- **Tracking from the true start (the paper's Table III protocol**, `results/{run}/paper/table3.csv`; "
                "unseen mean ATE in m): " + "; ".join(rows) + ".")
-    rl = d / "relocalization.csv"
-    if rl.exists():
-        t = pd.read_csv(rl)
-        for be in dict.fromkeys(t.backend):
-            parts = []
-            for fe in ("naive", "ragnnarok_velocity", "ragnnarok_grid", "ragnnarok", "radcloud", "radarhd", "oracle",
-                       "lidar"):
-                r = _get(t, frontend=fe, group="unseen", backend=be)
-                if r is not None:
-                    parts.append(f"{fe} {_pct(r['success_rate'])} ({_pct(r['success_lo'])}-{_pct(r['success_hi'])})")
-            out.append(f"- **Re-acquisition, {be}** (`results/{run}/paper/relocalization.csv`; unseen, share of "
-                       "restarts re-acquired, 95 % CI over trials): " + ", ".join(parts) + ".")
-        md = (d / "relocalization.md").read_text().splitlines()
-        key = [x[2:] for x in md if x.startswith("- unseen") and "RaGNNarok's re-acquisition rate" in x and "Naive's" in x]
-        for k in key:
-            out.append(f"  - {k}")
-    b = d / "basin.csv"
-    if b.exists():
-        bb = pd.read_csv(b)
-        if "group" in bb:
-            bb = bb[bb.group == "unseen"]
-        for be in dict.fromkeys(bb.backend):
-            sub = bb[bb.backend == be]
-            mags = sorted(set(zip(sub.magnitude_m, sub.magnitude_deg)))
-            parts = []
-            for fe in ("naive", "ragnnarok", "radcloud", "radarhd", "oracle", "lidar"):
-                cells = [_get(sub, frontend=fe, magnitude_m=m, magnitude_deg=dd) for m, dd in mags]
-                if all(c is not None for c in cells):
-                    parts.append(f"{fe} " + " / ".join(_pct(c["success_rate"]) for c in cells))
-            if parts:
-                out.append(f"- **Convergence basin, {be}** (`results/{run}/paper/basin.csv`; unseen, re-acquired share at "
-                           + ", ".join(f"{m:g} m / {dd:g} deg" for m, dd in mags) + "): " + "; ".join(parts) + ".")
+    out += _paper_restarts(d, run)
     mp = d / "maps.csv"
     if mp.exists():
         m = pd.read_csv(mp)

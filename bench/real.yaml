@@ -10,7 +10,7 @@ description: >-
   Real laser logs (Radish, corrected poses as reference): GTSAM pose-graph SLAM from drifted odometry
   (three seeds x two drift strengths per log), EKF + ICP in the map built from the corrected poses, and
   the drifted odometry itself; the real TI mmWave ROS bag (radar + IMU, no ground truth) through
-  the naive and RaGNNarok front ends (motion from Doppler + gyro) and radar-inertial odometry, scored
+  the naive and RaGNNarok front ends and its ablations (motion from Doppler + gyro) and radar-inertial odometry, scored
   with the label-free metrics.
 seed: 0
 datasets:
@@ -106,12 +106,19 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
   - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
      calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
-     frontends: [naive, "ragnnarok[radar_doppler_imu]"], backends: ["rio[radar_imu]"], optional: true}
+     frontends: [naive, "ragnnarok[radar_doppler_imu]", "ragnnarok_velocity[radar_doppler_imu]",
+                 "ragnnarok_grid[radar_doppler_imu]"], backends: ["rio[radar_imu]"], optional: true}
 frontends:
   - name: lidar
   - name: naive
   - name: ragnnarok     # the platform's motion from the radar's Doppler and the gyro: the bag has no wheels
     label: ragnnarok[radar_doppler_imu]
+    params: {motion_source: radar_doppler_imu}
+  - name: ragnnarok_velocity   # the ablations, with the same motion source
+    label: ragnnarok_velocity[radar_doppler_imu]
+    params: {motion_source: radar_doppler_imu}
+  - name: ragnnarok_grid
+    label: ragnnarok_grid[radar_doppler_imu]
     params: {motion_source: radar_doppler_imu}
 backends:
   - kind: slam

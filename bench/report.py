@@ -5,9 +5,10 @@ seeds, and every place our ordering differs from the paper's)."""
 
 from __future__ import annotations
 
+import dataclasses
 import functools
-import sys
 import json
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -448,186 +449,267 @@ def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = N
     return out + [""]
 
 
+@dataclasses.dataclass
+class _Verdicts:
+    """What the dataset sections concluded, for the run's summary and its "before citing" section."""
+
+    differences: list[str] = dataclasses.field(default_factory=list)  # where the paper's ordering does NOT hold
+    agreements: list[str] = dataclasses.field(default_factory=list)
+    not_judged: list[str] = dataclasses.field(default_factory=list)  # lines about a baseline below its strength
+    headline: list[str] = dataclasses.field(default_factory=list)  # each dataset's headline verdicts
+    figure: str | None = None  # the one figure that says most (the first convergence basin)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Context:
+    """What every dataset section reads."""
+
+    run_dir: Path
+    cfg: MatrixConfig
+    records: list[Any]
+    by_name: dict[str, SequenceRef]
+    cache: Cache
+    artifact_paths: dict[str, list[Path]]
+
+
 def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]], refs: list[SequenceRef],
                  cache: Cache, summary: Any, artifact_paths: dict[str, list[Path]], progress: bool = True) -> Path:
+    """``report.md``: a summary of the paper's claims, then each section the results contain."""
     run_dir = Path(run_dir)
     _reference_map.cache_clear()  # maps may have been rebuilt since the last report in this process
-    env = json.loads((run_dir / "environment.json").read_text())
-    by_name = {r.name: r for r in refs}
-    lines = [f"# Benchmark report: `{cfg.name}`", "", cfg.description, "",
-             f"Config: [`config.yaml`](config.yaml) (expanded, every default filled in). Versions and machine: "
-             f"[`environment.json`](environment.json); git commit `{env['git'].get('commit')}`"
-             f"{' (with uncommitted changes)' if env['git'].get('dirty') else ''}. Per-cell results: "
-             "[`cells.csv`](cells.csv) / `cells.parquet` (one row per cell), [`metrics.csv`](metrics.csv) / "
-             "`metrics.parquet` (tidy: one row per cell and metric), `cells/*.json`.", "",
-             f"Cells: {summary.cells} ({summary.computed} computed in this run, {summary.cached} from the cache, "
-             f"{summary.failed} failed).", ""]
+    lines = _preamble(cfg, json.loads((run_dir / "environment.json").read_text()), summary)
     summary_at = len(lines)  # the summary goes here once the sections below have drawn their verdicts
-    top: list[str] = []  # the summary's lines: each dataset's headline verdicts
-    top_figure: str | None = None
-    failed = [r for r in records if r.status == "failed"]
-    if failed:
-        lines += ["## Failed cells", ""] + [f"- `{r.cell_id}`: {r.error}" for r in failed] + [""]
-    na = [r for r in records if r.status == "not_applicable"]
-    if na:
-        lines += ["## Not applicable", ""] + [f"- `{r.cell_id}`: {r.error}" for r in na] + [""]
-    if summary.skipped:
-        lines += ["## Skipped", ""] + [f"- {s}" for s in summary.skipped] + [""]
-    datasets = [d for d in cfg.datasets if any(r.dataset == d.name for r in records)]
-    fam = _families(cfg)
-    rob = slam_robustness(records, cfg, run_dir)
-    if rob:
-        lines += ["## Pose-graph SLAM on the real logs: every drift seed and strength", "",
-                  "ATE against the logs' corrected poses without alignment (start at the first corrected pose), "
-                  "after a rigid alignment, and the relative-relations error of Kuemmerle et al. (2009): relations "
-                  "between poses 1 m apart along the path, taken from the corrected poses. Per log, the first "
-                  "dataset has its own section below; the others are summarised here "
-                  "([`slam_robustness.csv`](slam_robustness.csv)).", ""] + rob + [""]
-        peer = peer_rows()
-        if peer:
-            lines += ["**Peer in the same scans**: PRBonn's kiss-slam (`scripts/peer_kiss_slam.py`, run in its own "
-                      "environment because it pins numpy < 2.3; results in `results/real_peer/`), in two ways: as it "
-                      "ships (motion prior `none`: it takes no wheel odometry and registers each scan to the previous "
-                      "ones from a constant-velocity guess; these logs' scans are about 0.7 m and 24 deg apart, Intel "
-                      "medians, and it loses track), and with the same drifted odometry as our rows as its per-scan "
-                      "initial guess (`odometry`). Its closure check uses point-to-point instead of point-to-plane ICP "
-                      "(singular for scans in one plane); local maps every 5 m, density images at 0.2 m, chosen on "
-                      "Intel. Closures and wall time: mean per run over the seeds.", ""] + peer + [""]
-    followers = {n for names in fam.values() for n in names[1:]}
-    datasets = [d for d in datasets if d.name not in followers]
-    differences: list[str] = []
-    agreements: list[str] = []
-    not_judged: list[str] = []  # lines about a baseline below its published strength
-    steps = tqdm(datasets, desc="report", disable=not progress or not sys.stderr.isatty())
-    for ds in steps:
-        recs = [r for r in records if r.dataset == ds.name]
-        out = run_dir / ds.name
-        out.mkdir(parents=True, exist_ok=True)
-        mine = [r for r in refs if r.dataset == ds.name]
-        groups = {}
-        for r in mine:
-            groups.setdefault(r.group, set()).add(r.environment)
-        lines += [f"## Dataset `{ds.name}` ({ds.kind}{': ' + ds.preset if ds.preset else ''}"
-                  f"{': ' + _rel(ds.path) if ds.path else ''})", "",
-                  "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} "
-                                                   f"({sum(r.group == g for r in mine)} sequences)"
-                                                   for g, e in groups.items()) + ".", ""]
-        if ds.map == "reference":
-            lines += reference_map_lines(sorted({r.environment for r in mine}), cfg.maps_dir, out / "reference_maps.csv")
-        pcr = pointcloud_records(recs, cache)
-        t2 = per_seq = None
-        weak: dict[str, str] = {}  # baselines below their published strength (bench/baseline_strength.py)
-        simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
-        labels = [f.label or f.name for f in cfg.frontends] + ["odometry"]
-        # a table with nothing to compare (the lidar scored against itself) is left out
-        if pcr and any(r.frames.n_points.size for r in pcr) and {r.label for r in pcr} != {"lidar"}:
-            t2, per_seq = aggregate_pointclouds(pcr)
-            write_table2(t2, per_seq, out, {"dataset": ds.name, "command": f"ragnnarok bench {cfg.name}",
-                                            "train_environments": "see 'Models' below"}, paper_rows=simulated_radar)
-            lines += [f"### Point-cloud quality (Table II): [`md`]({ds.name}/table2.md), [`csv`]({ds.name}/table2.csv), "
-                      f"[`tex`]({ds.name}/table2.tex)", ""] + _table_body(out / "table2.md")
-            weak = strength_labels(t2, artifact_paths) if simulated_radar else {}
-            for label, why in weak.items():
-                lines += [f"**{label} is not at its published strength** ({why}): its rows stand, and no ordering "
-                          "verdict is drawn from it (every line comparing with it says so).", ""]
-            strided = stride_notes(pcr, cfg)
-            if strided:
-                lines += ["Front ends run on a stride:", ""] + strided + [""]
-            fig = _pointcloud_figure(recs, by_name, cache, out) if cfg.figures else None
-            if fig:
-                lines += [fig.replace("(pointclouds.png)", f"({ds.name}/pointclouds.png)"), ""]
-        trs = trajectory_records(recs, cache)
-        t3 = None
-        win = window_table(recs, cache)
-        if trs:
-            t3 = aggregate_trajectories(trs)
-            gt_of, t_of = {}, {}
-            for name in {r.sequence for r in trs}:
-                s = store.load(by_name[name].path)
-                gt_of[name], t_of[name] = np.asarray(s.pose_gt), np.asarray(s.t)
-            map_of = {}
-            if any(by_name[n].map_mode == "ground_truth" for n in gt_of):
-                first = sorted({(r.group != "unseen", r.sequence) for r in trs})[0][1]
-                map_of = {first: _reference_map(by_name[first], cfg.maps_dir)}
-            write_table3(t3, trs, out, {"dataset": ds.name, "command": f"ragnnarok bench {cfg.name}"}, cfg.maps_dir,
-                         gt_of, map_of, cfg.figures, paper_rows=simulated_radar, labels=labels)
-            write_trajectories(trs, t_of, gt_of, out)
-            lines += [f"### Trajectory errors (Table III): [`md`]({ds.name}/table3.md), [`csv`]({ds.name}/table3.csv), "
-                      f"[`tex`]({ds.name}/table3.tex); TUM trajectories for evo: `{ds.name}/trajectories/`", ""]
-            lines += _table_body(out / "table3.md")
-            if cfg.figures:
-                lines += [f"![ATE histogram]({ds.name}/ate_histogram.png) ([svg]({ds.name}/ate_histogram.svg))", "",
-                          f"![trajectories]({ds.name}/trajectories.png) ([svg]({ds.name}/trajectories.svg))", ""]
-        lines += registered_section(recs, out, ds.name, cache, cfg.figures)
-        if not win.empty:
-            from bench.table3 import per_sequence
-
-            rl = write_relocalization(win, out, labels, cfg.figures,
-                                      per_sequence([r for r in trs if r.localizer]) if trs else None, weak)
-            lines += [f"### Re-acquisition from wrong starts (Table III, discriminating protocol): "
-                      f"[`md`]({ds.name}/relocalization.md), [`csv`]({ds.name}/relocalization.csv), "
-                      f"[`tex`]({ds.name}/relocalization.tex); one row per restart: `{ds.name}/windows.csv.gz`", ""]
-            lines += rl + [""]
-            if cfg.figures:
-                lines += [f"![convergence basin]({ds.name}/basin.png) ([svg]({ds.name}/basin.svg))", "",
-                          f"![per-trial distributions]({ds.name}/per_trial.png) ([svg]({ds.name}/per_trial.svg))", ""]
-        env_of = {r.name: r.environment for r in mine}
-        if len(set(env_of.values())) >= 3:
-            from bench.generalisation import environment_claims, write_generalisation
-            from bench.table3 import per_sequence
-
-            tps = per_sequence([r for r in trs if r.localizer and "/" not in r.backend]) if trs else None
-            gl = write_generalisation(environment_claims(env_of, per_seq, tps, win if not win.empty else None),
-                                      out, ds.name, cfg.figures)
-            if gl:
-                lines += ["### Generalisation across environments (the environment as the unit): "
-                          f"[`md`]({ds.name}/generalisation.md), [`csv`]({ds.name}/generalisation.csv)", ""] + gl + [""]
-        ml = _maps_section(recs, by_name, cfg, cache, out, cfg.figures)
-        if ml:
-            lines += ["### Maps from front-end clouds vs the reference map (Figure 7)", "",
-                      "`slam[...]`: GTSAM pose graph on the front end's own clouds and the odometry (no map given), "
-                      "map at the SLAM poses; `mapping`: map at the ground-truth poses. Occupied cells matched "
-                      "within 0.2 m; Chamfer = mean of both one-way means between occupied cell centres.", ""]
-            lines += [x.replace("(maps.png)", f"({ds.name}/maps.png)").replace("`maps/`", f"`{ds.name}/maps/`") for x in ml] + [""]
-        from bench.table3 import per_sequence as _ps
-
-        checks = ((t2_checks(t2, per_seq) if t2 is not None else []) + (t3_checks(t3, _ps(trs)) if t3 is not None else [])
-                  + paired_checks(win))
-        for c in checks:
-            c, named = mark(c, weak)
-            (not_judged if named else differences if "NOT" in c else agreements).append(f"- `{ds.name}`: {c}")
-        top += _headline(ds.name, checks, win, out)
-        if top_figure is None and cfg.figures and (out / "basin.png").exists():
-            top_figure = f"![convergence basin]({ds.name}/basin.png)"
+    lines += _status_lines(records, summary) + _real_log_lines(records, cfg, run_dir)
+    ctx = _Context(run_dir, cfg, records, {r.name: r for r in refs}, cache, artifact_paths)
+    verdicts = _Verdicts()
+    for ds in tqdm(_report_datasets(cfg, records), desc="report", disable=not progress or not sys.stderr.isatty()):
+        lines += _dataset_lines(ds, [r for r in refs if r.dataset == ds.name], ctx, verdicts)
     if cfg.latency.enabled:
         lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
         lines += latency_table(cfg, cache, run_dir) + [""]
     ct = compute_time([r for r in records if isinstance(r, CellRecord)], run_dir)
     if ct:
         lines += ["## Compute time", ""] + ct + [""]
+    lines += _citing_lines(cfg, artifact_paths, verdicts)
+    if verdicts.headline:
+        head = ["## Summary", "", "The paper's claims as this run's tests judge them (the full lines, with every "
+                "comparison, are in the sections below and in \"What to know before citing these numbers\"):", ""]
+        lines[summary_at:summary_at] = head + verdicts.headline + ([""] + [verdicts.figure] if verdicts.figure else []) + [""]
+    atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
+    return run_dir / "report.md"
+
+
+def _preamble(cfg: MatrixConfig, env: dict[str, Any], summary: Any) -> list[str]:
+    return [f"# Benchmark report: `{cfg.name}`", "", cfg.description, "",
+            f"Config: [`config.yaml`](config.yaml) (expanded, every default filled in). Versions and machine: "
+            f"[`environment.json`](environment.json); git commit `{env['git'].get('commit')}`"
+            f"{' (with uncommitted changes)' if env['git'].get('dirty') else ''}. Per-cell results: "
+            "[`cells.csv`](cells.csv) / `cells.parquet` (one row per cell), [`metrics.csv`](metrics.csv) / "
+            "`metrics.parquet` (tidy: one row per cell and metric), `cells/*.json`.", "",
+            f"Cells: {summary.cells} ({summary.computed} computed in this run, {summary.cached} from the cache, "
+            f"{summary.failed} failed).", ""]
+
+
+def _status_lines(records: list[Any], summary: Any) -> list[str]:
+    """Failed, not applicable and skipped cells, each with its reason."""
+    lines: list[str] = []
+    for title, rows in (("Failed cells", [r for r in records if r.status == "failed"]),
+                        ("Not applicable", [r for r in records if r.status == "not_applicable"])):
+        if rows:
+            lines += [f"## {title}", ""] + [f"- `{r.cell_id}`: {r.error}" for r in rows] + [""]
+    if summary.skipped:
+        lines += ["## Skipped", ""] + [f"- {s}" for s in summary.skipped] + [""]
+    return lines
+
+
+def _real_log_lines(records: list[Any], cfg: MatrixConfig, run_dir: Path) -> list[str]:
+    """The SLAM robustness section over drift seeds (real logs), with the peer's rows where present."""
+    rob = slam_robustness(records, cfg, run_dir)
+    if not rob:
+        return []
+    lines = ["## Pose-graph SLAM on the real logs: every drift seed and strength", "",
+             "ATE against the logs' corrected poses without alignment (start at the first corrected pose), "
+             "after a rigid alignment, and the relative-relations error of Kuemmerle et al. (2009): relations "
+             "between poses 1 m apart along the path, taken from the corrected poses. Per log, the first "
+             "dataset has its own section below; the others are summarised here "
+             "([`slam_robustness.csv`](slam_robustness.csv)).", ""] + rob + [""]
+    peer = peer_rows()
+    if peer:
+        lines += ["**Peer in the same scans**: PRBonn's kiss-slam (`scripts/peer_kiss_slam.py`, run in its own "
+                  "environment because it pins numpy < 2.3; results in `results/real_peer/`), in two ways: as it "
+                  "ships (motion prior `none`: it takes no wheel odometry and registers each scan to the previous "
+                  "ones from a constant-velocity guess; these logs' scans are about 0.7 m and 24 deg apart, Intel "
+                  "medians, and it loses track), and with the same drifted odometry as our rows as its per-scan "
+                  "initial guess (`odometry`). Its closure check uses point-to-point instead of point-to-plane ICP "
+                  "(singular for scans in one plane); local maps every 5 m, density images at 0.2 m, chosen on "
+                  "Intel. Closures and wall time: mean per run over the seeds.", ""] + peer + [""]
+    return lines
+
+
+def _report_datasets(cfg: MatrixConfig, records: list[Any]) -> list[Any]:
+    """The datasets with a section of their own (a family's followers are summarised with its first)."""
+    followers = {n for names in _families(cfg).values() for n in names[1:]}
+    return [d for d in cfg.datasets if any(r.dataset == d.name for r in records) and d.name not in followers]
+
+
+def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _Verdicts) -> list[str]:
+    """One dataset's section: Table II, Table III, registered metrics, re-acquisition, generalisation,
+    maps; its ordering checks go to ``verdicts``."""
+    recs = [r for r in ctx.records if r.dataset == ds.name]
+    out = ctx.run_dir / ds.name
+    out.mkdir(parents=True, exist_ok=True)
+    groups: dict[str, set[str]] = {}
+    for r in mine:
+        groups.setdefault(r.group, set()).add(r.environment)
+    lines = [f"## Dataset `{ds.name}` ({ds.kind}{': ' + ds.preset if ds.preset else ''}"
+             f"{': ' + _rel(ds.path) if ds.path else ''})", "",
+             "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} ({sum(r.group == g for r in mine)} "
+                                              "sequences)" for g, e in groups.items()) + ".", ""]
+    if ds.map == "reference":
+        lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.cfg.maps_dir, out / "reference_maps.csv")
+    simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
+    t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)
+    t3_lines, trs, t3 = _table3_part(ds, recs, out, ctx, simulated_radar)
+    lines += t2_lines + t3_lines + registered_section(recs, out, ds.name, ctx.cache, ctx.cfg.figures)
+    win = window_table(recs, ctx.cache)
+    lines += _reacquisition_part(ds, win, trs, out, ctx, weak)
+    lines += _generalisation_part(ds, mine, per_seq, trs, win, out, ctx)
+    ml = _maps_section(recs, ctx.by_name, ctx.cfg, ctx.cache, out, ctx.cfg.figures)
+    if ml:
+        lines += ["### Maps from front-end clouds vs the reference map (Figure 7)", "",
+                  "`slam[...]`: GTSAM pose graph on the front end's own clouds and the odometry (no map given), "
+                  "map at the SLAM poses; `mapping`: map at the ground-truth poses. Occupied cells matched "
+                  "within 0.2 m; Chamfer = mean of both one-way means between occupied cell centres.", ""]
+        lines += [x.replace("(maps.png)", f"({ds.name}/maps.png)").replace("`maps/`", f"`{ds.name}/maps/`")
+                  for x in ml] + [""]
+    _collect_verdicts(ds.name, t2, per_seq, t3, trs, win, weak, out, ctx, verdicts)
+    return lines
+
+
+def _labels(cfg: MatrixConfig) -> list[str]:
+    return [f.label or f.name for f in cfg.frontends] + ["odometry"]
+
+
+def _table2_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_radar: bool):
+    """Table II and the point-cloud figure: ``(lines, table, per-sequence table, weak baselines)``."""
+    pcr = pointcloud_records(recs, ctx.cache)
+    # a table with nothing to compare (the lidar scored against itself) is left out
+    if not (pcr and any(r.frames.n_points.size for r in pcr) and {r.label for r in pcr} != {"lidar"}):
+        return [], None, None, {}
+    t2, per_seq = aggregate_pointclouds(pcr)
+    write_table2(t2, per_seq, out, {"dataset": ds.name, "command": f"ragnnarok bench {ctx.cfg.name}",
+                                    "train_environments": "see 'Models' below"}, paper_rows=simulated_radar)
+    lines = [f"### Point-cloud quality (Table II): [`md`]({ds.name}/table2.md), [`csv`]({ds.name}/table2.csv), "
+             f"[`tex`]({ds.name}/table2.tex)", ""] + _table_body(out / "table2.md")
+    weak = strength_labels(t2, ctx.artifact_paths) if simulated_radar else {}  # bench/baseline_strength.py
+    for label, why in weak.items():
+        lines += [f"**{label} is not at its published strength** ({why}): its rows stand, and no ordering "
+                  "verdict is drawn from it (every line comparing with it says so).", ""]
+    strided = stride_notes(pcr, ctx.cfg)
+    if strided:
+        lines += ["Front ends run on a stride:", ""] + strided + [""]
+    fig = _pointcloud_figure(recs, ctx.by_name, ctx.cache, out) if ctx.cfg.figures else None
+    if fig:
+        lines += [fig.replace("(pointclouds.png)", f"({ds.name}/pointclouds.png)"), ""]
+    return lines, t2, per_seq, weak
+
+
+def _table3_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_radar: bool):
+    """Table III, its figures and the TUM trajectories: ``(lines, records, table)``."""
+    trs = trajectory_records(recs, ctx.cache)
+    if not trs:
+        return [], trs, None
+    t3 = aggregate_trajectories(trs)
+    gt_of, t_of = {}, {}
+    for name in {r.sequence for r in trs}:
+        s = store.load(ctx.by_name[name].path)
+        gt_of[name], t_of[name] = np.asarray(s.pose_gt), np.asarray(s.t)
+    map_of = {}
+    if any(ctx.by_name[n].map_mode == "ground_truth" for n in gt_of):
+        first = sorted({(r.group != "unseen", r.sequence) for r in trs})[0][1]
+        map_of = {first: _reference_map(ctx.by_name[first], ctx.cfg.maps_dir)}
+    write_table3(t3, trs, out, {"dataset": ds.name, "command": f"ragnnarok bench {ctx.cfg.name}"}, ctx.cfg.maps_dir,
+                 gt_of, map_of, ctx.cfg.figures, paper_rows=simulated_radar, labels=_labels(ctx.cfg))
+    write_trajectories(trs, t_of, gt_of, out)
+    lines = [f"### Trajectory errors (Table III): [`md`]({ds.name}/table3.md), [`csv`]({ds.name}/table3.csv), "
+             f"[`tex`]({ds.name}/table3.tex); TUM trajectories for evo: `{ds.name}/trajectories/`", ""]
+    lines += _table_body(out / "table3.md")
+    if ctx.cfg.figures:
+        lines += [f"![ATE histogram]({ds.name}/ate_histogram.png) ([svg]({ds.name}/ate_histogram.svg))", "",
+                  f"![trajectories]({ds.name}/trajectories.png) ([svg]({ds.name}/trajectories.svg))", ""]
+    return lines, trs, t3
+
+
+def _reacquisition_part(ds: Any, win: pd.DataFrame, trs: list[Any], out: Path, ctx: _Context,
+                        weak: dict[str, str]) -> list[str]:
+    """The kidnapped and perturbed-start restarts: tables, trial-level tests, basin and per-trial figures."""
+    if win.empty:
+        return []
+    from bench.table3 import per_sequence
+
+    rl = write_relocalization(win, out, _labels(ctx.cfg), ctx.cfg.figures,
+                              per_sequence([r for r in trs if r.localizer]) if trs else None, weak)
+    lines = [f"### Re-acquisition from wrong starts (Table III, discriminating protocol): "
+             f"[`md`]({ds.name}/relocalization.md), [`csv`]({ds.name}/relocalization.csv), "
+             f"[`tex`]({ds.name}/relocalization.tex); one row per restart: `{ds.name}/windows.csv.gz`", ""] + rl + [""]
+    if ctx.cfg.figures:
+        lines += [f"![convergence basin]({ds.name}/basin.png) ([svg]({ds.name}/basin.svg))", "",
+                  f"![per-trial distributions]({ds.name}/per_trial.png) ([svg]({ds.name}/per_trial.svg))", ""]
+    return lines
+
+
+def _generalisation_part(ds: Any, mine: list[SequenceRef], per_seq, trs: list[Any], win: pd.DataFrame, out: Path,
+                         ctx: _Context) -> list[str]:
+    """The paper's claims tested with the environment as the unit (datasets of three or more)."""
+    env_of = {r.name: r.environment for r in mine}
+    if len(set(env_of.values())) < 3:
+        return []
+    from bench.generalisation import environment_claims, write_generalisation
+    from bench.table3 import per_sequence
+
+    tps = per_sequence([r for r in trs if r.localizer and "/" not in r.backend]) if trs else None
+    gl = write_generalisation(environment_claims(env_of, per_seq, tps, win if not win.empty else None),
+                              out, ds.name, ctx.cfg.figures)
+    if not gl:
+        return []
+    return ["### Generalisation across environments (the environment as the unit): "
+            f"[`md`]({ds.name}/generalisation.md), [`csv`]({ds.name}/generalisation.csv)", ""] + gl + [""]
+
+
+def _collect_verdicts(name: str, t2, per_seq, t3, trs: list[Any], win: pd.DataFrame, weak: dict[str, str], out: Path,
+                      ctx: _Context, verdicts: _Verdicts) -> None:
+    from bench.table3 import per_sequence
+
+    checks = ((t2_checks(t2, per_seq) if t2 is not None else []) +
+              (t3_checks(t3, per_sequence(trs)) if t3 is not None else []) + paired_checks(win))
+    for c in checks:
+        c, named = mark(c, weak)
+        (verdicts.not_judged if named else verdicts.differences if "NOT" in c else verdicts.agreements).append(
+            f"- `{name}`: {c}")
+    verdicts.headline += _headline(name, checks, win, out)
+    if verdicts.figure is None and ctx.cfg.figures and (out / "basin.png").exists():
+        verdicts.figure = f"![convergence basin]({name}/basin.png)"
+
+
+def _citing_lines(cfg: MatrixConfig, artifact_paths: dict[str, list[Path]], verdicts: _Verdicts) -> list[str]:
+    """"What to know before citing these numbers": models, splits, conventions, seeds, orderings."""
     seeds = [f"matrix seed {cfg.seed}"] + [f"dataset `{d.name}` simulated with seed {d.seed}" for d in cfg.datasets
                                            if d.preset] + [f"dataset `{d.name}` odometry drift seed {d.odometry_drift.seed}"
                                                            for d in cfg.datasets if d.odometry_drift]
-    lines += ["## What to know before citing these numbers", "",
-              "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(artifact_paths) or ["- none"])
+    lines = ["## What to know before citing these numbers", "",
+             "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(artifact_paths) or ["- none"])
     lines += ["", "**Tested on**: the groups listed per dataset above. Models never see test sequences in training; "
               "simulator presets split by environment as the paper does (train and validate on env2_basement; "
               "test on env1_office and env3_hall). Nothing was tuned on test sequences.", "",
               "**Metric conventions**:", "", f"- Point clouds: {PC_CONVENTIONS}", f"- Trajectories: {TRAJ_CONVENTIONS}",
               "", f"**Seeds**: {'; '.join(seeds)}; every front end's own seed is in `config.yaml`.", "",
-              "**Where our ordering differs from the paper's** (no row is hidden):", ""] + (differences or ["- none found"])
-    lines += ["", "**Where it agrees**, and the seen-to-unseen gaps:", ""] + (agreements or ["- none"])
-    if not_judged:
+              "**Where our ordering differs from the paper's** (no row is hidden):", ""] + (verdicts.differences or ["- none found"])
+    lines += ["", "**Where it agrees**, and the seen-to-unseen gaps:", ""] + (verdicts.agreements or ["- none"])
+    if verdicts.not_judged:
         lines += ["", "**Not judged**: comparisons with a baseline below its published strength (labelled above):",
-                  ""] + not_judged
-    lines += ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
-              "named above. Side-by-side paper rows are in each table's file."]
-    if top:
-        head = ["## Summary", "", "The paper's claims as this run's tests judge them (the full lines, with every "
-                "comparison, are in the sections below and in \"What to know before citing these numbers\"):", ""]
-        lines[summary_at:summary_at] = head + top + ([""] + [top_figure] if top_figure else []) + [""]
-    atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
-    return run_dir / "report.md"
+                  ""] + verdicts.not_judged
+    return lines + ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
+                    "named above. Side-by-side paper rows are in each table's file."]
 
 
 def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> list[str]:

@@ -250,13 +250,12 @@ class Runner:
         """Digest of the code that computes and scores a back end's cell."""
         return code_digest(*Runner.backend_roots(be))
 
-    def plan(self, summary: RunSummary) -> tuple[list[Task], list[CellRecord], list[SequenceRef]]:
-        """Tasks still to run, records of cells found in the cache (or not applicable), and every sequence."""
-        cfg = self.cfg
-        self.plan_order: dict[str, int] = {}  # cell id -> its place in the plan (matrix order)
-        fes, bes = resolve(cfg)
+    def _frontend_files(self, fes: list[ResolvedFrontEnd], summary: RunSummary
+                        ) -> tuple[dict[str, list[str]], dict[str, str]]:
+        """Each usable front end's files (their digests key its cells), and why each broken one fails
+        (a bad or missing non-optional file); an optional one with a bad file is skipped with a note."""
         artifacts: dict[str, list[str]] = {}
-        broken: dict[str, str] = {}  # front-end label -> why its cells fail (a bad or missing non-optional file)
+        broken: dict[str, str] = {}
         for fe in fes:
             try:
                 artifacts[fe.label] = self._frontend_artifacts(fe)
@@ -266,21 +265,33 @@ class Runner:
                     summary.skipped.append(f"front end {fe.label}: {why}")
                 else:
                     broken[fe.label] = why
-        failed_early: list[CellRecord] = []
+        return artifacts, broken
+
+    def _prepare_datasets(self, summary: RunSummary) -> tuple[list[SequenceRef], list[CellRecord]]:
+        """Every dataset's sequences; a dataset that fails is one failed record (an absent optional
+        one is skipped with a note), and the others go on."""
+        failed: list[CellRecord] = []
         refs: list[SequenceRef] = []
-        for ds in cfg.datasets:
+        for ds in self.cfg.datasets:
             try:
-                got = prepare_dataset(ds, cfg, self.cache, progress=self.progress)
+                refs += prepare_dataset(ds, self.cfg, self.cache, progress=self.progress)
             except Exception as e:  # noqa: BLE001  (one bad dataset must not stop the others)
                 why = f"{type(e).__name__}: {e}"
                 if ds.optional and ds.path and not Path(ds.path).exists():
                     summary.skipped.append(f"dataset {ds.name}: {why}")
                 else:
-                    failed_early.append(CellRecord(cell_id=f"{ds.name}/*", key="-", dataset=ds.name, sequence="*",
-                                                   environment="-", group="-", frontend="*", backend="*",
-                                                   backend_kind="dataset", status="failed", error=why))
-                continue
-            refs += got
+                    failed.append(CellRecord(cell_id=f"{ds.name}/*", key="-", dataset=ds.name, sequence="*",
+                                             environment="-", group="-", frontend="*", backend="*",
+                                             backend_kind="dataset", status="failed", error=why))
+        return refs, failed
+
+    def plan(self, summary: RunSummary) -> tuple[list[Task], list[CellRecord], list[SequenceRef]]:
+        """Tasks still to run, records of cells found in the cache (or not applicable), and every sequence."""
+        cfg = self.cfg
+        self.plan_order: dict[str, int] = {}  # cell id -> its place in the plan (matrix order)
+        fes, bes = resolve(cfg)
+        artifacts, broken = self._frontend_files(fes, summary)
+        refs, failed_early = self._prepare_datasets(summary)
         map_digest: dict[str, str] = {}
         ref_envs = sorted({r.environment for r in refs if r.map_mode == "reference"})
         if ref_envs:

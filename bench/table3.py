@@ -130,6 +130,13 @@ def per_sequence(records: list[TrajectoryRecord]) -> pd.DataFrame:
                           "ate_tr_mean": float(np.mean(r.errors.ate_tr))} for r in records])
 
 
+def odometry_floor(backends: list[str]) -> str | None:
+    """Which of the sequence-level back ends (front end ``odometry``) is "odometry alone": dead
+    reckoning where it ran, else the first (a matrix may also run radar-inertial odometry)."""
+    backends = list(dict.fromkeys(backends))
+    return "dead_reckoning" if "dead_reckoning" in backends else (backends[0] if backends else None)
+
+
 def _paired(ps: pd.DataFrame | None, a: str, b: str, g: str, backend: str) -> str:
     from ragnnarok.stats import paired_comparison
 
@@ -137,7 +144,8 @@ def _paired(ps: pd.DataFrame | None, a: str, b: str, g: str, backend: str) -> st
         return ""
     sel = ps[(ps.group == g)]
     x = sel[(sel.frontend == a) & (sel.backend == backend)].set_index("sequence").ate_tr_mean
-    y = sel[(sel.frontend == b) & ((sel.backend == backend) | (sel.frontend == "odometry"))].set_index("sequence").ate_tr_mean
+    floor = odometry_floor(list(sel[sel.frontend == "odometry"].backend))
+    y = sel[(sel.frontend == b) & (sel.backend == (floor if b == "odometry" else backend))].set_index("sequence").ate_tr_mean
     j = x.index.intersection(y.index)
     if len(j) < 2:
         return f"; {len(j)} sequence{'s' if len(j) != 1 else ''} only: no paired test"
@@ -159,6 +167,7 @@ def ordering_checks(table: pd.DataFrame, per_seq: pd.DataFrame | None = None) ->
 
     for g in group_order(list(table.group)) if len(table) else []:
         o = table[(table.frontend == "odometry") & (table.group == g)]
+        o = o[o.backend == odometry_floor(list(o.backend))]
         for backend in ekfs:
             a = get("ragnnarok", g, backend)
             for fe, name in BASELINES.items():

@@ -32,8 +32,9 @@ def plot_frame(seq: Sequence, index: int, out: str | Path, layout_segments: np.n
     if layout_segments is not None and fr.pose_gt is not None:
         for (a, b) in layout_segments:
             ax.plot([a[0], b[0]], [a[1], b[1]], color="0.3", lw=1.2)
-    lid_w = transform_points(T, fr.lidar_base)
-    ax.scatter(lid_w[:, 0], lid_w[:, 1], s=2, c="0.6", label="lidar")
+    if len(fr.lidar_base):  # only the streams the source has
+        lid_w = transform_points(T, fr.lidar_base)
+        ax.scatter(lid_w[:, 0], lid_w[:, 1], s=2, c="0.6", label="lidar")
     pts_b = fr.radar_points_base()
     lab = fr.radar_labels()
     pts_w = transform_points(T, pts_b[:, :2]) if len(pts_b) else np.zeros((0, 2))

@@ -165,3 +165,18 @@ def test_motion_counts_the_jumps_of_a_trajectory():
     out = motion(TrajectoryInputs(p, None, np.arange(50) * 0.05, None))
     assert out["jumps"] == 1 and out["max_step_m"] == pytest.approx(np.hypot(0.05, 2 * JUMP_M))
     assert out["path_length_m"] == pytest.approx(49 * 0.05 + np.hypot(0.05, 2 * JUMP_M) - 0.05)
+
+
+def test_stats_on_a_recording_without_labels_says_what_it_cannot_tell():
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+    from conftest import fixture_path
+
+    bag = fixture_path("real_radar/ti_mmwave_rospkg_demo.bag")
+    calib = fixture_path("real_radar/calib_ti_mmwave_rospkg_dataset.yaml")
+    r = CliRunner().invoke(app, ["stats", str(bag), "--calibration", str(calib)])
+    assert r.exit_code == 0, r.output
+    row = next(line for line in r.output.splitlines() if line.startswith("all"))
+    assert row.split()[2] == "412" and row.split()[4] != "0.0" and "%" not in row  # frames, detections, no shares
+    assert "no truth labels" in r.output

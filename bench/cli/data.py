@@ -76,14 +76,19 @@ def simulate(
 
 
 @app.command()
-def stats(dataset: Path = typer.Argument(..., help="A dataset folder written by `ragnnarok simulate`."),
+def stats(dataset: Path = typer.Argument(..., help="A dataset folder written by `ragnnarok simulate`, or any "
+                                                    "readable recording (a .rseq folder, a ROS bag, a CARMEN log, ...)."),
+          calibration: Optional[Path] = typer.Option(None, help="Radar extrinsics YAML for ROS bags."),
           out: Optional[Path] = typer.Option(None, help="Also write the statistics as JSON (per environment and "
                                                         "overall) to this file.")) -> None:
-    """Print radar statistics of a dataset (detections per frame, invalid and multipath shares)."""
+    """Print radar statistics of a dataset or a recording (detections per frame; the invalid and
+    multipath shares where the detections carry truth labels)."""
     from ragnnarok.data.atomic import atomic_write_text
+    from ragnnarok.data.loaders import load_any
     from ragnnarok.sim.dataset import dataset_stats, format_stats, load_dataset
 
-    st = dataset_stats(load_dataset(dataset))
+    seqs = load_dataset(dataset) if (dataset / "dataset.json").exists() else [load_any(dataset, calibration=calibration)]
+    st = dataset_stats(seqs)
     if out is not None:
         atomic_write_text(out, json.dumps({"dataset": str(dataset), "command": f"ragnnarok stats {dataset} --out {out}",
                                            "environments": st["environments"], "overall": st["overall"]}, indent=1))

@@ -175,8 +175,9 @@ def sequence_stats(seq: Sequence) -> dict[str, Any]:
     mp = lab == DetectionLabel.MULTIPATH
     return {
         "name": seq.meta.name, "environment": seq.meta.environment, "split": seq.meta.extra.get("split"),
+        "labelled": bool((lab >= 0).any()), "ground_truth": seq.pose_gt is not None,
         "frames": seq.n_frames, "duration_s": float(seq.t[-1] - seq.t[0]) if seq.n_frames else 0.0,
-        "distance_m": seq.path_length_m(),
+        "distance_m": seq.path_length_m() if seq.pose_gt is not None else float("nan"),
         "detections_per_frame": float(np.mean(n)) if len(n) else 0.0,
         "detections_min": int(np.min(n)) if len(n) else 0, "detections_max": int(np.max(n)) if len(n) else 0,
         "invalid_share": share.get("multipath", 0.0) + share.get("clutter", 0.0),
@@ -198,7 +199,8 @@ def dataset_stats(seqs: list[Sequence]) -> dict[str, Any]:
                 "static_valid_share", "lidar_points_per_frame"]
         out = {k: float(sum(wi * r[k] for wi, r in zip(w, rs))) for k in keys}
         out.update(trials=len(rs), frames=int(f.sum()), distance_km=sum(r["distance_m"] for r in rs) / 1000,
-                   duration_h=sum(r["duration_s"] for r in rs) / 3600)
+                   duration_h=sum(r["duration_s"] for r in rs) / 3600,
+                   labelled=all(r.get("labelled", True) for r in rs))
         return out
 
     envs = sorted({r["environment"] for r in rows})
@@ -213,7 +215,11 @@ def format_stats(stats: dict[str, Any]) -> str:
     lines = [head, "-" * len(head)]
     items = list(stats["environments"].items()) + [("all", stats["overall"])]
     for name, a in items:
-        lines.append(f"{name:<16}{a['trials']:>7}{a['frames']:>8}{a['distance_km']:>7.3f}"
-                     f"{a['detections_per_frame']:>9.1f}{a['invalid_share']:>9.1%}{a['multipath_share']:>9.1%}"
-                     f"{a['clutter_share']:>9.1%}{a['dynamic_share']:>9.1%}{a['lidar_points_per_frame']:>10.0f}")
+        shares = [f"{a[k]:>9.1%}" if a.get("labelled", True) else f"{'-':>9}"
+                  for k in ("invalid_share", "multipath_share", "clutter_share", "dynamic_share")]
+        km = f"{a['distance_km']:>7.3f}" if np.isfinite(a["distance_km"]) else f"{'-':>7}"
+        lines.append(f"{name:<16}{a['trials']:>7}{a['frames']:>8}{km}{a['detections_per_frame']:>9.1f}"
+                     + "".join(shares) + f"{a['lidar_points_per_frame']:>10.0f}")
+    if not stats["overall"].get("labelled", True):
+        lines.append("(-: no truth labels or ground-truth path in this recording)")
     return "\n".join(lines)
