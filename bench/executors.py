@@ -103,12 +103,15 @@ class LocalExecutor:
     def map_unordered(self, fn, tasks):
         if not tasks:
             return
-        if self.workers == 1:
-            for i, t in enumerate(tasks):
-                try:
-                    yield i, fn(t), None
-                except Exception as e:  # noqa: BLE001  (reported as failed cells)
-                    yield i, None, f"{type(e).__name__}: {e}"
+        if self.workers == 1:  # in this process, with one native thread as every pool worker has
+            from threadpoolctl import threadpool_limits
+
+            with threadpool_limits(1):
+                for i, t in enumerate(tasks):
+                    try:
+                        yield i, fn(t), None
+                    except Exception as e:  # noqa: BLE001  (reported as failed cells)
+                        yield i, None, f"{type(e).__name__}: {e}"
             return
         todo = list(range(len(tasks)))
         suspects: list[int] = []  # tasks in flight when a worker died: rerun one at a time

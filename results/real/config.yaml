@@ -2,11 +2,13 @@ name: real
 description: 'Real laser logs (Radish, corrected poses as reference): GTSAM pose-graph
   SLAM from drifted odometry (three seeds x two drift strengths per log), EKF + ICP
   in the map built from the corrected poses, and the drifted odometry itself; the
-  real TI mmWave ROS bag through the naive radar front end.'
+  real TI mmWave ROS bag (radar + IMU, no ground truth) through the naive and RaGNNarok
+  front ends and its ablations (motion from Doppler + gyro) and radar-inertial odometry,
+  scored with the label-free metrics.'
 seed: 0
-data_root: /work/main/data
-cache_dir: /work/main/cache
-maps_dir: /work/main/maps
+data_root: /work/main/work/data
+cache_dir: /work/main/work/cache
+maps_dir: /work/main/work/maps
 results_dir: /work/main/results
 datasets:
 - name: intel_s0
@@ -27,12 +29,20 @@ datasets:
   map_resolution_m: 0.05
   frontends:
   - lidar
-  backends: null
+  backends:
+  - slam[isam2]
+  - ekf[p2p]
+  - drifted_odometry
   optional: true
   repair: null
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: intel_s1
   kind: carmen
   preset: null
@@ -59,6 +69,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: intel_s2
   kind: carmen
   preset: null
@@ -85,6 +100,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: intel_2x_s0
   kind: carmen
   preset: null
@@ -111,6 +131,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: intel_2x_s1
   kind: carmen
   preset: null
@@ -137,6 +162,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: intel_2x_s2
   kind: carmen
   preset: null
@@ -163,6 +193,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: aces_s0
   kind: carmen
   preset: null
@@ -181,12 +216,20 @@ datasets:
   map_resolution_m: 0.05
   frontends:
   - lidar
-  backends: null
+  backends:
+  - slam[isam2]
+  - ekf[p2p]
+  - drifted_odometry
   optional: true
   repair: null
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: aces_s1
   kind: carmen
   preset: null
@@ -213,6 +256,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: aces_s2
   kind: carmen
   preset: null
@@ -239,6 +287,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: aces_2x_s0
   kind: carmen
   preset: null
@@ -265,6 +318,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: aces_2x_s1
   kind: carmen
   preset: null
@@ -291,6 +349,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: aces_2x_s2
   kind: carmen
   preset: null
@@ -317,6 +380,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: csail_s0
   kind: carmen
   preset: null
@@ -335,12 +403,20 @@ datasets:
   map_resolution_m: 0.05
   frontends:
   - lidar
-  backends: null
+  backends:
+  - slam[isam2]
+  - ekf[p2p]
+  - drifted_odometry
   optional: true
   repair: null
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: csail_s1
   kind: carmen
   preset: null
@@ -367,6 +443,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: csail_s2
   kind: carmen
   preset: null
@@ -393,6 +474,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: csail_2x_s0
   kind: carmen
   preset: null
@@ -419,6 +505,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: csail_2x_s1
   kind: carmen
   preset: null
@@ -445,6 +536,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: csail_2x_s2
   kind: carmen
   preset: null
@@ -471,6 +567,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: fhw_s0
   kind: carmen
   preset: null
@@ -489,12 +590,20 @@ datasets:
   map_resolution_m: 0.05
   frontends:
   - lidar
-  backends: null
+  backends:
+  - slam[isam2]
+  - ekf[p2p]
+  - drifted_odometry
   optional: true
   repair: null
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: fhw_s1
   kind: carmen
   preset: null
@@ -521,6 +630,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: fhw_s2
   kind: carmen
   preset: null
@@ -547,6 +661,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: fhw_2x_s0
   kind: carmen
   preset: null
@@ -573,6 +692,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: fhw_2x_s1
   kind: carmen
   preset: null
@@ -599,6 +723,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: fhw_2x_s2
   kind: carmen
   preset: null
@@ -625,6 +754,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: freiburg079_s0
   kind: carmen
   preset: null
@@ -643,12 +777,20 @@ datasets:
   map_resolution_m: 0.05
   frontends:
   - lidar
-  backends: null
+  backends:
+  - slam[isam2]
+  - ekf[p2p]
+  - drifted_odometry
   optional: true
   repair: null
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: freiburg079_s1
   kind: carmen
   preset: null
@@ -675,6 +817,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: freiburg079_s2
   kind: carmen
   preset: null
@@ -701,6 +848,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: freiburg079_2x_s0
   kind: carmen
   preset: null
@@ -727,6 +879,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: freiburg079_2x_s1
   kind: carmen
   preset: null
@@ -753,6 +910,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: freiburg079_2x_s2
   kind: carmen
   preset: null
@@ -779,6 +941,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 - name: ti_radar_bag
   kind: rosbag
   preset: null
@@ -794,12 +961,21 @@ datasets:
   map_resolution_m: 0.05
   frontends:
   - naive
-  backends: []
+  - ragnnarok[radar_doppler_imu]
+  - ragnnarok_velocity[radar_doppler_imu]
+  - ragnnarok_grid[radar_doppler_imu]
+  backends:
+  - rio[radar_imu]
   optional: true
   repair: null
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 frontends:
 - params: {}
   sweep: {}
@@ -811,6 +987,24 @@ frontends:
   name: naive
   label: null
   optional: false
+- params:
+    motion_source: radar_doppler_imu
+  sweep: {}
+  name: ragnnarok
+  label: ragnnarok[radar_doppler_imu]
+  optional: false
+- params:
+    motion_source: radar_doppler_imu
+  sweep: {}
+  name: ragnnarok_velocity
+  label: ragnnarok_velocity[radar_doppler_imu]
+  optional: false
+- params:
+    motion_source: radar_doppler_imu
+  sweep: {}
+  name: ragnnarok_grid
+  label: ragnnarok_grid[radar_doppler_imu]
+  optional: false
 backends:
 - params:
     mode: isam2
@@ -818,28 +1012,17 @@ backends:
   sweep: {}
   kind: slam
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
 - params:
     icp:
       engine: p2p
-      max_correspondence_m: 0.5
-      trim_ratio: 0.8
-      min_pairs: 20
-      max_iterations: 20
-    yaw_rate_source: wheel
-    q_motion:
-    - 0.2
-    - 0.2
-    r_sigma:
-    - 0.1
-    - 0.1
-    - 0.05
-    motion_model: odometry_increment
   sweep: {}
   kind: ekf
   label: ekf[p2p]
+  preset: sparse_log
   sequences: null
   protocol:
     kind: tracking
@@ -848,6 +1031,16 @@ backends:
   sweep: {}
   kind: dead_reckoning
   label: drifted_odometry
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params:
+    source: radar_imu
+  sweep: {}
+  kind: rio
+  label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -873,6 +1066,78 @@ expanded:
       yaw_rate_source: gyro
     optional: false
     family: naive
+  - label: ragnnarok[radar_doppler_imu]
+    name: ragnnarok
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: gnn
+      grid_threshold: 0.5
+      output_points: detections
+      compensate_latency: true
+      motion_source: radar_doppler_imu
+    optional: false
+    family: ragnnarok[radar_doppler_imu]
+  - label: ragnnarok_velocity[radar_doppler_imu]
+    name: ragnnarok_velocity
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: velocity
+      grid_threshold: 0.5
+      output_points: detections
+      compensate_latency: true
+      motion_source: radar_doppler_imu
+    optional: false
+    family: ragnnarok_velocity[radar_doppler_imu]
+  - label: ragnnarok_grid[radar_doppler_imu]
+    name: ragnnarok_grid
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: grid
+      grid_threshold: 0.5
+      output_points: detections
+      compensate_latency: true
+      motion_source: radar_doppler_imu
+    optional: false
+    family: ragnnarok_grid[radar_doppler_imu]
   backends:
   - label: slam[isam2]
     kind: slam
@@ -1031,3 +1296,16 @@ expanded:
     config:
       yaw_rate_source: gyro
       source: odom_pose
+  - label: rio[radar_imu]
+    kind: rio
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      source: radar_imu
+      accel_sigma_mps2: 1.0
+      omega_sigma_radps2: 1.0
+      gyro_sigma_radps: 0.01
+      doppler_sigma_mps: 0.03
+      doppler_omega_sigma_radps: 0.05
+      gate_probability: 0.997

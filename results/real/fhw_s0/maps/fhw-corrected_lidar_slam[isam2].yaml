@@ -1,8 +1,8 @@
 image: fhw-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -6.067047047257464
-- -31.172034222613927
+- -6.067052188690919
+- -31.172033998908567
 - 0.0
 negate: 0
 occupied_thresh: 0.65
