@@ -71,6 +71,7 @@ nav:
       - decisions/0012-reference-maps-use-the-real-log-slam.md
       - decisions/0013-runs-write-to-a-workdir.md
       - decisions/0014-label-free-metrics.md
+      - decisions/0015-radcloud-full-training-split.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

@@ -135,4 +135,7 @@ def test_shipped_radcloud_weights_load_and_reproduce_their_reference_output():
         y = model(x).numpy()
     assert np.allclose(y, ref["output"], atol=1e-4)
     summary = json.loads((path.parent / "summary.json").read_text())
-    assert summary["plateaued"] and summary["train_trials"] and all("env2" in t for t in summary["train_trials"])
+    assert summary["train_trials"] and all("env2" in t for t in summary["train_trials"])
+    assert summary["config"]["stride"] == 1  # every frame of the training split
+    # how training stopped is stated: a plateau, or a budget with the under-trained note the report shows
+    assert summary["plateaued"] or (summary["stopped_by"] == "budget" and "NOT plateaued" in summary["budget_note"])

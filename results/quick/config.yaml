@@ -3,9 +3,9 @@ description: 'Quick matrix on the simulator''s `quick` preset (seed 0): every bu
   front end (and the authors'' checkpoints and RadCloud where present) x EKF + ICP,
   dead reckoning, pose-graph SLAM and occupancy mapping; Table I on this machine.'
 seed: 0
-data_root: /work/main/data
-cache_dir: /work/main/cache
-maps_dir: /work/main/maps
+data_root: /work/main/work/data
+cache_dir: /work/main/work/cache
+maps_dir: /work/main/work/maps
 results_dir: /work/main/results
 datasets:
 - name: quick

@@ -1,8 +1,8 @@
 image: env1_office_t00_radcloud_mapping.pgm
 resolution: 0.1
 origin:
-- -1.6013137034083869
-- 0.998662697584038
+- -1.764957318954811
+- -1.02430603962884
 - 0.0
 negate: 0
 occupied_thresh: 0.65

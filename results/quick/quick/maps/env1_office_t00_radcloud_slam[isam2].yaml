@@ -1,8 +1,8 @@
 image: env1_office_t00_radcloud_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -0.8364070810541069
-- 0.20372575190215203
+- -1.0938361004440047
+- -1.1226852079907212
 - 0.0
 negate: 0
 occupied_thresh: 0.65
