@@ -33,7 +33,13 @@ def registered_table(records: list[CellRecord]) -> pd.DataFrame:
     df = pd.DataFrame(rows)
     keys = ["frontend", "backend", "group", "kind", "metric"]
     out = df.groupby(keys, sort=False).agg(value=("value", "mean"), sequences=("sequence", "nunique")).reset_index()
-    return out
+    # metrics in registration order, keys sorted: the same whether a record was computed or read back
+    # from the cache (whose JSON keeps another order)
+    rank = {name: i for i, name in enumerate(kinds)}
+    out["_rank"] = [(rank[m.split(".")[0]], m) for m in out.metric]
+    cells = {c: i for i, c in enumerate(dict.fromkeys(zip(out.frontend, out.backend, out.group)))}
+    out["_cell"] = [cells[c] for c in zip(out.frontend, out.backend, out.group)]
+    return out.sort_values(["_cell", "_rank"], kind="stable").drop(columns=["_rank", "_cell"]).reset_index(drop=True)
 
 
 def _markdown(df: pd.DataFrame, kind: str) -> list[str]:
