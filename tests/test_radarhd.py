@@ -1,5 +1,7 @@
 """RadarHD encodings, decoder and PNG format."""
 
+import json
+
 import numpy as np
 from pathlib import Path
 import pytest
@@ -144,9 +146,14 @@ def test_plateau_rule_needs_min_patience_and_respects_the_minimum_training_time(
     assert not plateau_reached(radarhd_7)  # best at epoch 5: only two flat epochs, not three
     assert plateau_reached(radarhd_7 + [0.1001])  # the third flat epoch
     assert plateau_reached(radarhd_7, min_patience=1)  # the old rule (20 % of 7 = 2) would have stopped here
-    radcloud = Path(__file__).resolve().parents[1] / "ragnnarok/models/checkpoints/radcloud_sim_paper/training_log.csv"
-    radcloud_15 = [float(r.split(",")[3]) for r in radcloud.read_text().splitlines()[1:]]  # the shipped run
-    assert len(radcloud_15) == 15 and plateau_reached(radcloud_15) and not plateau_reached(radcloud_15[:14])
+    # RadCloud's stride-4 run (shipped before decision 0015): best at epoch 12, plateaued at 15
+    radcloud_15 = [0.2046, 0.162, 0.1566, 0.1515, 0.1475, 0.1435, 0.1411, 0.1376, 0.1367, 0.1374, 0.1346, 0.1344,
+                   0.135, 0.1352, 0.1374]
+    assert plateau_reached(radcloud_15) and not plateau_reached(radcloud_15[:14])
+    shipped = Path(__file__).resolve().parents[1] / "ragnnarok/models/checkpoints/radcloud_sim_paper"
+    log = [float(r.split(",")[3]) for r in (shipped / "training_log.csv").read_text().splitlines()[1:]]
+    # the shipped summary's verdict is the rule's verdict on the shipped log
+    assert plateau_reached(log) == json.loads((shipped / "summary.json").read_text())["plateaued"]
     assert not plateau_reached([0.3, 0.2, 0.3, 0.3])  # fewer than min_epochs
 
     torch.manual_seed(0)
