@@ -47,7 +47,7 @@ def simulator(root: Path) -> list[str]:
     o = json.loads(p.read_text())["overall"]
     q = root / "results" / "simulator_quick_stats.json"
     qo = json.loads(q.read_text())["overall"] if q.exists() else None
-    out = [f"- **Simulated data** (`results/simulator_paper_stats.json`, `ragnnarok stats data/paper`): the paper "
+    out = [f"- **Simulated data** (`results/simulator_paper_stats.json`, `ragnnarok stats work/data/paper`): the paper "
            f"preset has {o['trials']} trials, {o['frames']:,} frames, {o['distance_km']:.2f} km, "
            f"{o['detections_per_frame']:.1f} detections per frame from both radars, {_pct(o['invalid_share'])} of "
            f"them invalid ({_pct(o['multipath_share'])} multipath, {_pct(o['clutter_share'])} clutter), "
