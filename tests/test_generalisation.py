@@ -217,7 +217,7 @@ def test_the_generalisation_quick_slice_runs_from_the_cli_and_reports_each_claim
     base = [sys.executable, "-m", "bench.cli", "bench", "generalisation", "--quick", *args]
     p = subprocess.run(base + ["--check"], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0 and "matrix generalisation_quick: 36 cells" in p.stdout, p.stdout + p.stderr
-    assert "plan_000 (to build)" in p.stdout
+    assert "plan_000 (current (committed))" in p.stdout  # an empty maps folder is seeded from maps/, not rebuilt
     p = subprocess.run(base, cwd=ROOT, capture_output=True, text=True, timeout=1200)
     assert p.returncode == 0, p.stderr
     out = tmp_path / "results-dir" / "generalisation_quick"
