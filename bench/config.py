@@ -58,11 +58,6 @@ def workdir() -> Path:
     return PROJECT_ROOT / CHECKOUT_WORKDIR if is_checkout() else Path.cwd().resolve()
 
 
-def in_workdir(path: Path | str | None, default: str) -> Path:
-    """``path`` as given, or ``default`` under :func:`workdir` (a command's output default)."""
-    return Path(path) if path is not None else workdir() / default
-
-
 def reference_dir() -> Path | None:
     """The committed reference (``results/<run>/``, ``maps/``) a run is compared with and its maps
     are seeded from: the project root of a checkout; ``None`` for an installed package."""

@@ -37,7 +37,7 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     stale = []
     for env in envs:
         key = map_key(env, seed, resolution, source, (env_files or {}).get(env))
-        if force or not (_current(out, env, key) or _seed_from_reference(out, env, key)):
+        if force or not (map_is_current(out, env, key) or _seed_from_reference(out, env, key)):
             stale.append((env, key))
     if not stale:
         return paths
@@ -73,7 +73,7 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     return paths
 
 
-def _current(folder: Path, env: str, key: str) -> bool:
+def map_is_current(folder: Path, env: str, key: str) -> bool:
     """Whether ``folder`` holds ``env``'s map (``.yaml``, ``.pgm``, ``.json``) made under ``key``."""
     side = folder / f"{env}.json"
     try:
@@ -87,7 +87,7 @@ def reference_seed(env: str, key: str) -> Path | None:
     from bench.config import reference_dir
 
     ref = reference_dir()
-    return ref / "maps" / f"{env}.yaml" if ref is not None and _current(ref / "maps", env, key) else None
+    return ref / "maps" / f"{env}.yaml" if ref is not None and map_is_current(ref / "maps", env, key) else None
 
 
 def _seed_from_reference(out: Path, env: str, key: str) -> bool:

@@ -144,7 +144,7 @@ def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, e
     """Record whether ``env``'s reference map is current, will be built, or cannot exist (missing)."""
     import json
 
-    from bench.maps import reference_seed
+    from bench.maps import map_is_current, reference_seed
     from bench.reference_map import map_key, map_quality
 
     if not env or env in out.maps:
@@ -154,11 +154,11 @@ def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, e
     info = json.loads(side.read_text()) if side.exists() else {}
     if env_file:
         key = map_key(env, cfg.seed, 0.05, "slam", env_file)
-        seed = None if have and info.get("key") == key else reference_seed(env, key)
+        here = map_is_current(Path(cfg.maps_dir), env, key)
+        seed = None if here else reference_seed(env, key)
         if seed is not None:  # the committed map is this computation: copied, not rebuilt
             info = json.loads(seed.with_suffix(".json").read_text())
-        current = (have and info.get("key") == key) or seed is not None
-        out.maps[env] = ("current" if seed is None else "current (committed)") if current else "to build"
+        out.maps[env] = "current" if here else "current (committed)" if seed is not None else "to build"
     elif have:
         out.maps[env] = "found"
     else:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +18,26 @@ def fixture_path(*parts: str) -> Path:
     if not p.exists():
         pytest.skip(f"real-data fixture not available: {p}")
     return p
+
+
+@contextlib.contextmanager
+def restored_registries(*pairs):
+    """Snapshot ``(registry dict, Discovery)`` pairs and restore them after a test that installs
+    plugins; the plugin demo's module and the code digests' memo are dropped with it."""
+    from ragnnarok import codehash
+
+    for _, discovery in pairs:
+        discovery.ensure_loaded()  # built-ins registered before the snapshot
+    saved = [(dict(reg), d.loaded) for reg, d in pairs]
+    try:
+        yield
+    finally:
+        for (reg, d), (items, loaded) in zip(pairs, saved):
+            reg.clear()
+            reg.update(items)
+            d.loaded = loaded
+        sys.modules.pop("ragnnarok_plugin_demo", None)
+        codehash.clear_caches()
 
 
 @pytest.fixture(scope="session")

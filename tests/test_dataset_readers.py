@@ -3,7 +3,6 @@ over its files gives the same numbers as the same recording in the native store.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import pandas as pd
@@ -13,23 +12,18 @@ from typer.testing import CliRunner
 from bench.config import ConfigError, parse_matrix
 from bench.executors import LocalExecutor
 from bench.runner import Runner, load_cells
-from ragnnarok import codehash
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture
 def reader_registry():
+    from conftest import restored_registries
+
     from ragnnarok.data import readers
 
-    readers.available_readers()
-    saved, loaded = dict(readers._REGISTRY), readers.DISCOVERY.loaded
-    yield readers
-    readers._REGISTRY.clear()
-    readers._REGISTRY.update(saved)
-    readers.DISCOVERY.loaded = loaded
-    sys.modules.pop("ragnnarok_plugin_demo", None)
-    codehash.clear_caches()
+    with restored_registries((readers._REGISTRY, readers.DISCOVERY)):
+        yield readers
 
 
 def _matrix(tmp: Path, name: str, dataset: dict) -> dict:

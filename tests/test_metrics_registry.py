@@ -20,16 +20,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture
 def metric_registry():
+    from conftest import restored_registries
+
     from ragnnarok import metrics
 
-    metrics.available_metrics()
-    saved, loaded = dict(metrics._REGISTRY), metrics.DISCOVERY.loaded
-    yield metrics
-    metrics._REGISTRY.clear()
-    metrics._REGISTRY.update(saved)
-    metrics.DISCOVERY.loaded = loaded
-    sys.modules.pop("ragnnarok_plugin_demo", None)
-    codehash.clear_caches()
+    with restored_registries((metrics._REGISTRY, metrics.DISCOVERY)):
+        yield metrics
 
 
 def _matrix(dataset: Path, tmp: Path, **kw) -> dict:

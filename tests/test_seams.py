@@ -50,21 +50,15 @@ def _demo_source() -> str:
 @pytest.fixture
 def registries():
     """Restore both registries (and the code digests' memo) after a test that installs plugins."""
+    from conftest import restored_registries
+
     from localizers.backends import discovery as bd
     from localizers.backends import registry as br
     from ragnnarok.frontends import discovery as fd
     from ragnnarok.frontends import registry as fr
 
-    bd.available_backends(), fd.available_frontends()  # built-ins registered before the snapshot
-    saved = (dict(br._REGISTRY), dict(fr._REGISTRY), bd._DISCOVERY.loaded, fd._DISCOVERY.loaded)
-    yield
-    br._REGISTRY.clear()
-    br._REGISTRY.update(saved[0])
-    fr._REGISTRY.clear()
-    fr._REGISTRY.update(saved[1])
-    bd._DISCOVERY.loaded, fd._DISCOVERY.loaded = saved[2], saved[3]
-    sys.modules.pop("ragnnarok_plugin_demo", None)
-    codehash.clear_caches()
+    with restored_registries((br._REGISTRY, bd._DISCOVERY), (fr._REGISTRY, fd._DISCOVERY)):
+        yield
 
 
 def _matrix(tiny_dataset: Path, tmp: Path, frontends, backends) -> dict:
