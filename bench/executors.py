@@ -170,21 +170,32 @@ class LocalExecutor:
                 ex.shutdown(wait=True, cancel_futures=True)
 
 
-def _death_of(procs: list[Any]) -> str:
-    """How a pool's worker died (``killed by SIGKILL``), as far as its exit codes tell."""
-    import signal
+def _death_of(procs: list[Any], wait_s: float = 5.0) -> str:
+    """How a pool's worker died (``killed by SIGKILL``), as far as its exit codes tell.
 
+    The pool's own manager thread reaps the same processes; a ``join`` that races it can come back
+    with no exit code although the process is gone, so each is asked again until ``wait_s``. A
+    SIGTERM is the pool stopping its other workers after the death, so any other cause is named
+    first."""
+    import signal
+    import time
+
+    deadline = time.monotonic() + wait_s
+    causes: list[str] = []
     for p in procs:
-        p.join(timeout=2)
+        p.join(timeout=0.2)
+        while p.exitcode is None and time.monotonic() < deadline:
+            p.join(timeout=0.2)
         code = p.exitcode
         if code is not None and code < 0:
             try:
-                return f"killed by {signal.Signals(-code).name}"
+                causes.append(f"killed by {signal.Signals(-code).name}")
             except ValueError:
-                return f"killed by signal {-code}"
-        if code not in (None, 0):
-            return f"exit code {code}"
-    return "a worker process died"
+                causes.append(f"killed by signal {-code}")
+        elif code not in (None, 0):
+            causes.append(f"exit code {code}")
+    causes.sort(key=lambda c: c == "killed by SIGTERM")
+    return causes[0] if causes else "a worker process died"
 
 
 def _in_one_thread(fn, task):

@@ -388,3 +388,21 @@ def test_counts_in_front_end_and_back_end_params_are_bounded(tiny_dataset, tmp_p
     with pytest.raises(ConfigError, match=r"backends\.0\.params\.icp\.max_iterations: 10000000000000 is beyond any "
                                           r"real run \(counts are at most 10,000,000\)"):
         parse_matrix(doc, "m.yaml")
+
+
+def _sleep_forever() -> None:
+    time.sleep(60)
+
+
+def test_a_death_is_named_by_its_own_signal_not_the_pools_sigterm():
+    """The pool SIGTERMs its other workers after one dies; the report names the death itself."""
+    import multiprocessing as mp
+
+    from bench.executors import _death_of
+
+    stopped, killed = mp.Process(target=_sleep_forever), mp.Process(target=_sleep_forever)
+    stopped.start(), killed.start()
+    os.kill(killed.pid, signal.SIGKILL)
+    stopped.terminate()
+    assert _death_of([stopped, killed]) == "killed by SIGKILL"
+    assert _death_of([stopped]) == "killed by SIGTERM"
