@@ -72,6 +72,7 @@ nav:
       - decisions/0013-runs-write-to-a-workdir.md
       - decisions/0014-label-free-metrics.md
       - decisions/0015-radcloud-full-training-split.md
+      - decisions/0016-slam-defaults.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

@@ -152,7 +152,7 @@ def _compute_cell(cell: CellSpec, run: FrontEndRun | None, seq: Sequence, cache:
         result, arrays = pointcloud_cell(run, seq)
     else:
         result, arrays = backend_cell(cell.backend, seq, run.clouds if run is not None else None,
-                                      map_points, ref_map, task.map_tolerance_m)
+                                      map_points, ref_map, task.map_tolerance_m, task.seq.dataset)
     result = result.model_copy(update={"wall_s": time.perf_counter() - t0, "frontend_wall_s": fe_s})
     cache.put_arrays("cells", cell.key, **arrays)
     cache.put_json("cells", cell.key, result.model_dump(mode="json"))  # last: its presence means complete

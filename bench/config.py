@@ -26,7 +26,7 @@ from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
 from localizers.protocols import ProtocolConfig, TrackingProtocol
 from ragnnarok.data.rosbag import BagTopics
-from ragnnarok.config import StrictConfig, choice, format_validation_error, is_path_field
+from ragnnarok.config import StrictConfig, choice, deep_merge, format_validation_error, is_path_field, set_nested
 
 #: The folder that relative input paths in the shipped matrices resolve against: the project root of a
 #: checkout, or the installed package's parent (where ``bench/plans`` and the checkpoints are).
@@ -408,22 +408,6 @@ def _suffix(chosen: dict[str, Any]) -> str:
     return "[" + ",".join(f"{k}={v}" for k, v in chosen.items()) + "]" if chosen else ""
 
 
-def _deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
-    """``base`` with ``over`` on top; nested mappings merge key by key."""
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
-
-
-def _set_nested(d: dict[str, Any], dotted: str, value: Any) -> dict[str, Any]:
-    """``d`` with ``a.b.c = value`` (sweeps may name nested fields, e.g. ``icp.engine``)."""
-    head, _, rest = dotted.partition(".")
-    out = dict(d)
-    out[head] = _set_nested(dict(out.get(head) or {}), rest, value) if rest else value
-    return out
-
-
 @dataclasses.dataclass(frozen=True)
 class ResolvedFrontEnd:
     """One front-end variant: label (unique in the matrix), registry name, validated params."""
@@ -528,7 +512,7 @@ def expand_backend(be: BackendVariant, where: str = "backends") -> list[Resolved
             base = preset_params(be.kind, be.preset)
         except ValueError as e:
             raise ConfigError(f"{where}.preset: {e}") from None
-        be = be.model_copy(update={"params": _deep_merge(base, be.params), "preset": None})
+        be = be.model_copy(update={"params": deep_merge(base, be.params), "preset": None})
     if be.protocol.kind != "tracking" and not spec.localizer:
         raise ConfigError(f"{where}.protocol: {be.protocol.kind!r} applies to localizers only; back end "
                           f"{be.kind!r} is not one (protocols apply to: {sorted(k for k, s in specs.items() if s.localizer)})")
@@ -538,7 +522,7 @@ def expand_backend(be: BackendVariant, where: str = "backends") -> list[Resolved
     for params, chosen in _product({}, be.sweep):
         merged = dict(be.params)
         for k, v in params.items():
-            merged = _set_nested(merged, k, v)
+            merged = set_nested(merged, k, v)
         cfg = _validate(spec.config_cls, merged, f"{where}.params")
         out.append(ResolvedBackend(family + _suffix(chosen), be.kind, cfg, be.protocol,
                                    tuple(be.sequences) if be.sequences else None, family))

@@ -176,25 +176,27 @@ def real(root: Path) -> list[str]:
                    "Graph Mapping (Kuemmerle et al. 2009) / Cartographer, both as Hess et al. 2016 list them): "
                    + "; ".join(f"{x.log} {_f(x.ours_tr_m)} / {_f(x.gm_tr_m)} / {_f(x.carto_tr_m, 4)} "
                                f"({x.ratio_tr_to_gm:.2f}x Graph Mapping's)" for x in base.itertuples()) + ".")
-    peer = sorted((root / "results" / "real_peer").glob("*.json"))
-    if peer:
-        rows = [json.loads(p.read_text()) for p in peer]
-        logs = list(dict.fromkeys(r["log"] for r in rows))
-        shipped = ", ".join(f"{r['log']} {_f(r['ate_tr_mean'], 1)}" for r in rows if r.get("prior", "none") == "none")
-        parts = [f"as it ships (no odometry) {shipped} m"]
-        scales = sorted({r["drift"]["scale_error"] for r in rows if r.get("drift")})
-        for sc in scales:
-            per = []
-            for log in logs:
-                a = [r["ate_tr_mean"] for r in rows if r["log"] == log and r.get("drift") and r["drift"]["scale_error"] == sc]
-                if a:
-                    per.append(f"{log} {_f(float(np.mean(a)), 2)} / {_f(float(np.max(a)), 2)}")
-            parts.append(f"with our drifted odometry as its motion prior, drift scale {100 * sc:g} %, mean / worst over "
-                         f"the seeds: " + ", ".join(per) + " m")
-        out.append("- **Peer** (`results/real_peer/*.json`, `scripts/peer_kiss_slam.py`): kiss-slam on the same "
-                   "scans, ATE " + "; ".join(parts) + f"; {sum(r['closures'] for r in rows)} loop closures in "
-                   f"{len(rows)} runs.")
+    out += _peer(t)
     return out
+
+
+def _peer(t: pd.DataFrame) -> list[str]:
+    """The kiss-slam peer's line: its ``external[...]`` rows of the real matrix's robustness summary."""
+    shipped = t[t.backend == "external[kiss_slam]"]
+    odom = t[t.backend == "external[kiss_slam_odom]"]
+    if not len(shipped) and not len(odom):
+        return []
+    parts = []
+    if len(shipped):
+        parts.append("as it ships (no odometry) " + ", ".join(f"{r.log} {_f(r.ate_mean, 1)}" for r in shipped.itertuples())
+                     + " m")
+    for drift in dict.fromkeys(odom.drift):
+        sub = odom[odom.drift == drift]
+        parts.append(f"with our drifted odometry as its motion prior, drift {drift}, mean / worst over the seeds: "
+                     + ", ".join(f"{r.log} {_f(r.ate_mean, 2)} / {_f(r.ate_worst, 2)}" for r in sub.itertuples()) + " m")
+    return ["- **Peer** (`external[kiss_slam]`, `external[kiss_slam_odom]` in `results/real/slam_robustness_summary.csv`; "
+            "trajectories written by `scripts/peer_kiss_slam.py`): kiss-slam on the same scans, ATE "
+            + "; ".join(parts) + "."]
 
 
 def models(root: Path) -> list[str]:

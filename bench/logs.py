@@ -71,7 +71,7 @@ def slam_on_log(log: str | Path, out: str | Path, cfg: SLAMConfig = SLAMConfig()
     name = seq.meta.name
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    mode = cfg.mode
+    mode = cfg.optimiser.mode
     res = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo,
                                         g2o_path=out / f"{name}_{mode}.g2o")
     odo_w = anchor(odo, seq.pose_gt[0])

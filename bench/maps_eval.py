@@ -16,6 +16,7 @@ import pandas as pd
 
 from bench.maps import reference_map
 from bench.reference_map import SIMULATOR_SLAM
+from ragnnarok.config import deep_merge
 from localizers.backends.ekf import EKFConfig, EKFLocalizer
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
 from localizers.core.metrics import per_frame_errors, summarise
@@ -39,8 +40,9 @@ def evaluate_maps(seq: Sequence, frontends: list[str], out: str | Path, maps_dir
         run = run_frontend(create_frontend(fe), seq)
         scans = [run.clouds[i] for i in range(seq.n_frames)]
         loc = EKFLocalizer(EKFConfig()).run_clouds(seq, run.clouds, ref_pts, seq.pose_gt[0])
-        slam = PoseGraphSLAM(SLAMConfig(keyframe_dist_m=0.3, submap_keyframes=10, loop_min_gap=60,
-                                        **SIMULATOR_SLAM)).run_clouds(seq, run.clouds, seq.pose_gt[0])
+        slam = PoseGraphSLAM(SLAMConfig(**deep_merge(SIMULATOR_SLAM, {
+            "keyframes": {"dist_m": 0.3}, "scan": {"submap_keyframes": 10}, "loops": {"min_gap": 60}}))
+        ).run_clouds(seq, run.clouds, seq.pose_gt[0])
         for how, poses in (("ekf_in_map", loc.poses), ("slam", slam.poses)):
             m = build_map(poses, scans, cfg)
             save_map(m, out / f"{seq.meta.name}_{fe}_{how}.yaml")

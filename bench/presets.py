@@ -1,7 +1,7 @@
 """Named back-end settings, defined once as YAML (``bench/presets/<kind>/<name>.yaml``).
 
 A preset is ``{description, extends (optional), params}``; ``extends`` names another preset of the
-same kind whose params come first. A matrix entry names one (``{kind: slam, preset: simulator,
+same kind whose params come first (nested settings merge key by key). A matrix entry names one (``{kind: slam, preset: simulator,
 params: {...}}``: its own params override the preset's), and library code loads the same file
 (:func:`preset_params`), so a value lives in one place. Why a value was chosen is a decision record.
 """
@@ -25,15 +25,18 @@ def _load(kind: str, name: str) -> dict[str, Any]:
     f = resources.files("bench") / "presets" / kind / f"{name}.yaml"
     if not f.is_file():
         raise ValueError(f"unknown {kind} preset {name!r}; allowed: {available_presets(kind)}")
+    from ragnnarok.config import deep_merge
     from ragnnarok.strict_yaml import load
 
     doc = load(f.read_text(), str(f)) or {}
     params = dict(doc.get("params") or {})
     if doc.get("extends"):
-        params = {**_load(kind, doc["extends"]), **params}
+        params = deep_merge(_load(kind, doc["extends"]), params)
     return params
 
 
 def preset_params(kind: str, name: str) -> dict[str, Any]:
     """The params of preset ``name`` for back-end ``kind`` (a fresh dict; ``extends`` resolved)."""
-    return dict(_load(kind, name))
+    import copy
+
+    return copy.deepcopy(_load(kind, name))

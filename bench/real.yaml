@@ -16,94 +16,94 @@ seed: 0
 datasets:
   - {name: intel_s0, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry, "external[kiss_slam]", "external[kiss_slam_odom]"], optional: true}
   - {name: intel_s1, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: intel_s2, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: intel_2x_s0, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: intel_2x_s1, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: intel_2x_s2, kind: carmen, path: ../shared/fixtures/real_lidar/intel-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: aces_s0, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry, "external[kiss_slam]", "external[kiss_slam_odom]"], optional: true}
   - {name: aces_s1, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: aces_s2, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: aces_2x_s0, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: aces_2x_s1, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: aces_2x_s2, kind: carmen, path: ../shared/fixtures/real_lidar/aces-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: csail_s0, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry, "external[kiss_slam]", "external[kiss_slam_odom]"], optional: true}
   - {name: csail_s1, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: csail_s2, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: csail_2x_s0, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: csail_2x_s1, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: csail_2x_s2, kind: carmen, path: ../shared/fixtures/real_lidar/csail-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: fhw_s0, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry, "external[kiss_slam]", "external[kiss_slam_odom]"], optional: true}
   - {name: fhw_s1, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: fhw_s2, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: fhw_2x_s0, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: fhw_2x_s1, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: fhw_2x_s2, kind: carmen, path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: freiburg079_s0, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", "ekf[p2p]", drifted_odometry, "external[kiss_slam]", "external[kiss_slam_odom]"], optional: true}
   - {name: freiburg079_s1, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: freiburg079_s2, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.02, yaw_drift_rad_per_m: 0.01, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: freiburg079_2x_s0, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 0}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: freiburg079_2x_s1, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 1}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: freiburg079_2x_s2, kind: carmen, path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz, group: real,
      odometry_drift: {scale_error: 0.04, yaw_drift_rad_per_m: 0.02, seed: 2}, map: ground_truth,
-     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry], optional: true}
+     frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
      calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
      frontends: [naive, "ragnnarok[radar_doppler_imu]", "ragnnarok_velocity[radar_doppler_imu]",
@@ -122,7 +122,7 @@ frontends:
     params: {motion_source: radar_doppler_imu}
 backends:
   - kind: slam
-    params: {mode: isam2, robust: huber}
+    params: {optimiser: {mode: isam2, robust: huber}}
   - kind: ekf
     label: ekf[p2p]
     preset: sparse_log  # one scan every ~3 s (bench/presets/ekf/sparse_log.yaml)
@@ -132,3 +132,11 @@ backends:
     params: {source: odom_pose}
   - kind: rio           # radar-inertial odometry: Doppler speed + gyro, for the radar bag
     params: {source: radar_imu}
+  # The peer: PRBonn's kiss-slam on the same scans, scored from its trajectory files
+  # (scripts/peer_kiss_slam.py writes them, in its own environment: kiss-slam pins numpy < 2.3).
+  # As it ships (no odometry: one run per log, scored under the base drift's seed-0 dataset) ...
+  - kind: external
+    params: {folder: ../results/real_peer/none, pattern: "{sequence}.tum", format: tum, name: kiss_slam}
+  # ... and with each dataset's drifted odometry as its per-scan motion prior
+  - kind: external
+    params: {folder: ../results/real_peer/odometry, pattern: "{dataset}.tum", format: tum, name: kiss_slam_odom}

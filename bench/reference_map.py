@@ -30,7 +30,7 @@ MapSource = Literal["slam", "ground_truth"]
 #: SLAM on the simulator (bench/presets/slam/simulator.yaml) and the reference-map runs
 #: (bench/presets/slam/reference_map.yaml): named settings defined once, as YAML.
 SIMULATOR_SLAM = preset_params("slam", "simulator")
-SIMULATOR_ODOMETRY = {k: SIMULATOR_SLAM[k] for k in ("odom_bias", "odom_sigma_base", "odom_sigma_per_m")}
+SIMULATOR_ODOMETRY = {"odometry": SIMULATOR_SLAM["odometry"]}
 REFERENCE_MAP_SLAM = preset_params("slam", "reference_map")
 
 

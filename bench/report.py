@@ -231,38 +231,6 @@ def slam_robustness(records: list[CellRecord], cfg: MatrixConfig, out: Path) -> 
     return lines
 
 
-def peer_rows(folder: Path | None = None) -> list[str]:
-    """The peer SLAM's rows from ``folder/*.json`` (default ``results/real_peer``, written by
-    scripts/peer_kiss_slam.py): per log, motion prior and drift strength, the mean and worst over the
-    drift seeds, as our rows above."""
-    from bench.config import PROJECT_ROOT
-
-    folder = folder if folder is not None else PROJECT_ROOT / "results" / "real_peer"
-    runs = [json.loads(f.read_text()) for f in sorted(folder.glob("*.json"))]
-    if not runs:
-        return []
-    groups: dict[tuple, list[dict]] = {}
-    for r in runs:
-        d = r.get("drift")
-        drift = "-" if not d else f"{100 * d['scale_error']:g}% / {d['yaw_drift_rad_per_m']:g} rad/m"
-        groups.setdefault((r["log"], r.get("prior", "none"), drift), []).append(r)
-    out = ["| log | peer | motion prior | drift (scale / heading) | seeds | ATE m mean / worst | aligned ATE m mean / "
-           "worst | RRE 1 m trans m / rot deg | closures | wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
-    for (log, prior, drift), rs in groups.items():
-        def mean(key: str) -> float:
-            return float(np.mean([r[key] for r in rs]))
-
-        def worst(key: str) -> float:
-            return float(np.max([r[key] for r in rs]))
-
-        out.append(f"| {log} | kiss-slam {rs[0].get('kiss_slam', '')} | {prior} | {drift} | {len(rs)} | "
-                   f"{fmt_number(mean('ate_tr_mean'), 3)} / {fmt_number(worst('ate_tr_mean'), 3)} | "
-                   f"{fmt_number(mean('ate_aligned_mean'), 3)} / {fmt_number(worst('ate_aligned_mean'), 3)} | "
-                   f"{fmt_number(mean('rre_tr_mean'), 3)} / {fmt_number(mean('rre_rot_mean_deg'), 2)} | "
-                   f"{fmt_number(mean('closures'), 0)} | {fmt_number(mean('wall_s'), 1)} |")
-    return out
-
-
 def stride_notes(pcr: list[PointCloudRecord], cfg: MatrixConfig) -> list[str]:
     """One line per front end that skips frames by design (``evaluated`` false there, e.g. RadarHD's
     ``infer_every``): the frames it is scored on, of how many, and the parameters that set it."""
@@ -523,7 +491,7 @@ def _status_lines(records: list[Any], summary: Any) -> list[str]:
 
 
 def _real_log_lines(records: list[Any], cfg: MatrixConfig, run_dir: Path) -> list[str]:
-    """The SLAM robustness section over drift seeds (real logs), with the peer's rows where present."""
+    """The SLAM robustness section over drift seeds (real logs): every trajectory back end's rows."""
     rob = slam_robustness(records, cfg, run_dir)
     if not rob:
         return []
@@ -533,16 +501,6 @@ def _real_log_lines(records: list[Any], cfg: MatrixConfig, run_dir: Path) -> lis
              "between poses 1 m apart along the path, taken from the corrected poses. Per log, the first "
              "dataset has its own section below; the others are summarised here "
              "([`slam_robustness.csv`](slam_robustness.csv)).", ""] + rob + [""]
-    peer = peer_rows()
-    if peer:
-        lines += ["**Peer in the same scans**: PRBonn's kiss-slam (`scripts/peer_kiss_slam.py`, run in its own "
-                  "environment because it pins numpy < 2.3; results in `results/real_peer/`), in two ways: as it "
-                  "ships (motion prior `none`: it takes no wheel odometry and registers each scan to the previous "
-                  "ones from a constant-velocity guess; these logs' scans are about 0.7 m and 24 deg apart, Intel "
-                  "medians, and it loses track), and with the same drifted odometry as our rows as its per-scan "
-                  "initial guess (`odometry`). Its closure check uses point-to-point instead of point-to-plane ICP "
-                  "(singular for scans in one plane); local maps every 5 m, density images at 0.2 m, chosen on "
-                  "Intel. Closures and wall time: mean per run over the seeds.", ""] + peer + [""]
     return lines
 
 

@@ -236,6 +236,18 @@ class Runner:
 
         return code_digest(get_spec(fe.name).cls, "ragnnarok.frontends.run", "ragnnarok.data.store")
 
+    def _input_files_digest(self, be: ResolvedBackend, ref: SequenceRef) -> tuple[str, ...]:
+        """For a back end that reads files of its own (``spec.input_files``), the digest of what one
+        cell reads: each file's content, or that it is missing (so a file written later, or
+        rewritten, is scored again). Nothing for the others, whose keys stay as they were."""
+        if be.spec.input_files is None:
+            return ()
+        parts = []
+        for p in be.spec.input_files(be.config, ref.dataset, ref.name):
+            p = Path(p)
+            parts.append(f"{p.name}:{file_digest(p)}" if p.exists() else f"{p.name}:missing")
+        return (key_of("input_files", parts),)
+
     @staticmethod
     def backend_roots(be: ResolvedBackend) -> list:
         """Where the code that computes and scores a back end's cell starts (its imports follow)."""
@@ -342,13 +354,14 @@ class Runner:
                     if not be.spec.needs_clouds:
                         continue
                     key = key_of("backend", be.name, be_code[be.label], fe_key, be.config, be.protocol, map_id,
-                                 cfg.map_tolerance_m)
+                                 cfg.map_tolerance_m, *self._input_files_digest(be, ref))
                     cells.append(CellSpec(template(f"{ref.dataset}/{ref.name}/{fe.label}/{be.label}", key, fe.label,
                                                    be, fe, fe_key), be))
                 self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.root), cfg.maps_dir,
                                                    cfg.map_tolerance_m))
             dr = [CellSpec(template(f"{ref.dataset}/{ref.name}/{ODOMETRY}/{be.label}",
-                                    key_of("backend", be.name, be_code[be.label], ref.digest, be.config, be.protocol),
+                                    key_of("backend", be.name, be_code[be.label], ref.digest, be.config, be.protocol,
+                                           *self._input_files_digest(be, ref)),
                                     ODOMETRY, be, None, None), be)
                   for be in mine_be if not be.spec.needs_clouds]
             if dr:

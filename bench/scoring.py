@@ -38,9 +38,7 @@ def pointcloud_cell(run: FrontEndRun, seq: Sequence) -> tuple[CellResult, dict[s
     if not has_truth:
         if not extra:
             raise NotApplicable("no lidar scans to score the clouds against, and no label-free metric applies")
-        n = np.diff(run.clouds.offsets)
-        ev = np.ones(len(n), bool) if run.evaluated is None else np.asarray(run.evaluated, bool)
-        return CellResult(metrics={**extra, **timing}), {"n_points": n, "evaluated": ev}
+        return CellResult(metrics={**extra, **timing}), {"n_points": run.clouds.counts(), "evaluated": run.evaluated_mask()}
     fm = frame_metrics(run, seq)
     dc = detection_counts(run, seq)
     metrics = {**summarise([fm]), **timing}
@@ -77,13 +75,16 @@ def _registered_trajectory(poses: np.ndarray, seq: Sequence) -> dict[str, float]
 
 
 def backend_cell(be: Any, seq: Sequence, clouds: Ragged | None, map_points_world: np.ndarray | None,
-                 ref_map: OccupancyMap | None, map_tolerance_m: float) -> tuple[CellResult, dict[str, np.ndarray]]:
-    """Run the resolved back end ``be`` (:class:`bench.config.ResolvedBackend`) and score it."""
+                 ref_map: OccupancyMap | None, map_tolerance_m: float, dataset: str = ""
+                 ) -> tuple[CellResult, dict[str, np.ndarray]]:
+    """Run the resolved back end ``be`` (:class:`bench.config.ResolvedBackend`) on ``seq`` of the
+    matrix dataset ``dataset`` and score it."""
     spec = be.spec
     if spec.needs_map and map_points_world is None:
         raise NotApplicable("no prior map for this sequence")
     backend = spec.build(be.config)
-    inputs = BackEndInputs(seq, clouds if spec.needs_clouds else None, map_points_world if spec.needs_map else None)
+    inputs = BackEndInputs(seq, clouds if spec.needs_clouds else None, map_points_world if spec.needs_map else None,
+                           dataset=dataset)
     metrics: dict[str, float] = {}
     arrays: dict[str, np.ndarray] = {"t": np.asarray(seq.t, float)}
     if spec.localizer and be.protocol.kind != "tracking":

@@ -143,7 +143,7 @@ def run_windows(backend: BackEnd, inputs: BackEndInputs, windows: list[Window],
     seq, clouds = inputs.seq, inputs.clouds
     for w in windows:
         sub = BackEndInputs(seq.frames(w.start, w.stop), None if clouds is None else clouds.slice(w.start, w.stop),
-                            inputs.map_points_world, w.T_world_start)
+                            inputs.map_points_world, w.T_world_start, inputs.dataset)
         out.append(backend.run(sub))
     return out
 

@@ -108,6 +108,31 @@ def selected_code(cfg: Any) -> tuple[str, ...]:
     return tuple(sorted(found))
 
 
+def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``over`` on top; nested mappings merge key by key."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def set_nested(d: dict[str, Any], dotted: str, value: Any) -> dict[str, Any]:
+    """``d`` with ``a.b.c = value`` (sweeps and overrides may name nested fields, e.g. ``icp.engine``)."""
+    head, _, rest = dotted.partition(".")
+    out = dict(d)
+    out[head] = set_nested(dict(out.get(head) or {}), rest, value) if rest else value
+    return out
+
+
+def from_dotted(items: dict[str, Any]) -> dict[str, Any]:
+    """Nested params from dotted keys (``{"loops.every": 3}`` -> ``{"loops": {"every": 3}}``), as a
+    script's ``--set loops.every=3`` gives them."""
+    out: dict[str, Any] = {}
+    for k, v in items.items():
+        out = set_nested(out, k, v)
+    return out
+
+
 C = TypeVar("C", bound=BaseModel)
 
 

@@ -8,6 +8,7 @@ and checked by a function of the component kind), once, on the first lookup.
 
 from __future__ import annotations
 
+import dataclasses
 from importlib import metadata
 from typing import Any, Callable, Generic, TypeVar
 
@@ -15,13 +16,29 @@ S = TypeVar("S")
 
 
 class Discovery(Generic[S]):
-    """Lookups over ``registry`` (shared with the kind's decorator) for entry-point ``group``."""
+    """Lookups over ``registry`` (shared with the kind's decorator) for entry-point ``group``.
+
+    An entry point names a spec (``spec_type``: renamed to the entry point's name), or a module
+    object that registered itself on import under the entry point's name, or any other object,
+    which ``from_object(ep, obj, source)`` turns into a spec. Each spec is checked (its ``check()``)
+    on discovery."""
 
     def __init__(self, kind: str, group: str, registry: dict[str, S], load_builtins: Callable[[], None],
-                 from_entry_point: Callable[[metadata.EntryPoint, str], S]) -> None:
+                 from_object: Callable[[metadata.EntryPoint, Any, str], S], spec_type: type | None = None) -> None:
         self.kind, self.group, self.registry = kind, group, registry
-        self._load_builtins, self._from_entry_point = load_builtins, from_entry_point
+        self._load_builtins, self._from_object, self.spec_type = load_builtins, from_object, spec_type
         self.loaded = False
+
+    def _from_entry_point(self, ep: metadata.EntryPoint, source: str) -> S:
+        obj = ep.load()
+        if self.spec_type is not None and isinstance(obj, self.spec_type):
+            spec = dataclasses.replace(obj, name=ep.name, source=source)
+        elif ep.name in self.registry:  # the module registered itself on import
+            spec = dataclasses.replace(self.registry[ep.name], source=source)
+        else:
+            spec = self._from_object(ep, obj, source)
+        check = getattr(spec, "check", None)
+        return check() if callable(check) else spec
 
     def load_entry_points(self) -> list[str]:
         """Import the components declared by installed packages; returns the names added."""

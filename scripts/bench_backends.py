@@ -84,7 +84,7 @@ def main() -> None:
         s = carmen.read(log)
         odo = drifted_odometry(s.odom_pose, np.random.default_rng(0))
         for mode in ("isam2", "batch"):
-            res = PoseGraphSLAM(SLAMConfig(mode=mode)).run_clouds(s, s.lidar, s.pose_gt[0], odom_pose=odo)
+            res = PoseGraphSLAM(SLAMConfig(optimiser={"mode": mode})).run_clouds(s, s.lidar, s.pose_gt[0], odom_pose=odo)
             ate = summarise(per_frame_errors(res.poses, s.pose_gt)).ate_tr_mean
             lines += ["", f"Pose-graph SLAM on the Intel log ({mode}): {res.metrics['keyframes']:.0f} keyframes, "
                           f"{res.metrics['loop_closures']:.0f} loop closures, ATE {ate:.3f} m, "

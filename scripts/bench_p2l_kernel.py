@@ -34,7 +34,7 @@ def main() -> None:
     from ragnnarok.geometry import relative, transform_points
 
     seq = carmen.read(a.logs_dir / f"{a.log}-corrected.log.gz")
-    G, cfg = seq.pose_gt, SLAMConfig().loop_icp
+    G, cfg = seq.pose_gt, SLAMConfig().loops.icp
     rng = np.random.default_rng(0)
     fast_t, slow_t, agree = [], [], 0
     for i in range(a.pairs + 1):

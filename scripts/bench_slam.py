@@ -1,7 +1,7 @@
 """Pose-graph SLAM speed on a real laser log, this checkout against another commit, in one run.
 
     .venv/bin/python scripts/bench_slam.py [--against HEAD~1] [--log intel] [--seed 1] [--repeats 3]
-                                           [--set loop_every=3 ...]
+                                           [--set loops.every=3 ...]
 
 Each repeat runs SLAM once per version, alternately (this checkout, the other, this, ...), each in
 a fresh one-thread process, so both versions see the same machine load; the table gives the
@@ -53,7 +53,8 @@ from localizers.core.metrics import align_se2, aligned_ate, relative_relations_e
 aligned = float(aligned_ate(res.poses, seq.pose_gt).mean())
 turn = float(np.degrees(align_se2(res.poses, seq.pose_gt)[2]))
 rre = relative_relations_error(res.poses, seq.pose_gt, 1.0)["rre_tr_mean"]
-print(json.dumps({"wall_s": wall, "ate_m": ate, "ate_aligned_m": aligned, "align_turn_deg": turn, "rre_m": rre,
+import localizers
+print(json.dumps({"code": localizers.__file__, "wall_s": wall, "ate_m": ate, "ate_aligned_m": aligned, "align_turn_deg": turn, "rre_m": rre,
                   **{k: float(v) for k, v in res.metrics.items()}}))
 """
 
@@ -61,11 +62,16 @@ SPLIT = ("wall_s", "scan_matching_s", "loop_search_s", "revisit_s", "optimisatio
 
 
 def _run(tree: Path, log: Path, seed: int, poses: Path, overrides: dict, drift: str) -> dict:
-    env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+    # the version's own code first on the path (ahead of this checkout's editable install)
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+           "PYTHONPATH": str(tree)}
     out = subprocess.run([sys.executable, "-c", _RUN, str(tree), str(log), str(seed), str(poses),
                           json.dumps(overrides), drift],
                          capture_output=True, text=True, env=env, cwd=tempfile.gettempdir(), check=True)
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    if not Path(r.pop("code")).resolve().is_relative_to(Path(tree).resolve()):
+        sys.exit(f"error: the run meant for {tree} imported another checkout's code")
+    return r
 
 
 def main() -> None:
@@ -76,7 +82,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--logs-dir", type=Path, default=LOGS, help="folder of the CARMEN logs")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="a SLAMConfig field for every version's run, e.g. loop_every=3 (value read as YAML)")
+                    help="a SLAMConfig field for every version's run, dotted, e.g. loops.every=3 (value read as YAML)")
     ap.add_argument("--drift", default="0.02,0.01", metavar="SCALE,YAW",
                     help="odometry drift: scale error and heading drift in rad/m (default: the real matrix's base)")
     a = ap.parse_args()
@@ -93,6 +99,9 @@ def main() -> None:
         if not eq or not key:
             sys.exit(f"error: --set {item!r}: expected KEY=VALUE")
         overrides[key] = yaml.safe_load(value)
+    from ragnnarok.config import from_dotted
+
+    overrides = from_dotted(overrides)  # nested, as SLAMConfig takes them
     log = a.logs_dir / f"{a.log}-corrected.log.gz"
     if not log.exists():
         sys.exit(f"error: {log}: no such log")

@@ -1,25 +1,28 @@
-"""The peer SLAM of the real-data report: PRBonn's kiss-slam on the same laser scans (z = 0).
+"""The peer SLAM of the real-data matrix: PRBonn's kiss-slam on the same laser scans (z = 0).
 
-kiss-slam pins numpy < 2.3 through map-closures, so it runs in its own environment:
+kiss-slam pins numpy < 2.3 through map-closures, so it runs in its own environment (its versions
+pinned in ``scripts/peer-requirements.txt``, this script's imports of the suite from the checkout):
 
-    python3 -m venv .venv-peer && .venv-peer/bin/pip install kiss-slam libusb-package pyyaml
-    .venv-peer/bin/python scripts/peer_kiss_slam.py --out results/real_peer
+    python3 -m venv .venv-peer && .venv-peer/bin/pip install -r scripts/peer-requirements.txt
+    PYTHONPATH=. .venv-peer/bin/python scripts/peer_kiss_slam.py --out results/real_peer
 
 For each Radish log it feeds every scan (2D points with z = 0; max range 30 m; odometry voxel
-0.15 m; no deskewing) to ``KissSLAM.process_scan``, runs its fine-grained optimisation, anchors
-the trajectory at the first corrected pose (kiss-slam starts at the identity) and scores it with
-this suite's metrics: ATE without and with a rigid alignment, and the relative-relations error
-(1 m). Two ways per log:
+0.15 m; no deskewing) to ``KissSLAM.process_scan``, runs its fine-grained optimisation and writes
+the trajectory as a TUM file at the scans' timestamps (kiss-slam starts at the identity; the
+matrix's ``external`` back end anchors it at the first corrected pose, as every back end starts).
+``ragnnarok bench real`` scores the files in the same tables as our SLAM (``external[kiss_slam]``,
+``external[kiss_slam_odom]``). Two ways per log:
 
-- ``prior: none``: kiss-slam as it ships; it registers each scan to the previous ones from a
-  constant-velocity guess (one run: there is no odometry to drift);
-- ``prior: odometry``: the same drifted odometry as ``ragnnarok bench real`` (every
-  ``odometry_drift`` of a log in ``bench/real.yaml``: three seeds x two strengths) is its motion
-  prior: before each scan the odometry increment since the previous scan replaces KISS-ICP's
-  constant-velocity delta, so its initial guess is ``last_pose @ increment`` (KISS-ICP 1.x
-  computes ``initial_guess = last_pose @ last_delta``; nothing else changes).
+- ``none/<sequence>.tum``: kiss-slam as it ships; it registers each scan to the previous ones from
+  a constant-velocity guess (one run: there is no odometry to drift);
+- ``odometry/<dataset>.tum``: the same drifted odometry as the matrix dataset ``<dataset>`` of
+  ``bench/real.yaml`` (every ``odometry_drift`` of a log: three seeds x two strengths) is its
+  motion prior: before each scan the odometry increment since the previous scan replaces
+  KISS-ICP's constant-velocity delta, so its initial guess is ``last_pose @ increment`` (KISS-ICP
+  1.x computes ``initial_guess = last_pose @ last_delta``; nothing else changes).
 
-Results: ``<out>/<log>__<prior>[__<scale>_<yaw>_s<seed>].json`` and ``<out>/summary.md``.
+Beside each file, ``<name>.json`` holds what the trajectory does not: loop closures, wall time,
+kiss-slam's version and settings.
 """
 
 from __future__ import annotations
@@ -27,7 +30,6 @@ from __future__ import annotations
 import argparse
 import ctypes
 import json
-import sys
 import time
 from pathlib import Path
 
@@ -47,7 +49,8 @@ PEER_SETTINGS: dict = {"local_mapper.splitting_distance": 5.0, "loop_closer.dete
 
 
 def drift_settings(matrix: Path) -> dict[str, list[dict]]:
-    """Per log (``intel``, ...): the ``odometry_drift`` entries of its datasets in the matrix file."""
+    """Per log (``intel``, ...): the ``odometry_drift`` entries of its datasets in the matrix file,
+    each with the dataset's name."""
     import yaml
 
     out: dict[str, list[dict]] = {}
@@ -55,10 +58,20 @@ def drift_settings(matrix: Path) -> dict[str, list[dict]]:
         d = ds.get("odometry_drift")
         if ds.get("kind") == "carmen" and d:
             name = Path(ds["path"]).name.removesuffix(".log.gz").removesuffix("-corrected")
-            out.setdefault(name, []).append({"scale_error": float(d["scale_error"]),
+            out.setdefault(name, []).append({"dataset": ds["name"], "scale_error": float(d["scale_error"]),
                                              "yaw_drift_rad_per_m": float(d["yaw_drift_rad_per_m"]),
                                              "seed": int(d["seed"])})
     return out
+
+
+def write_tum(path: Path, t: np.ndarray, poses: np.ndarray) -> None:
+    """``poses`` (N x 3: x, y, yaw) at times ``t`` as a TUM file (``t x y z qx qy qz qw``), atomically."""
+    h = 0.5 * poses[:, 2]
+    z = np.zeros(len(poses))
+    rows = np.column_stack([t, poses[:, 0], poses[:, 1], z, z, z, np.sin(h), np.cos(h)])
+    tmp = path.with_suffix(".tum.tmp")
+    np.savetxt(tmp, rows, fmt="%.9f")
+    tmp.replace(path)
 
 
 def _se3(T2: np.ndarray) -> np.ndarray:
@@ -72,12 +85,12 @@ def _se3(T2: np.ndarray) -> np.ndarray:
 
 def run_peer(seq, odom_pose: np.ndarray | None, overrides: dict | None = None) -> tuple[np.ndarray, int, float]:
     """kiss-slam on ``seq``'s scans; with ``odom_pose`` (N x 3) its increments are the motion prior.
-    Returns the per-scan poses (N x 3, world frame anchored at the first corrected pose), the
-    number of closures and the wall time (s). ``overrides``: dotted KissSLAMConfig fields and values."""
+    Returns the per-scan poses (N x 3, kiss-slam's frame: the first scan at the origin), the number
+    of closures and the wall time (s). ``overrides``: dotted KissSLAMConfig fields and values."""
     from kiss_slam.config import KissSLAMConfig
     from kiss_slam.slam import KissSLAM
 
-    from ragnnarok.geometry import compose, relative
+    from ragnnarok.geometry import relative
 
     cfg = KissSLAMConfig()
     cfg.odometry.preprocessing.max_range = 30.0
@@ -107,7 +120,7 @@ def run_peer(seq, odom_pose: np.ndarray | None, overrides: dict | None = None) -
     poses, _ = slam.fine_grained_optimization()
     wall = time.perf_counter() - t0
     P = np.array([[T[0, 3], T[1, 3], np.arctan2(T[1, 0], T[0, 0])] for T in poses])[: seq.n_frames]
-    return compose(np.broadcast_to(seq.pose_gt[0], P.shape), P), len(slam.get_closures()), wall
+    return P, len(slam.get_closures()), wall
 
 
 def main() -> None:
@@ -133,56 +146,29 @@ def main() -> None:
         pass
     from importlib import metadata
 
-    from localizers.core.metrics import aligned_ate, per_frame_errors, relative_relations_error
     from ragnnarok.data import carmen
     from ragnnarok.odometry import drifted_odometry
 
     drifts = drift_settings(a.matrix)
-    a.out.mkdir(parents=True, exist_ok=True)
     version = metadata.version("kiss-slam")
     for name in a.logs:
         seq = carmen.read(a.fixtures / f"{name}-corrected.log.gz")
-        done: list[tuple[str, dict]] = []  # this log's results, written once all its runs are done
-        runs = ([("none", None)] if "none" in a.priors else []) + (
-            [("odometry", d) for d in drifts.get(name, [])] if "odometry" in a.priors else [])
-        for prior, d in runs:
+        runs = ([("none", seq.meta.name, None)] if "none" in a.priors else []) + (
+            [("odometry", d["dataset"], d) for d in drifts.get(name, [])] if "odometry" in a.priors else [])
+        for prior, stem, d in runs:
             odo = None if d is None else drifted_odometry(seq.odom_pose, np.random.default_rng(d["seed"]),
                                                           d["scale_error"], d["yaw_drift_rad_per_m"])
             est, n_closures, wall = run_peer(seq, odo, overrides)
             n = min(len(est), seq.n_frames)
-            e = per_frame_errors(est[:n], seq.pose_gt[:n])
-            row = {"log": name, "prior": prior, "drift": d, "frames": int(n), "ate_tr_mean": float(e.ate_tr.mean()),
-                   "ate_aligned_mean": float(aligned_ate(est[:n], seq.pose_gt[:n]).mean()),
-                   **relative_relations_error(est[:n], seq.pose_gt[:n], 1.0), "closures": n_closures,
-                   "wall_s": wall, "kiss_slam": version,
-                   "config": {"max_range": 30.0, "deskew": False, "odometry_voxel_m": 0.15,
-                              **(PEER_SETTINGS if overrides is None else overrides)}}
-            stem = f"{name}__{prior}" + ("" if d is None else
-                                         f"__{d['scale_error']:g}_{d['yaw_drift_rad_per_m']:g}_s{d['seed']}")
-            done.append((stem, row))
-            print(f"{stem}: ATE {row['ate_tr_mean']:.2f} m, aligned {row['ate_aligned_mean']:.2f} m, RRE "
-                  f"{row['rre_tr_mean']:.3f} m / {row['rre_rot_mean_deg']:.2f} deg, {n_closures} closures, "
-                  f"{wall:.1f} s", flush=True)
-        # replace this log's files of the priors that ran (and an earlier layout's ``<log>.json``), nothing else
-        stale = [f for prior in a.priors for f in a.out.glob(f"{name}__{prior}*.json")]
-        for f in stale + ([a.out / f"{name}.json"] if "none" in a.priors else []):
-            f.unlink(missing_ok=True)
-        for stem, row in done:
-            (a.out / f"{stem}.json").write_text(json.dumps(row, indent=1))
-    rows = [json.loads(f.read_text()) for f in sorted(a.out.glob("*__*.json"))]  # the summary: every log's
-    lines = ["# Peer: kiss-slam on the Radish logs", "",
-             f"Command: `.venv-peer/bin/python scripts/peer_kiss_slam.py --out results/real_peer` (kiss-slam {version}; "
-             "scans as 2D points with z = 0, max range 30 m, odometry voxel 0.15 m, no deskewing). `prior: none`: "
-             "kiss-slam as it ships (no wheel odometry); `prior: odometry`: the drifted odometry of `bench/real.yaml` "
-             "as its per-scan initial guess.", "",
-             "| log | prior | drift (scale / heading, seed) | ATE m | aligned ATE m | RRE 1 m trans m / rot deg | "
-             "closures | wall s |", "|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        d = r["drift"]
-        drift = "-" if d is None else f"{100 * d['scale_error']:g}% / {d['yaw_drift_rad_per_m']:g} rad/m, s{d['seed']}"
-        lines.append(f"| {r['log']} | {r['prior']} | {drift} | {r['ate_tr_mean']:.3f} | {r['ate_aligned_mean']:.3f} | "
-                     f"{r['rre_tr_mean']:.3f} / {r['rre_rot_mean_deg']:.2f} | {r['closures']} | {r['wall_s']:.1f} |")
-    (a.out / "summary.md").write_text("\n".join(lines) + "\n")
+            folder = a.out / prior
+            folder.mkdir(parents=True, exist_ok=True)
+            write_tum(folder / f"{stem}.tum", np.asarray(seq.t, float)[:n], est[:n])
+            info = {"log": name, "prior": prior, "drift": d, "frames": int(n), "closures": n_closures,
+                    "wall_s": wall, "kiss_slam": version,
+                    "config": {"max_range": 30.0, "deskew": False, "odometry_voxel_m": 0.15,
+                               **(PEER_SETTINGS if overrides is None else overrides)}}
+            (folder / f"{stem}.json").write_text(json.dumps(info, indent=1) + "\n")
+            print(f"{prior}/{stem}.tum: {n} poses, {n_closures} closures, {wall:.1f} s", flush=True)
 
 
 if __name__ == "__main__":

@@ -24,6 +24,7 @@ import pandas as pd
 
 from bench.reference_map import SIMULATOR_ODOMETRY, SIMULATOR_SLAM, mapping_trial
 from bench.config import PROJECT_ROOT
+from ragnnarok.config import deep_merge
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.sim.builtin import BUILTIN
 
@@ -31,8 +32,9 @@ from ragnnarok.sim.builtin import BUILTIN
 #: multi-start scan factors, revisit factors, GNC) with the simulator's odometry model; and the
 #: real-log defaults as they are (with the odometry bias state).
 #: The reference-map settings before decision 0012 (then bench/maps.REFERENCE_MAP_SLAM).
-PINNED = {**SIMULATOR_SLAM, "loop_max_per_keyframe": 3, "loop_ambiguity_m": 0.0, "loop_correlative_m": 0.0,
-          "icp_kernel": "numpy", "scan_start_yaw_offsets_rad": (), "odom_sigma_per_m": (0.05, 0.05, 0.03)}
+PINNED = deep_merge(SIMULATOR_SLAM, {"loops": {"max_per_keyframe": 3, "ambiguity_m": 0.0, "correlative": {"half_width_m": 0.0}},
+                                     "icp_kernel": "numpy", "scan": {"start_yaw_offsets_rad": ()},
+                                     "odometry": {"sigma_per_m": (0.05, 0.05, 0.03)}})
 
 CANDIDATES = {
     "pinned": PINNED,

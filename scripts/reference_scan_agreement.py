@@ -7,7 +7,7 @@ Per log, on SLAM's keyframes (``SLAMConfig().keyframes`` on the log's odometry),
 ``--every``-th keyframe:
 
 - **ICP at the truth**: the keyframe's scan against the previous keyframe's scan, ICP
-  (``SLAMConfig().scan_icp``) started at the corrected relative pose: how far ICP moves it away
+  (``SLAMConfig().scan.icp``) started at the corrected relative pose: how far ICP moves it away
   (median, m and deg), ICP's error and the corrected poses' together;
 - **ICP's own error**: the same pairwise ICP k -> k+1, k+1 -> k+2 and k -> k+2; the mismatch of the
   composed pair against the direct one involves no reference at all. With independent errors of
@@ -52,7 +52,7 @@ def agreement(log_path: Path, every: int = 2, turn_scans_deg: float = 0.0) -> di
 
     seq = carmen.read(log_path)
     slam = PoseGraphSLAM(SLAMConfig())
-    icp = slam.cfg.scan_icp
+    icp = slam.cfg.scan.icp
     kf = slam.keyframes(seq.odom_pose)
     G = seq.pose_gt[kf]
     scans = turn_scans([seq.lidar[i] for i in kf], np.deg2rad(turn_scans_deg))

@@ -5,10 +5,10 @@
 Per log, on SLAM's keyframes (``SLAMConfig().keyframes`` on the log's odometry): every keyframe's
 scan matched as SLAM's scan factor does (``PoseGraphSLAM.match_scan``: against the five keyframes
 before it, all five starts), but with the submap at the corrected poses
-(``slam_diagnostics.scan_factor_at_truth``, as ``start_error_kept``) and started from the
+(``slam.diagnostics.scan_factor_at_truth``, as ``start_error_kept``) and started from the
 corrected relative pose, so that the odometry's drift plays no part. Printed as a markdown table: the
 factors whose heading is more than 1 and 5 deg off the corrected relation, those whose Mahalanobis
-distance under the factor's own noise (ICP covariance plus ``scan_sigma``) exceeds the 0.99 chi-square
+distance under the factor's own noise (ICP covariance plus ``scan.sigma``) exceeds the 0.99 chi-square
 gate of 3 degrees of freedom (gtsam's GNC inlier threshold), and the worst ones. A scan factor that
 far off is a failed match; the final GNC holds the scan factors as known inliers (README, issue 13:
 a trial that made them GNC unknowns, not kept).
@@ -30,7 +30,7 @@ LOGS = ("intel", "aces", "csail", "fhw", "freiburg-079")
 def outliers(log_path: Path) -> list[tuple[int, float, float, float]]:
     """(keyframe, translation error m, heading error deg, Mahalanobis^2) of every scan factor of the log."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
-    from localizers.backends.slam_diagnostics import scan_factor_at_truth
+    from localizers.backends.slam.diagnostics import scan_factor_at_truth
     from ragnnarok.data import carmen
     from ragnnarok.geometry import wrap_angle
 
@@ -47,7 +47,7 @@ def outliers(log_path: Path) -> list[tuple[int, float, float, float]]:
             continue
         d = np.asarray(r.T_world_base, float) - truth
         d[2] = wrap_angle(d[2])
-        C = np.diag(np.square(slam.cfg.scan_sigma)) + (0 if r.covariance is None else np.asarray(r.covariance))
+        C = np.diag(np.square(slam.cfg.scan.sigma)) + (0 if r.covariance is None else np.asarray(r.covariance))
         out.append((k, float(np.hypot(d[0], d[1])), float(np.degrees(d[2])), float(d @ np.linalg.solve(C, d))))
     return out
 

@@ -1,7 +1,7 @@
 """How much odometry drift survives the SLAM's scan matching, on a real laser log (issue 13, item 2).
 
     .venv/bin/python scripts/scan_odometry_drift.py [--log intel] [--seeds 0,1,2] [--workers 2]
-                                                    [--set scan_start_yaw_offsets_rad=[] ...]
+                                                    [--set scan.start_yaw_offsets_rad=[] ...]
 
 Two measurements, both printed as one table row per setting (``--set`` may be given several
 times and applies to every row; the first row is always the defaults, the second the defaults
@@ -12,8 +12,8 @@ with ``--set``):
    error one keyframe step of the matrix's twice-the-base drift puts there (0.015 rad); the mean
    difference of the two results' headings, as a share of the 0.015 rad, is how much of a start's
    heading error the scan factor keeps. It is the SLAM's own scan-factor matching
-   (``PoseGraphSLAM.match_scan``, the config's ``scan_icp`` and start offsets), measured by
-   ``localizers/backends/slam_diagnostics.start_error_kept``.
+   (``PoseGraphSLAM.match_scan``, the config's ``scan.icp`` and start offsets), measured by
+   ``localizers/backends/slam/diagnostics.start_error_kept``.
 2. **Loop-free drift**: SLAM without loop closures (odometry and scan factors only) from the drifted
    odometry of ``bench/real.yaml`` (no drift, the base drift, twice it; each at the given seeds);
    the mean translational (m) and rotational (deg) error of relations 50 m of path apart, against
@@ -48,9 +48,9 @@ def _seq(log: str):
 
 def start_bias(log: str, overrides: dict) -> float:
     """Share of a start's heading error (START_ERROR_RAD) the scan-factor match keeps, mean over every
-    second keyframe (``slam_diagnostics.start_error_kept``)."""
+    second keyframe (``slam.diagnostics.start_error_kept``)."""
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
-    from localizers.backends.slam_diagnostics import start_error_kept
+    from localizers.backends.slam.diagnostics import start_error_kept
 
     seq = _seq(log)
     return start_error_kept(PoseGraphSLAM(SLAMConfig(**overrides)), seq.lidar, seq.pose_gt, START_ERROR_RAD, every=2)[0]
@@ -60,12 +60,14 @@ def loop_free_drift(args: tuple) -> tuple[float, float, float]:
     """(translational m, rotational deg) error of 50 m relations, and the wall time, of one loop-free run."""
     log, seed, scale, yaw, overrides = args
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
+    from ragnnarok.config import deep_merge
     from ragnnarok.geometry import relative
     from ragnnarok.odometry import drifted_odometry
 
     seq = _seq(log)
     odo = drifted_odometry(seq.odom_pose, np.random.default_rng(seed), scale, yaw)
-    cfg = SLAMConfig(**{**overrides, "loop_min_gap": 10 ** 9, "final_gnc": False, "revisit_factors": False})
+    cfg = SLAMConfig(**deep_merge(overrides, {"loops": {"min_gap": 10 ** 9}, "optimiser": {"final_gnc": False},
+                                              "revisits": {"enabled": False}}))
     res = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
     kf = np.asarray(res.diagnostics["keyframe_frames"])
     P, G = res.poses[kf], seq.pose_gt[kf]
@@ -87,7 +89,7 @@ def main() -> None:
     ap.add_argument("--seeds", default="0,1,2")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="a SLAMConfig field for the second row (value read as YAML)")
+                    help="a SLAMConfig field for the second row, dotted (scan.good_fitness=0.5; value read as YAML)")
     a = ap.parse_args()
     import yaml
 
@@ -97,6 +99,9 @@ def main() -> None:
         if not sep:
             sys.exit(f"error: --set {item!r}: expected KEY=VALUE")
         overrides[key] = yaml.safe_load(value)
+    from ragnnarok.config import from_dotted
+
+    overrides = from_dotted(overrides)
     seeds = [int(s) for s in a.seeds.split(",")]
     rows = [("defaults", {})] + ([("--set " + " ".join(a.set), overrides)] if overrides else [])
     print(f"{a.log}: start bias kept (share of a {START_ERROR_RAD} rad start error); loop-free 50 m relations "

@@ -30,8 +30,8 @@ def main() -> None:
     from ragnnarok.odometry import drifted_odometry
 
     cfg = SLAMConfig()
-    kinds = {cfg.scan_icp.max_iterations: "scan matching", cfg.loop_icp.max_iterations: "closure verification",
-             12: "aliasing probes"}  # slam._ambiguous's probe runs loop_icp with max_iterations 12
+    kinds = {cfg.scan.icp.max_iterations: "scan matching", cfg.loops.icp.max_iterations: "closure verification",
+             12: "aliasing probes"}  # the aliasing test's probe runs loops.icp with max_iterations 12
     calls: list[tuple] = []
     align = p2l.PointToLineICP.align
 
@@ -53,7 +53,7 @@ def main() -> None:
         s = c[c[:, 0] == limit]
         if not len(s):
             continue
-        fail = ~((s[:, 2] >= cfg.loop_min_fitness) & (s[:, 3] <= cfg.loop_max_rmse_m))
+        fail = ~((s[:, 2] >= cfg.loops.min_fitness) & (s[:, 3] <= cfg.loops.max_rmse_m))
         print(f"| {name} | {len(s)} | {s[:, 1].sum():.0f} | {np.mean(s[:, 1] == limit):.0%} | {fail.mean():.0%} | "
               f"{s[fail, 1].sum():.0f} |")
 

@@ -174,7 +174,7 @@ def test_slam_on_a_csail_segment_removes_drift(mode):
 
     seq = carmen.read(fixture_path("real_lidar", "csail-corrected.log.gz")).frames(0, 150)
     odo = drifted_odometry(seq.odom_pose, np.random.default_rng(0))
-    res = PoseGraphSLAM(SLAMConfig(mode=mode)).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
+    res = PoseGraphSLAM(SLAMConfig(optimiser={"mode": mode})).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
     assert res.name == f"slam[{mode}]"
     a_odo = summarise(per_frame_errors(anchor(odo, seq.pose_gt[0]), seq.pose_gt)).ate_tr_mean
     a_slam = summarise(per_frame_errors(res.poses, seq.pose_gt)).ate_tr_mean
@@ -189,7 +189,7 @@ def test_slam_on_intel_log_removes_drift(tmp_path):
     seq = carmen.read(fixture_path("real_lidar", "intel-corrected.log.gz"))
     odo = drifted_odometry(seq.odom_pose, np.random.default_rng(0))
     odo_w = anchor(odo, seq.pose_gt[0])
-    res = PoseGraphSLAM(SLAMConfig(mode="isam2")).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo,
+    res = PoseGraphSLAM(SLAMConfig(optimiser={"mode": "isam2"})).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo,
                                                              g2o_path=tmp_path / "g.g2o")
     a_odo = summarise(per_frame_errors(odo_w, seq.pose_gt)).ate_tr_mean
     a_slam = summarise(per_frame_errors(res.poses, seq.pose_gt)).ate_tr_mean
@@ -273,3 +273,56 @@ def test_an_external_trajectory_matches_frames_by_time_and_marks_the_rest_lost()
     within = (t > est_t[0]) & (t < est_t[-1])
     np.testing.assert_allclose(poses[within, 0], t[within], atol=1e-9)
     assert np.allclose(poses[~inside], poses[inside][-1])  # the last pose held where it is lost
+
+
+def test_an_external_file_keys_its_cell_and_the_dataset_names_its_file(tiny_dataset, tmp_path):
+    """Two datasets over one sequence read one file each (``{dataset}``); a rewritten file is scored
+    again, not served from the cache; an unknown placeholder is refused with the ones allowed."""
+    from pathlib import Path
+
+    import pandas as pd
+
+    from bench.config import ConfigError, parse_matrix
+    from bench.executors import LocalExecutor
+    from bench.runner import Runner
+    from localizers.backends.dead_reckoning import dead_reckoning
+    from ragnnarok.data import store
+
+    seq_dir = sorted(Path(tiny_dataset).glob("*_t00*"))[0]
+    seq = store.load(seq_dir)
+    truth = dead_reckoning(seq)
+    files = tmp_path / "theirs"
+    files.mkdir()
+
+    def write(name: str, shift_x: float) -> None:
+        h = 0.5 * truth[:, 2]
+        rows = np.column_stack([seq.t, truth[:, 0] + shift_x, truth[:, 1], np.zeros(len(h)),
+                                np.zeros(len(h)), np.zeros(len(h)), np.sin(h), np.cos(h)])
+        np.savetxt(files / f"{name}.tum", rows)
+
+    write("a", 0.0)
+    write("b", 1.0)  # one metre off everywhere
+    ext = {"kind": "external", "params": {"folder": str(files), "pattern": "{dataset}.tum", "name": "mine",
+                                          "align": "none"}}
+    doc = {"name": "ext", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+           "datasets": [{"name": n, "kind": "native", "path": str(tiny_dataset), "sequences": [seq.meta.name]}
+                        for n in ("a", "b")],
+           "frontends": [{"name": "naive"}], "backends": [{"kind": "dead_reckoning"}, ext]}
+
+    def run() -> tuple[pd.DataFrame, pd.DataFrame]:
+        Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+        df = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv")
+        return (df[df.backend == "external[mine]"].set_index("dataset"),
+                df[df.backend == "dead_reckoning"].set_index("dataset"))
+
+    first, dr = run()
+    # dataset a's file is dead reckoning itself; b's is one metre off
+    np.testing.assert_allclose(first.loc["a", "ate_tr_mean"], dr.loc["a", "ate_tr_mean"], atol=1e-6)
+    assert abs(first.loc["b", "ate_tr_mean"] - first.loc["a", "ate_tr_mean"]) > 0.3
+    write("a", 1.0)  # a rewritten file: its cell is scored again; b's is served from the cache
+    second, _ = run()
+    assert not bool(second.loc["a", "cached"]) and bool(second.loc["b", "cached"])
+    np.testing.assert_allclose(second.loc["a", "ate_tr_mean"], first.loc["b", "ate_tr_mean"], atol=1e-9)
+    bad = {**doc, "backends": [{"kind": "external", "params": {"folder": str(files), "pattern": "{run}.tum"}}]}
+    with pytest.raises(ConfigError, match=r"unknown placeholder\(s\) \{run\}.*\{sequence\}, \{dataset\}"):
+        parse_matrix(bad)

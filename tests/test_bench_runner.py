@@ -640,32 +640,6 @@ def test_tables_follow_the_matrix_order_whatever_order_cells_finish_in(tiny_data
     assert (out / "table3.md").read_text() == table3  # a cached rerun writes the same table
 
 
-def test_peer_rows_group_seeds_per_log_prior_and_drift(tmp_path):
-    """The peer's table reads the JSON files scripts/peer_kiss_slam.py writes: seeds of one log, motion
-    prior and drift strength make one row with their mean and worst; another strength or prior is its own."""
-    import json
-
-    from bench.report import peer_rows
-
-    def run(stem, prior, drift, ate, closures):
-        row = {"log": "intel", "prior": prior, "drift": drift, "ate_tr_mean": ate, "ate_aligned_mean": ate / 2,
-               "rre_tr_mean": 0.1, "rre_rot_mean_deg": 2.0, "closures": closures, "wall_s": 1.0, "kiss_slam": "0.0.2"}
-        (tmp_path / f"{stem}.json").write_text(json.dumps(row))
-
-    base = {"scale_error": 0.02, "yaw_drift_rad_per_m": 0.01}
-    run("intel__none", "none", None, 31.0, 0)
-    run("intel__odometry__0.02_0.01_s0", "odometry", {**base, "seed": 0}, 8.0, 1)
-    run("intel__odometry__0.02_0.01_s1", "odometry", {**base, "seed": 1}, 10.0, 3)
-    run("intel__odometry__0.04_0.02_s0", "odometry", {"scale_error": 0.04, "yaw_drift_rad_per_m": 0.02, "seed": 0},
-        14.0, 0)
-    rows = peer_rows(tmp_path)[2:]
-    assert len(rows) == 3
-    two_seeds = next(r for r in rows if "| odometry | 2% / 0.01 rad/m |" in r)
-    assert "| 2 | 9.000 / 10.000 | 4.500 / 5.000 |" in two_seeds and "| 2 | 1.0 |" in two_seeds
-    assert any("| none | - | 1 | 31.000 / 31.000 |" in r for r in rows)
-    assert peer_rows(tmp_path / "missing") == []
-
-
 def test_map_rows_have_one_column_order_whatever_the_metrics_order():
     """maps.csv from a run that computed its cells and from one that read them from the cache must be
     the same file: a record's metrics come in creation order or in the cache's JSON order."""

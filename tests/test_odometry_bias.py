@@ -74,7 +74,7 @@ def test_slam_estimates_the_odometry_drift_on_a_real_log(intel):
 
     seq = intel.frames(0, 600)
     odo = drifted_odometry(seq.odom_pose, np.random.default_rng(1), 0.04, 0.02)
-    res = PoseGraphSLAM(SLAMConfig(odom_bias=True)).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
+    res = PoseGraphSLAM(SLAMConfig(odometry={"bias": True})).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
     b = np.asarray(res.diagnostics["odometry_bias"])
     assert len(b) == res.metrics["keyframes"]
     assert abs(b[-1, 0] - 0.04) < 0.01 and abs(b[-1, 1] - 0.02) < 0.003 and abs(b[-1, 2]) < 0.02, b[-1]

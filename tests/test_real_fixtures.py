@@ -243,7 +243,7 @@ def test_carmen_beam_angles_are_the_corrected_poses_convention(log, n_frames):
     from localizers.icp import make_matcher
 
     seq = carmen.read(fixture_path("real_lidar", f"{log}-corrected.log.gz")).frames(0, n_frames)
-    icp = SLAMConfig().scan_icp
+    icp = SLAMConfig().scan.icp
     scans = [seq.lidar[i] for i in range(seq.n_frames)]
 
     def sideways_deg(turn_deg: float) -> float:

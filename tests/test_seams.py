@@ -188,7 +188,7 @@ def test_backend_configs_are_strict(tiny_dataset, tmp_path, params, expected):
 
 
 @pytest.mark.parametrize("backend, expected", [
-    ({"kind": "slam", "params": {"submap_keyframes": 2.5}}, "backends.0.params.submap_keyframes: Input should be a valid integer"),
+    ({"kind": "slam", "params": {"scan": {"submap_keyframes": 2.5}}}, "backends.0.params.scan.submap_keyframes: Input should be a valid integer"),
     ({"kind": "ekf", "sweep": {"gate_probability": []}}, "backends.0.sweep.gate_probability: an empty list of values"),
     ({"kind": "slam", "protocol": {"kind": "kidnapped"}}, "protocol: 'kidnapped' applies to localizers only"),
     ({"kind": "ekf", "protocol": {"kind": "teleport"}}, "backends.0.protocol: 'teleport' is not allowed"),

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from conftest import fixture_path
-from localizers.backends.slam import SLAMConfig, _ambiguous
+from localizers.backends.slam import SLAMConfig
+from localizers.backends.slam.loops import ambiguous
 from localizers.icp import make_matcher
 from localizers.icp.correlative import CorrelativeGrid
 from ragnnarok.geometry import relative, transform_points
@@ -32,15 +33,15 @@ def test_correlative_search_recovers_a_start_that_icp_cannot_reach(intel):
     truth = relative(intel.pose_gt[c], intel.pose_gt[k])
     scan = intel.lidar[k]
     pred = truth + np.array([1.8, -1.2, 0.15])  # a prediction 2.2 m and 9 deg off
-    icp = make_matcher(cfg.loop_icp, sub)
+    icp = make_matcher(cfg.loops.icp, sub)
     direct = icp.align(scan, pred)
     assert np.hypot(*(direct.T_world_base[:2] - truth[:2])) > 0.5, "ICP alone reaches the truth: no test"
-    grid = CorrelativeGrid(sub, resolution_m=0.1, hit_radius_m=cfg.loop_correlative_step_m)
-    cr = grid.search(scan, pred, 3.0, 0.3, step_m=cfg.loop_correlative_step_m, yaw_step_rad=0.05)
-    assert cr.score > cfg.loop_min_overlap and cr.score > cr.runner_up
+    grid = CorrelativeGrid(sub, resolution_m=0.1, hit_radius_m=cfg.loops.correlative.step_m)
+    cr = grid.search(scan, pred, 3.0, 0.3, step_m=cfg.loops.correlative.step_m, yaw_step_rad=0.05)
+    assert cr.score > cfg.loops.min_overlap and cr.score > cr.runner_up
     assert np.hypot(*(cr.T_map_base[:2] - truth[:2])) < 0.5
     refined = icp.align(scan, cr.T_map_base)
-    assert refined.ok and refined.fitness >= cfg.loop_min_fitness
+    assert refined.ok and refined.fitness >= cfg.loops.min_fitness
     assert np.hypot(*(refined.T_world_base[:2] - truth[:2])) < 0.1
     assert abs(refined.T_world_base[2] - truth[2]) < np.radians(2)
 
@@ -103,18 +104,18 @@ def test_aliasing_test_refuses_a_corridor_match_and_keeps_a_distinctive_one(inte
     # a featureless 20 m corridor: a 6 m piece of it fits equally well anywhere along it
     corridor_map = _corridor(-10, 10)
     scan = _corridor(-3, 3)
-    m = make_matcher(cfg.loop_icp, corridor_map)
+    m = make_matcher(cfg.loops.icp, corridor_map)
     r = m.align(scan, np.array([0.05, 0.02, 0.0]))
-    assert r.ok and r.fitness >= cfg.loop_min_fitness
-    assert _ambiguous(m, scan, r, cfg)
+    assert r.ok and r.fitness >= cfg.loops.min_fitness
+    assert ambiguous(m, scan, r, cfg.loops)
     # a real office scan against its own neighbourhood: corners pin it down
     c, k = 200, 206
     sub = _submap(intel, c)
     truth = relative(intel.pose_gt[c], intel.pose_gt[k])
-    m = make_matcher(cfg.loop_icp, sub)
+    m = make_matcher(cfg.loops.icp, sub)
     r = m.align(intel.lidar[k], truth)
-    assert r.ok and r.fitness >= cfg.loop_min_fitness
-    assert not _ambiguous(m, intel.lidar[k], r, cfg)
+    assert r.ok and r.fitness >= cfg.loops.min_fitness
+    assert not ambiguous(m, intel.lidar[k], r, cfg.loops)
 
 
 def test_compiled_icp_and_branch_and_bound_equal_the_numpy_loops_on_real_scans(intel):
@@ -125,7 +126,7 @@ def test_compiled_icp_and_branch_and_bound_equal_the_numpy_loops_on_real_scans(i
 
     if p2l._kernel is None:
         pytest.skip("numba is not installed")
-    cfg = SLAMConfig().loop_icp
+    cfg = SLAMConfig().loops.icp
     rng = np.random.default_rng(11)
     for _ in range(60):
         c = int(rng.integers(5, intel.n_frames - 5))
@@ -176,13 +177,13 @@ def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
     start keeps a large share (it stops in a local minimum near its start), which is how the
     odometry's heading drift leaked into the scan factors before."""
     from localizers.backends.slam import PoseGraphSLAM
-    from localizers.backends.slam_diagnostics import start_error_kept
+    from localizers.backends.slam.diagnostics import start_error_kept
 
     def kept(cfg: SLAMConfig) -> float:
         share, missing = start_error_kept(PoseGraphSLAM(cfg), intel.lidar, intel.pose_gt, 0.015, n_keyframes=151)
         assert missing == 0, f"{missing} keyframes: no scan factor at the true pose"
         return share
 
-    single = kept(SLAMConfig(scan_start_yaw_offsets_rad=()))
+    single = kept(SLAMConfig(scan={"start_yaw_offsets_rad": ()}))
     assert single > 0.1, f"one start keeps only {single:.1%} of the start error: no test"
     assert kept(SLAMConfig()) < 0.05

@@ -1,4 +1,4 @@
-"""Revisit factors of the SLAM back end (localizers/backends/slam_revisits.py): which earlier
+"""Revisit factors of the SLAM back end (localizers/backends/slam/revisits.py): which earlier
 keyframes a keyframe is matched against, and the matches on real Intel scans at the log's
 corrected poses, with the correction gate that refuses a large jump."""
 
@@ -7,7 +7,8 @@ import pytest
 
 from conftest import fixture_path
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
-from localizers.backends.slam_revisits import candidates, revisit_matches
+from localizers.backends.slam.factors import make_matcher as slam_matcher
+from localizers.backends.slam.revisits import candidates, revisit_matches
 from localizers.icp import make_matcher
 from ragnnarok.geometry import relative, wrap_angle
 
@@ -43,10 +44,10 @@ def intel_keyframes():
 
 def _run(P, scans, max_correction):
     cfg = SLAMConfig()
-    return revisit_matches(P, scans, lambda pts: make_matcher(cfg.loop_icp, pts), radius_m=cfg.revisit_radius_m,
-                           min_gap=cfg.loop_candidate_gap, n_candidates=cfg.loop_candidates,
-                           min_fitness=cfg.loop_min_fitness, max_rmse_m=cfg.loop_max_rmse_m,
-                           max_correction=max_correction, min_points=cfg.loop_icp.min_pairs)
+    return revisit_matches(P, scans, lambda pts: make_matcher(cfg.loops.icp, pts), radius_m=cfg.revisits.radius_m,
+                           min_gap=cfg.loops.candidate_gap, n_candidates=cfg.loops.candidates,
+                           min_fitness=cfg.loops.min_fitness, max_rmse_m=cfg.loops.max_rmse_m,
+                           max_correction=max_correction, min_points=cfg.loops.icp.min_pairs)
 
 
 def _error(P_ref, m):
@@ -61,7 +62,7 @@ def test_revisit_matches_on_real_scans_agree_with_the_corrected_poses(intel_keyf
     err = np.array([_error(P, m) for m in matches])
     # the corrected poses and ICP disagree by about 2 cm on consecutive scans (the poses' own noise)
     assert np.median(err[:, 0]) < 0.05 and np.median(err[:, 1]) < np.deg2rad(1.0), np.median(err, axis=0)
-    assert all(m.k - m.c > SLAMConfig().loop_candidate_gap for m in matches)
+    assert all(m.k - m.c > SLAMConfig().loops.candidate_gap for m in matches)
 
 
 def test_revisit_gate_refuses_a_keyframe_moved_beyond_it(intel_keyframes):
@@ -79,8 +80,8 @@ def test_revisit_gate_refuses_a_keyframe_moved_beyond_it(intel_keyframes):
 
 def test_revisit_factors_need_the_final_gnc():
     with pytest.raises(ValueError, match="final_gnc"):
-        SLAMConfig(final_gnc=False)
-    assert not SLAMConfig(final_gnc=False, revisit_factors=False).final_gnc
+        SLAMConfig(optimiser={"final_gnc": False})
+    assert not SLAMConfig(optimiser={"final_gnc": False}, revisits={"enabled": False}).optimiser.final_gnc
 
 
 def test_a_matcher_without_covariance_gives_the_same_fit(intel_keyframes):
@@ -89,9 +90,8 @@ def test_a_matcher_without_covariance_gives_the_same_fit(intel_keyframes):
     cfg = SLAMConfig()
     sub = scans[0]
     start = relative(P[0], P[1]) + np.array([0.05, -0.03, 0.02])
-    slam = PoseGraphSLAM(cfg)
-    with_cov = slam._matcher(cfg.loop_icp, sub).align(scans[1], start)
-    without = slam._matcher(cfg.loop_icp, sub, covariance=False).align(scans[1], start)
+    with_cov = slam_matcher(cfg.loops.icp, sub, cfg.icp_kernel).align(scans[1], start)
+    without = slam_matcher(cfg.loops.icp, sub, cfg.icp_kernel, covariance=False).align(scans[1], start)
     assert with_cov.ok and with_cov.covariance is not None and without.covariance is None
     assert np.array_equal(with_cov.T_world_base, without.T_world_base)
     assert (with_cov.fitness, with_cov.rmse, with_cov.iterations) == (without.fitness, without.rmse, without.iterations)

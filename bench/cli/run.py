@@ -262,7 +262,7 @@ def slam(
     from bench.logs import slam_on_log
     from localizers.backends.slam import SLAMConfig
 
-    r = slam_on_log(log, out, SLAMConfig(mode=mode.value, robust=robust.value), drift, seed)
+    r = slam_on_log(log, out, SLAMConfig(optimiser={"mode": mode.value, "robust": robust.value}), drift, seed)
     typer.echo(f"{Path(r.log).name}: odometry ATE {r.odometry.ate_tr_mean:.3f} m -> {r.backend} "
                f"{r.estimate.ate_tr_mean:.3f} m (x{r.reduction:.1f}); {r.metrics}; map vs reference "
                f"{r.map_vs_reference}; files in {out}")

@@ -33,13 +33,15 @@ class BackEndInputs:
 
     ``clouds``: one front end's per-frame clouds (None for back ends that need none);
     ``map_points_world``: the prior map's occupied points (None unless the spec needs a map);
-    ``T_world_start``: the start pose (None: the first ground-truth pose, where there is one).
+    ``T_world_start``: the start pose (None: the first ground-truth pose, where there is one);
+    ``dataset``: the name of the matrix dataset the sequence comes from ("" outside a matrix).
     """
 
     seq: Sequence
     clouds: Ragged | None = None
     map_points_world: NDArray[np.float64] | None = None
     T_world_start: NDArray[np.float64] | None = None
+    dataset: str = ""
 
     def start_pose(self, origin_without_truth: bool = False) -> NDArray[np.float64]:
         """``T_world_start`` if given, else the first ground-truth pose; without either, the origin

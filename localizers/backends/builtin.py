@@ -5,7 +5,7 @@ from __future__ import annotations
 from localizers.backends.dead_reckoning import DeadReckoning, DeadReckoningConfig
 from localizers.backends.ekf import EKF_REPORTS, EKFConfig, EKFLocalizer
 from localizers.backends.mapping import GroundTruthMapping, MappingConfig
-from localizers.backends.external import ExternalConfig, ExternalTrajectory
+from localizers.backends.external import ExternalConfig, ExternalTrajectory, input_files
 from localizers.backends.registry import register_backend
 from localizers.backends.rio import RIOConfig, RadarInertialOdometry
 from localizers.backends.slam import SLAM_REPORTS, PoseGraphSLAM, SLAMConfig
@@ -19,9 +19,9 @@ def _ekf_label(cfg: EKFConfig) -> str:
 register_backend("ekf", EKFConfig, needs_map=True, localizer=True, reports=EKF_REPORTS, label=_ekf_label)(EKFLocalizer)
 register_backend("dead_reckoning", DeadReckoningConfig, needs_clouds=False)(DeadReckoning)
 register_backend("slam", SLAMConfig, builds_map=True, reports=SLAM_REPORTS,
-                 label=lambda cfg: f"slam[{cfg.mode}]")(PoseGraphSLAM)
+                 label=lambda cfg: f"slam[{cfg.optimiser.mode}]")(PoseGraphSLAM)
 register_backend("external", ExternalConfig, needs_clouds=False, reports=("matched_share",),
-                 label=lambda cfg: f"external[{cfg.name}]")(ExternalTrajectory)
+                 label=lambda cfg: f"external[{cfg.name}]", input_files=input_files)(ExternalTrajectory)
 register_backend("rio", RIOConfig, needs_clouds=False, reports=("doppler_rejected_share",),
                  label=lambda cfg: f"rio[{cfg.source}]")(RadarInertialOdometry)
 register_backend("mapping", MappingConfig, trajectory=False, builds_map=True)(GroundTruthMapping)

@@ -17,12 +17,7 @@ def _load_builtins() -> None:
     import localizers.backends.builtin  # noqa: F401  (registers on import)
 
 
-def _from_entry_point(ep: metadata.EntryPoint, source: str) -> BackEndSpec:
-    obj = ep.load()
-    if isinstance(obj, BackEndSpec):
-        return BackEndSpec(**{**obj.__dict__, "name": ep.name, "source": source}).check()
-    if ep.name in _reg._REGISTRY:  # the module registered itself on import
-        return BackEndSpec(**{**_reg._REGISTRY[ep.name].__dict__, "source": source})
+def _from_object(ep: metadata.EntryPoint, obj: Any, source: str) -> BackEndSpec:
     cfg = getattr(obj, "Config", None)
     require(isinstance(obj, type) and isinstance(cfg, type) and issubclass(cfg, BackEndConfig),
             f"entry point {ep.name!r} ({ep.value}) must be a BackEndSpec or a class with a Config attribute "
@@ -30,10 +25,10 @@ def _from_entry_point(ep: metadata.EntryPoint, source: str) -> BackEndSpec:
     flags = {k: getattr(obj, k) for k in FLAGS if hasattr(obj, k)}
     if "reports" in flags:
         flags["reports"] = tuple(flags["reports"])
-    return BackEndSpec(ep.name, obj, cfg, source=source, **flags).check()
+    return BackEndSpec(ep.name, obj, cfg, source=source, **flags)
 
 
-_DISCOVERY = Discovery("back end", ENTRY_POINT_GROUP, _reg._REGISTRY, _load_builtins, _from_entry_point)
+_DISCOVERY = Discovery("back end", ENTRY_POINT_GROUP, _reg._REGISTRY, _load_builtins, _from_object, BackEndSpec)
 
 
 def load_entry_points() -> list[str]:

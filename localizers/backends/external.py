@@ -13,12 +13,13 @@ the relative-relations error and the report's tables.
 
 from __future__ import annotations
 
+import string
 from pathlib import Path
 from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
 from ragnnarok.config import PathStr
@@ -26,9 +27,14 @@ from ragnnarok.data.errors import DataError, MissingInput
 from ragnnarok.geometry import quaternion_to_yaw
 
 
+PLACEHOLDERS = ("sequence", "dataset")
+
+
 class ExternalConfig(BackEndConfig):
     """``folder``: where the files are; ``pattern``: a file's name from the sequence's
-    (``{sequence}``); ``name``: the system's name in the tables (``external[<name>]``)."""
+    (``{sequence}``) and its matrix dataset's (``{dataset}``: one sequence scored under several
+    datasets, such as seeds of a drift, reads one file each); ``name``: the system's name in the
+    tables (``external[<name>]``)."""
 
     folder: PathStr = "trajectories"
     pattern: str = "{sequence}.txt"
@@ -36,6 +42,25 @@ class ExternalConfig(BackEndConfig):
     name: str = Field("external", pattern=r"^[A-Za-z0-9._-]+$")
     time_tolerance_s: float = Field(0.05, gt=0, le=10.0)
     align: Literal["start", "none"] = "start"
+
+    @field_validator("pattern")
+    @classmethod
+    def _known_placeholders(cls, v: str) -> str:
+        names = {f for _, f, _, _ in string.Formatter().parse(v) if f is not None}
+        unknown = sorted(names - set(PLACEHOLDERS))
+        if unknown:
+            raise ValueError(f"unknown placeholder(s) {{{', '.join(unknown)}}} in {v!r}; "
+                             f"a pattern may use {', '.join('{' + p + '}' for p in PLACEHOLDERS)}")
+        return v
+
+    def path_for(self, dataset: str, sequence: str) -> Path:
+        """The trajectory file of ``sequence`` of the matrix dataset ``dataset``."""
+        return Path(self.folder) / self.pattern.format(sequence=sequence, dataset=dataset)
+
+
+def input_files(cfg: ExternalConfig, dataset: str, sequence: str) -> list[Path]:
+    """The one file a cell reads (its content keys the cell: a rewritten file is scored again)."""
+    return [cfg.path_for(dataset, sequence)]
 
 
 def read_trajectory(path: str | Path, fmt: str, n_frames: int | None = None,
@@ -98,12 +123,9 @@ class ExternalTrajectory:
     def __init__(self, cfg: ExternalConfig) -> None:
         self.cfg = cfg
 
-    def path_for(self, sequence: str) -> Path:
-        return Path(self.cfg.folder) / self.cfg.pattern.format(sequence=sequence)
-
     def run(self, inputs: BackEndInputs) -> BackEndResult:
         seq = inputs.seq
-        p = self.path_for(seq.meta.name)
+        p = self.cfg.path_for(inputs.dataset, seq.meta.name)
         if not p.exists():
             raise MissingInput(f"no {self.cfg.format} trajectory for {seq.meta.name} ({p} not found)")
         t = np.asarray(seq.t, float)

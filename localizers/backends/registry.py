@@ -37,7 +37,9 @@ class BackEndSpec:
     is compared with the reference map; ``localizer``: it can start from any given pose in a
     prior map, so the localization protocols (tracking, perturbed starts, kidnapped
     restarts) apply to it; ``reports``: the scalar metrics every result carries;
-    ``label``: the family label from a config (default: the name).
+    ``label``: the family label from a config (default: the name); ``input_files``: for a back
+    end that reads files of its own (another system's trajectories), ``(config, dataset, sequence)
+    -> paths`` of the files one cell reads: their content is part of that cell's cache key.
     """
 
     name: str
@@ -50,6 +52,7 @@ class BackEndSpec:
     localizer: bool = False
     reports: tuple[str, ...] = ()
     label: Callable[[Any], str] | None = None
+    input_files: Callable[[Any, str, str], list[Any]] | None = None
     source: str = "builtin"
 
     def build(self, params: dict[str, Any] | BackEndConfig | None = None) -> BackEnd:
@@ -76,13 +79,15 @@ class BackEndSpec:
             raise TypeError(f"{where}: reports must be a tuple of metric names, got {self.reports!r}")
         if self.localizer and not (self.needs_map and self.trajectory):
             raise TypeError(f"{where}: a localizer needs a map and yields a trajectory")
+        if self.input_files is not None and not callable(self.input_files):
+            raise TypeError(f"{where}: input_files must be a function (config, dataset, sequence) -> paths")
         if not (self.trajectory or self.builds_map or self.reports):
             raise TypeError(f"{where}: yields nothing to score (no trajectory, no map, no metrics)")
         return self
 
 
 _REGISTRY: dict[str, BackEndSpec] = {}
-FLAGS = ("needs_clouds", "needs_map", "trajectory", "builds_map", "localizer", "reports")
+FLAGS = ("needs_clouds", "needs_map", "trajectory", "builds_map", "localizer", "reports", "input_files")
 
 
 def register_backend(name: str, config_cls: type[BackEndConfig], *, source: str = "builtin",

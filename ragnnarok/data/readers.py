@@ -106,20 +106,16 @@ def _load_builtins() -> None:
     import ragnnarok.data.loaders  # noqa: F401  (registers native, cpsl, rosbag, carmen)
 
 
-def _from_entry_point(ep: metadata.EntryPoint, source: str) -> ReaderSpec:
-    obj = ep.load()
-    if isinstance(obj, ReaderSpec):
-        return ReaderSpec(ep.name, obj.read, obj.detect, obj.sources, obj.no_repair, obj.options, obj.description,
-                          source).check()
+def _from_object(ep: metadata.EntryPoint, obj: Any, source: str) -> ReaderSpec:
     require(callable(obj) and hasattr(obj, "reader_info"),
             f"dataset entry point {ep.name!r} ({ep.value}) must name a ReaderSpec or a function decorated with "
             "ragnnarok.data.readers.reader(...)")
     i = obj.reader_info
     return ReaderSpec(ep.name, obj, i["detect"], None, i["no_repair"], i["options"],
-                      i["description"] or (obj.__doc__ or "").strip().split("\n")[0], source).check()
+                      i["description"] or (obj.__doc__ or "").strip().split("\n")[0], source)
 
 
-DISCOVERY = Discovery("dataset reader", "ragnnarok.datasets", _REGISTRY, _load_builtins, _from_entry_point)
+DISCOVERY = Discovery("dataset reader", "ragnnarok.datasets", _REGISTRY, _load_builtins, _from_object, ReaderSpec)
 
 
 def available_readers() -> dict[str, ReaderSpec]:

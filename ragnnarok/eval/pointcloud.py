@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
 from ragnnarok.data.sequence import DetectionLabel, Sequence
-from ragnnarok.frontends.run import FrontEndRun
+from ragnnarok.frontends.run import FrontEndRun, evaluated_mask
 
 
 def one_way_distances(points: NDArray[np.floating], reference: NDArray[np.floating]) -> NDArray[np.float64]:
@@ -36,7 +36,7 @@ class FrameMetrics:
     evaluated: NDArray[np.bool_] | None = None  # frames the front end produced an output for (None: all)
 
     def mask(self) -> NDArray[np.bool_]:
-        return np.ones(len(self.n_points), bool) if self.evaluated is None else np.asarray(self.evaluated, bool)
+        return evaluated_mask(self.evaluated, len(self.n_points))
 
 
 def frame_metrics(run: FrontEndRun, seq: Sequence) -> FrameMetrics:

@@ -30,10 +30,7 @@ def _load_builtins() -> None:
     import ragnnarok.frontends.builtin  # noqa: F401
 
 
-def _from_entry_point(ep: metadata.EntryPoint, source: str) -> FrontEndSpec:
-    obj = ep.load()
-    if ep.name in _reg._REGISTRY:  # the module registered itself on import
-        return FrontEndSpec(**{**_reg._REGISTRY[ep.name].__dict__, "source": source})
+def _from_object(ep: metadata.EntryPoint, obj: Any, source: str) -> FrontEndSpec:
     cfg = getattr(obj, "Config", None)
     require(isinstance(cfg, type) and issubclass(cfg, FrontEndConfig),
             f"entry point {ep.name!r} ({ep.value}) must be a class with a Config attribute subclassing "
@@ -44,7 +41,7 @@ def _from_entry_point(ep: metadata.EntryPoint, source: str) -> FrontEndSpec:
     return FrontEndSpec(ep.name, obj, cfg, source)
 
 
-_DISCOVERY = Discovery("front end", ENTRY_POINT_GROUP, _reg._REGISTRY, _load_builtins, _from_entry_point)
+_DISCOVERY = Discovery("front end", ENTRY_POINT_GROUP, _reg._REGISTRY, _load_builtins, _from_object, FrontEndSpec)
 
 
 def load_entry_points() -> list[str]:

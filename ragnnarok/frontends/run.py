@@ -30,6 +30,15 @@ class FrontEndRun:
     latency_s: NDArray[np.float64]
     evaluated: NDArray[np.bool_] | None = None
 
+    def evaluated_mask(self) -> NDArray[np.bool_]:
+        """Per frame, whether the front end produced an output there (all True where ``evaluated`` is None)."""
+        return evaluated_mask(self.evaluated, self.clouds.n_frames)
+
+
+def evaluated_mask(evaluated: NDArray[np.bool_] | None, n_frames: int) -> NDArray[np.bool_]:
+    """``evaluated`` as a boolean mask of ``n_frames`` (None: every frame was evaluated)."""
+    return np.ones(n_frames, bool) if evaluated is None else np.asarray(evaluated, bool)
+
 
 def run_frontend(fe: FrontEnd, seq: Sequence, progress: bool = False) -> FrontEndRun:
     fe.reset(seq.meta)

@@ -150,18 +150,15 @@ def _load_builtins() -> None:
     import ragnnarok.metrics.label_free  # noqa: F401  (registers the label-free metrics)
 
 
-def _from_entry_point(ep: metadata.EntryPoint, source: str) -> MetricSpec:
-    obj = ep.load()
-    if isinstance(obj, MetricSpec):
-        return MetricSpec(ep.name, obj.kind, obj.fn, obj.needs_truth, obj.description, source).check()
+def _from_object(ep: metadata.EntryPoint, obj: Any, source: str) -> MetricSpec:
     require(callable(obj) and hasattr(obj, "metric_kind"),
             f"metric entry point {ep.name!r} ({ep.value}) must name a MetricSpec or a function decorated with "
             "ragnnarok.metrics.metric(kind, needs_truth)")
     desc = obj.metric_description or (obj.__doc__ or "").strip().split("\n")[0]
-    return MetricSpec(ep.name, obj.metric_kind, obj, obj.metric_needs_truth, desc, source).check()
+    return MetricSpec(ep.name, obj.metric_kind, obj, obj.metric_needs_truth, desc, source)
 
 
-DISCOVERY = Discovery("metric", "ragnnarok.metrics", _REGISTRY, _load_builtins, _from_entry_point)
+DISCOVERY = Discovery("metric", "ragnnarok.metrics", _REGISTRY, _load_builtins, _from_object, MetricSpec)
 
 
 def available_metrics(kind: MetricKind | str | None = None) -> dict[str, MetricSpec]:

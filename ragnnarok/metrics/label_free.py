@@ -34,10 +34,6 @@ JUMP_M = 0.5
 DOPPLER_THRESHOLD = 0.15
 
 
-def _evaluated(run, n: int) -> np.ndarray:
-    return np.ones(n, bool) if run.evaluated is None else np.asarray(run.evaluated, bool)
-
-
 @register_metric("cloud", MetricKind.POINTCLOUD, needs_truth=False,
                  description="points per frame, empty-frame share, output points per radar detection")
 def cloud(inputs: PointCloudInputs) -> dict[str, float]:
@@ -45,9 +41,9 @@ def cloud(inputs: PointCloudInputs) -> dict[str, float]:
     points per detection of every radar in those frames (1 for Naive; below 1 for a filter; above
     for a front end that accumulates frames or synthesises points)."""
     run, seq = inputs.run, inputs.seq
-    n = np.diff(run.clouds.offsets).astype(float)
-    ev = _evaluated(run, len(n))
-    det = sum(np.diff(r.detections.offsets).astype(float) for r in seq.radars.values()) \
+    n = run.clouds.counts().astype(float)
+    ev = run.evaluated_mask()
+    det = sum(r.detections.counts().astype(float) for r in seq.radars.values()) \
         if seq.radars else np.zeros(len(n))
     if not ev.any():
         return {}
@@ -91,9 +87,9 @@ def doppler(inputs: PointCloudInputs) -> dict[str, float]:
     keep = np.asarray(run.keep, bool)
     if len(keep) != len(inl):
         return {}
-    per_frame = sum(np.diff(r.detections.offsets) for r in seq.radars.values())
+    per_frame = sum(r.detections.counts() for r in seq.radars.values())
     frames = np.repeat(np.arange(seq.n_frames), per_frame)
-    m = fitted & _evaluated(run, seq.n_frames)[frames]
+    m = fitted & run.evaluated_mask()[frames]
     if not m.any():
         return {}
     i, k = inl[m], keep[m]

@@ -3,9 +3,10 @@
 description: radar SLAM on the simulator (Figure 7)
 extends: simulator
 params:
-  keyframe_dist_m: 0.3                   # a keyframe every 0.3 m
-  submap_keyframes: 10                   # scan-to-submap over the last ten keyframes
-  loop_min_gap: 60                       # closures at least 60 keyframes apart
-  loop_max_per_keyframe: 3               # up to three closures per keyframe
-  loop_ambiguity_m: 0.0                  # no aliasing test
-  loop_correlative_m: 0.0                # no correlative loop search
+  keyframes: {dist_m: 0.3}               # a keyframe every 0.3 m
+  scan: {submap_keyframes: 10}           # scan-to-submap over the last ten keyframes
+  loops:
+    min_gap: 60                          # closures at least 60 keyframes apart
+    max_per_keyframe: 3                  # up to three closures per keyframe
+    ambiguity_m: 0.0                     # no aliasing test
+    correlative: {half_width_m: 0.0}     # no correlative loop search

@@ -3,8 +3,9 @@
 # defaults had before the bias state), no revisit factors, the loop search at every keyframe.
 description: SLAM on the simulator's wheel odometry
 params:
-  odom_bias: false                       # no odometry bias state
-  odom_sigma_base: [0.02, 0.02, 0.01]     # odometry factor sigma: base (m, m, rad)
-  odom_sigma_per_m: [0.05, 0.05, 0.12]    # odometry factor sigma per metre driven and radian turned
-  revisit_factors: false                 # no second matching pass on the optimised map
-  loop_every: 1                          # search loop closures at every keyframe
+  odometry:
+    bias: false                          # no odometry bias state
+    sigma_base: [0.02, 0.02, 0.01]       # odometry factor sigma: base (m, m, rad)
+    sigma_per_m: [0.05, 0.05, 0.12]      # odometry factor sigma per metre driven and radian turned
+  revisits: {enabled: false}             # no second matching pass on the optimised map
+  loops: {every: 1}                      # search loop closures at every keyframe
