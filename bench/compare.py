@@ -44,10 +44,13 @@ class Comparison:
     status: pd.DataFrame  # cell_id, run, reference (cells whose status differs)
     only_run: list[tuple[str, str]]
     only_reference: list[tuple[str, str]]
+    cells_only_run: list[str] = dataclasses.field(default_factory=list)  # cells (any status) one run lacks
+    cells_only_reference: list[str] = dataclasses.field(default_factory=list)
 
     @property
     def same(self) -> bool:
-        return self.differ.empty and self.status.empty and not self.only_run and not self.only_reference
+        return (self.differ.empty and self.status.empty and not self.only_run and not self.only_reference
+                and not self.cells_only_run and not self.cells_only_reference)
 
     def line(self) -> str:
         """One line: the verdict and the counts."""
@@ -60,6 +63,10 @@ class Comparison:
             parts.append(f"{len(self.only_run):,} values only in the run")
         if self.only_reference:
             parts.append(f"{len(self.only_reference):,} only in the reference")
+        if self.cells_only_run:
+            parts.append(f"{len(self.cells_only_run):,} cells only in the run")
+        if self.cells_only_reference:
+            parts.append(f"{len(self.cells_only_reference):,} cells only in the reference")
         return f"{self.run} against {self.reference}: " + "; ".join(parts)
 
     def lines(self, limit: int = 30) -> list[str]:
@@ -71,9 +78,13 @@ class Comparison:
             out.append(f"  {r.cell_id} {r.metric}: {r.run!r} (reference {r.reference!r})")
         for what, keys in (("only in the run", self.only_run), ("only in the reference", self.only_reference)):
             out += [f"  {c} {m}: {what}" for c, m in keys[:limit]]
-        shown = min(limit, len(self.status)) + min(limit, len(self.differ)) + \
-            min(limit, len(self.only_run)) + min(limit, len(self.only_reference))
-        total = len(self.status) + len(self.differ) + len(self.only_run) + len(self.only_reference)
+        for what, cells in (("cell only in the run", self.cells_only_run),
+                            ("cell only in the reference", self.cells_only_reference)):
+            out += [f"  {c}: {what}" for c in cells[:limit]]
+        kinds = (self.status, self.differ, self.only_run, self.only_reference, self.cells_only_run,
+                 self.cells_only_reference)
+        shown = sum(min(limit, len(k)) for k in kinds)
+        total = sum(len(k) for k in kinds)
         if total > shown:
             out.append(f"  ... and {total - shown:,} more")
         return out
@@ -103,7 +114,8 @@ def compare_runs(run_dir: str | Path, reference_dir: str | Path, rtol: float = 0
     changed = [c for c in common if sa[c] != sb[c]]
     status = pd.DataFrame({"cell_id": changed, "run": [sa[c] for c in changed], "reference": [sb[c] for c in changed]})
     return Comparison(run, ref, int(len(both)), differ, status,
-                      [tuple(i) for i in a.index.difference(b.index)], [tuple(i) for i in b.index.difference(a.index)])
+                      [tuple(i) for i in a.index.difference(b.index)], [tuple(i) for i in b.index.difference(a.index)],
+                      sorted(set(sa.index) - set(sb.index)), sorted(set(sb.index) - set(sa.index)))
 
 
 def committed_reference(run_dir: str | Path) -> Path | None:

@@ -107,7 +107,7 @@ datasets:
   - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
      calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
      frontends: [naive, "ragnnarok[radar_doppler_imu]", "ragnnarok_velocity[radar_doppler_imu]",
-                 "ragnnarok_grid[radar_doppler_imu]"], backends: ["rio[radar_imu]"], optional: true}
+                 "ragnnarok_grid[radar_doppler_imu]"], backends: ["rio[radar_imu]", "slam[rio]"], optional: true}
 frontends:
   - name: lidar
   - name: naive
@@ -132,11 +132,14 @@ backends:
     params: {source: odom_pose}
   - kind: rio           # radar-inertial odometry: Doppler speed + gyro, for the radar bag
     params: {source: radar_imu}
+  - kind: slam          # radar SLAM on the radar bag, radar-inertial odometry as its odometry
+    label: slam[rio]
+    params: {odometry: {source: rio}}
   # The peer: PRBonn's kiss-slam on the same scans, scored from its trajectory files
   # (scripts/peer_kiss_slam.py writes them, in its own environment: kiss-slam pins numpy < 2.3).
   # As it ships (no odometry: one run per log, scored under the base drift's seed-0 dataset) ...
   - kind: external
-    params: {folder: ../results/real_peer/none, pattern: "{sequence}.tum", format: tum, name: kiss_slam}
+    params: {folder: results/real_peer/none, pattern: "{sequence}.tum", format: tum, name: kiss_slam}
   # ... and with each dataset's drifted odometry as its per-scan motion prior
   - kind: external
-    params: {folder: ../results/real_peer/odometry, pattern: "{dataset}.tum", format: tum, name: kiss_slam_odom}
+    params: {folder: results/real_peer/odometry, pattern: "{dataset}.tum", format: tum, name: kiss_slam_odom}

@@ -137,3 +137,31 @@ def test_radar_inertial_odometry_runs_on_the_real_ti_bag():
     path = float(np.linalg.norm(np.diff(res.poses[:, :2], axis=0), axis=1).sum())
     assert np.isfinite(res.poses).all() and 10.0 < path < 60.0  # about 20 s of walking at 1.1-1.4 m/s
     assert res.metrics["doppler_rejected_share"] < 0.2
+
+
+def test_slam_takes_radar_inertial_odometry_where_there_are_no_wheels():
+    """Pose-graph SLAM with ``odometry.source: rio`` on a simulated trial stripped of its wheel
+    odometry: the plain SLAM refuses it; with RIO as its odometry, scan matching on the lidar ends
+    closer to the truth than RIO alone."""
+    import dataclasses
+
+    import ragnnarok.sim.builtin as b
+    from localizers.backends.base import BackEndInputs
+    from localizers.backends.rio import RadarInertialOdometry
+    from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
+    from localizers.core.metrics import per_frame_errors, summarise
+    from ragnnarok.data.errors import MissingInput
+    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
+
+    full = simulate_trial(b.load_environment("env1_office"), TrialSpec("env1_office", 3, 600, 11, 2, "test"))
+    seq = dataclasses.replace(full, odom=None, odom_pose=None)
+    with pytest.raises(MissingInput, match="odometry"):
+        PoseGraphSLAM().run(BackEndInputs(seq, seq.lidar))
+    rio = RadarInertialOdometry().run(BackEndInputs(seq)).poses
+    res = PoseGraphSLAM(SLAMConfig(odometry={"source": "rio"})).run(BackEndInputs(seq, seq.lidar))
+
+    def ate(p):
+        return summarise(per_frame_errors(p, seq.pose_gt)).ate_tr_mean
+
+    assert res.metrics["scan_factors"] > 0.9 * (res.metrics["keyframes"] - 1)
+    assert ate(res.poses) < ate(rio), (ate(res.poses), ate(rio))

@@ -85,6 +85,17 @@ def test_compare_names_each_changed_value_and_ignores_timing(two_copies):
     assert f"{m.cell_id[value]} ate_aligned_mean" in r.output and m.metric[timing] not in r.output
 
 
+def test_compare_names_a_cell_that_only_one_run_has(two_copies):
+    """A cell without numbers (not applicable, failed) that only one run has is a difference too."""
+    a, b = two_copies
+    c = pd.read_csv(a / "cells.csv")
+    extra = c.iloc[[0]].assign(cell_id="quick/new/odometry/external[x]", status="not_applicable")
+    pd.concat([c, extra]).to_csv(a / "cells.csv", index=False)
+    cmp = compare_runs(a, b)
+    assert not cmp.same and cmp.cells_only_run == ["quick/new/odometry/external[x]"] and not cmp.cells_only_reference
+    assert "1 cells only in the run" in cmp.line() and any("external[x]: cell only in the run" in x for x in cmp.lines())
+
+
 def test_compare_refuses_a_folder_without_a_run(tmp_path, two_copies):
     r = CliRunner().invoke(app, ["compare", str(tmp_path), "--reference", str(two_copies[1])])
     assert r.exit_code == 1 and "not a run folder" in r.output

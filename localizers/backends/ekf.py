@@ -147,49 +147,14 @@ class EKFLocalizer:
         icp_fail = np.zeros(n, bool)
         t_icp = t_ekf = 0.0
         last_ok_t = float(seq.t[0])
-        q = np.asarray(cfg.q_diag_per_s)
         for i in range(n):
             fr = seq.frame(i)
             t0 = time.perf_counter()
             if i > 0 and cfg.motion_model == "odometry_increment":
-                dt = float(seq.t[i] - seq.t[i - 1])
-                d = compose(invert(odo[i - 1]), odo[i])
-                yaw = ekf.x[2]
-                c, s = np.cos(yaw), np.sin(yaw)
-                F = np.eye(5)
-                F[0, 2] = -s * d[0] - c * d[1]
-                F[1, 2] = c * d[0] - s * d[1]
-                ekf.F = F
-                step = float(np.hypot(d[0], d[1]))
-                Q = q * dt
-                Q = Q.copy()
-                Q[:2] += (cfg.q_motion[0] * step) ** 2
-                Q[2] += (cfg.q_motion[1] * abs(d[2])) ** 2
-                ekf.Q = np.diag(Q)
-                ekf.predict(u=np.array([d[0], d[1], d[2], 0.0]))
+                _predict_increment(ekf, compose(invert(odo[i - 1]), odo[i]), float(seq.t[i] - seq.t[i - 1]), cfg)
             elif i > 0:
-                dt = float(seq.t[i] - seq.t[i - 1])
-                v = float(fr.odom[0])  # type: ignore[index]
-                w = frame_yaw_rate(fr, cfg.yaw_rate_source)
-                _, _, yaw, bg, k = ekf.x
-                wc = w - bg
-                mid = yaw + 0.5 * wc * dt
-                F = np.eye(5)
-                F[0, 2] = -k * v * dt * np.sin(mid)
-                F[1, 2] = k * v * dt * np.cos(mid)
-                F[0, 3] = 0.5 * k * v * dt * dt * np.sin(mid)
-                F[1, 3] = -0.5 * k * v * dt * dt * np.cos(mid)
-                F[0, 4] = v * dt * np.cos(mid)
-                F[1, 4] = v * dt * np.sin(mid)
-                F[2, 3] = -dt
-                ekf.F = F
-                Q = q * dt
-                if cfg.q_motion != (0.0, 0.0):
-                    Q = Q.copy()
-                    Q[:2] += (cfg.q_motion[0] * abs(v) * dt) ** 2
-                    Q[2] += (cfg.q_motion[1] * abs(w) * dt) ** 2
-                ekf.Q = np.diag(Q)
-                ekf.predict(u=np.array([v, w, dt]))
+                _predict_wheels(ekf, float(fr.odom[0]), frame_yaw_rate(fr, cfg.yaw_rate_source),  # type: ignore[index]
+                                float(seq.t[i] - seq.t[i - 1]), cfg)
             t1 = time.perf_counter()
             res = matcher.align(clouds[i], ekf.x[:3])
             t2 = time.perf_counter()
@@ -221,3 +186,45 @@ class EKFLocalizer:
                 "final_P_min_eig": float(np.linalg.eigvalsh(ekf.P).min()),
                 "bias_gyro": float(ekf.x[3]), "wheel_scale": float(ekf.x[4])}
         return BackEndResult(f"ekf[{matcher.name}]", np.asarray(seq.t, float), poses, lost, metrics, diag)
+
+
+def _predict_increment(ekf, d: NDArray[np.float64], dt: float, cfg: EKFConfig) -> None:
+    """The prediction of the odometry-increment model: ``d`` (x, y, yaw; base frame of the last
+    odometry pose) over ``dt`` s, its noise growing with the step (``q_motion``)."""
+    yaw = ekf.x[2]
+    c, s = np.cos(yaw), np.sin(yaw)
+    F = np.eye(5)
+    F[0, 2] = -s * d[0] - c * d[1]
+    F[1, 2] = c * d[0] - s * d[1]
+    ekf.F = F
+    step = float(np.hypot(d[0], d[1]))
+    Q = np.asarray(cfg.q_diag_per_s) * dt
+    Q = Q.copy()
+    Q[:2] += (cfg.q_motion[0] * step) ** 2
+    Q[2] += (cfg.q_motion[1] * abs(d[2])) ** 2
+    ekf.Q = np.diag(Q)
+    ekf.predict(u=np.array([d[0], d[1], d[2], 0.0]))
+
+
+def _predict_wheels(ekf, v: float, w: float, dt: float, cfg: EKFConfig) -> None:
+    """The prediction of the wheel model: speed ``v`` (m/s) and yaw rate ``w`` (rad/s) over ``dt``
+    s, with the state's gyro bias and wheel scale (midpoint heading)."""
+    _, _, yaw, bg, k = ekf.x
+    wc = w - bg
+    mid = yaw + 0.5 * wc * dt
+    F = np.eye(5)
+    F[0, 2] = -k * v * dt * np.sin(mid)
+    F[1, 2] = k * v * dt * np.cos(mid)
+    F[0, 3] = 0.5 * k * v * dt * dt * np.sin(mid)
+    F[1, 3] = -0.5 * k * v * dt * dt * np.cos(mid)
+    F[0, 4] = v * dt * np.cos(mid)
+    F[1, 4] = v * dt * np.sin(mid)
+    F[2, 3] = -dt
+    ekf.F = F
+    Q = np.asarray(cfg.q_diag_per_s) * dt
+    if cfg.q_motion != (0.0, 0.0):
+        Q = Q.copy()
+        Q[:2] += (cfg.q_motion[0] * abs(v) * dt) ** 2
+        Q[2] += (cfg.q_motion[1] * abs(w) * dt) ** 2
+    ekf.Q = np.diag(Q)
+    ekf.predict(u=np.array([v, w, dt]))

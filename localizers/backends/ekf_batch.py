@@ -117,7 +117,6 @@ def run_batch(cfg: "EKFConfig", inputs: BackEndInputs, windows: list["Window"],
     icp = BatchPointToPoint(cfg.icp, inputs.map_points_world)
     gate = float(chi2.ppf(cfg.gate_probability, 3))
     R = np.diag(np.square(cfg.r_sigma))
-    q = np.asarray(cfg.q_diag_per_s)
     K = len(windows)
     start = np.array([w.start for w in windows])
     stop = np.array([w.stop for w in windows])
@@ -126,8 +125,8 @@ def run_batch(cfg: "EKFConfig", inputs: BackEndInputs, windows: list["Window"],
     last_ok = np.zeros(K)
     out_poses = [np.zeros((w.stop - w.start, 3)) for w in windows]
     out_lost = [np.zeros(w.stop - w.start, bool) for w in windows]
-    nis_sum, nis_n, gated_n, tried_n, fail_n = (np.zeros(K) for _ in range(5))
-    I5 = np.eye(5)
+    counts = _Counts(K)
+    fail_n = np.zeros(K)
     t = np.asarray(seq.t, float)
     odom = np.asarray(seq.odom, float)
     t_icp = t_ekf = 0.0
@@ -144,58 +143,14 @@ def run_batch(cfg: "EKFConfig", inputs: BackEndInputs, windows: list["Window"],
             continue
         pred = act[start[act] < i]
         if len(pred):  # prediction, exactly _EKF.predict_x and filterpy's P = F P F^T + Q
-            dt = float(t[i] - t[i - 1])
-            fr = seq.frame(i)
-            v = float(odom[i, 0])
-            w = frame_yaw_rate(fr, cfg.yaw_rate_source)
-            yaw, bg, k_ = X[pred, 2], X[pred, 3], X[pred, 4]
-            wc = w - bg
-            mid = yaw + 0.5 * wc * dt
-            cm, sm = np.cos(mid), np.sin(mid)
-            F = np.broadcast_to(I5, (len(pred), 5, 5)).copy()
-            F[:, 0, 2] = -k_ * v * dt * sm
-            F[:, 1, 2] = k_ * v * dt * cm
-            F[:, 0, 3] = 0.5 * k_ * v * dt * dt * sm
-            F[:, 1, 3] = -0.5 * k_ * v * dt * dt * cm
-            F[:, 0, 4] = v * dt * cm
-            F[:, 1, 4] = v * dt * sm
-            F[:, 2, 3] = -dt
-            Qd = q * dt
-            if cfg.q_motion != (0.0, 0.0):
-                Qd = Qd.copy()
-                Qd[:2] += (cfg.q_motion[0] * abs(v) * dt) ** 2
-                Qd[2] += (cfg.q_motion[1] * abs(w) * dt) ** 2
-            X[pred, 0] += k_ * v * dt * cm
-            X[pred, 1] += k_ * v * dt * sm
-            X[pred, 2] = wrap_angle(yaw + wc * dt)
-            P[pred] = np.einsum("kij,kjl,kml->kim", F, P[pred], F) + np.diag(Qd)
+            _predict(X, P, pred, float(odom[i, 0]), frame_yaw_rate(seq.frame(i), cfg.yaw_rate_source),
+                     float(t[i] - t[i - 1]), cfg)
         t1 = time.perf_counter()
         T_icp, ok = icp.align_batch(clouds[i], X[act, :3])
         t2 = time.perf_counter()
         fail_n[act[~ok]] += 1
-        u = act[ok]
-        if len(u):
-            y = T_icp[ok] - X[u, :3]
-            y[:, 2] = wrap_angle(y[:, 2])
-            S = P[u, :3, :3] + R
-            SI = np.linalg.inv(S)
-            d2 = np.einsum("ki,kij,kj->k", y, SI, y)
-            tried_n[u] += 1
-            nis_sum[u] += d2
-            nis_n[u] += 1
-            acc = d2 <= gate
-            gated_n[u[~acc]] += 1
-            a = u[acc]
-            if len(a):
-                Pa = P[a]
-                Kg = np.einsum("kij,kjl->kil", Pa[:, :, :3], SI[acc])  # P H^T S^-1, (k, 5, 3)
-                X[a] += np.einsum("kij,kj->ki", Kg, y[acc])
-                X[a, 2] = wrap_angle(X[a, 2])
-                IKH = np.broadcast_to(I5, (len(a), 5, 5)).copy()
-                IKH[:, :, :3] -= Kg
-                P[a] = (np.einsum("kij,kjl,kml->kim", IKH, Pa, IKH)
-                        + np.einsum("kij,jl,kml->kim", Kg, R, Kg))
-                last_ok[a] = t[i]
+        a = _update(X, P, act[ok], T_icp[ok], R, gate, counts)
+        last_ok[a] = t[i]
         P[act] = 0.5 * (P[act] + np.transpose(P[act], (0, 2, 1)))
         for k in act:
             j = i - start[k]
@@ -204,15 +159,76 @@ def run_batch(cfg: "EKFConfig", inputs: BackEndInputs, windows: list["Window"],
         t_ekf += (t1 - t0) + (time.perf_counter() - t2)
         t_icp += t2 - t1
     frames = float(sum(stop - start))
-    res = []
-    for k, w in enumerate(windows):
-        metrics = {"gated_share": float(gated_n[k] / tried_n[k]) if tried_n[k] else float("nan"),
-                   "icp_fail_share": float(fail_n[k] / (w.stop - w.start)),
-                   "nis_mean": float(nis_sum[k] / nis_n[k]) if nis_n[k] else float("nan"),
-                   "icp_ms_per_frame": 1e3 * t_icp / frames, "ekf_ms_per_frame": 1e3 * t_ekf / frames}
-        res.append(BackEndResult("ekf[p2p]", t[w.start:w.stop], out_poses[k], out_lost[k], metrics,
-                                 {"bias_gyro": float(X[k, 3]), "wheel_scale": float(X[k, 4])}))
-    return res
+    timing = {"icp_ms_per_frame": 1e3 * t_icp / frames, "ekf_ms_per_frame": 1e3 * t_ekf / frames}
+    return [BackEndResult("ekf[p2p]", t[w.start:w.stop], out_poses[k], out_lost[k],
+                          {**counts.metrics(k, fail_n[k] / (w.stop - w.start)), **timing},
+                          {"bias_gyro": float(X[k, 3]), "wheel_scale": float(X[k, 4])})
+            for k, w in enumerate(windows)]
+
+
+class _Counts:
+    """Per window: ICP results tried against the gate, their NIS sum, and how many were gated."""
+
+    def __init__(self, K: int) -> None:
+        self.nis_sum, self.tried, self.gated = np.zeros(K), np.zeros(K), np.zeros(K)
+
+    def metrics(self, k: int, icp_fail_share: float) -> dict[str, float]:
+        return {"gated_share": float(self.gated[k] / self.tried[k]) if self.tried[k] else float("nan"),
+                "icp_fail_share": float(icp_fail_share),
+                "nis_mean": float(self.nis_sum[k] / self.tried[k]) if self.tried[k] else float("nan")}
+
+
+def _predict(X: NDArray[np.float64], P: NDArray[np.float64], pred: NDArray[np.intp], v: float, w: float, dt: float,
+             cfg: "EKFConfig") -> None:
+    """The wheel model's prediction of the filters ``pred`` in place: speed ``v`` (m/s), yaw rate
+    ``w`` (rad/s) over ``dt`` s (``_EKF.predict_x`` and filterpy's ``P = F P F^T + Q``)."""
+    yaw, bg, k_ = X[pred, 2], X[pred, 3], X[pred, 4]
+    wc = w - bg
+    mid = yaw + 0.5 * wc * dt
+    cm, sm = np.cos(mid), np.sin(mid)
+    F = np.broadcast_to(np.eye(5), (len(pred), 5, 5)).copy()
+    F[:, 0, 2] = -k_ * v * dt * sm
+    F[:, 1, 2] = k_ * v * dt * cm
+    F[:, 0, 3] = 0.5 * k_ * v * dt * dt * sm
+    F[:, 1, 3] = -0.5 * k_ * v * dt * dt * cm
+    F[:, 0, 4] = v * dt * cm
+    F[:, 1, 4] = v * dt * sm
+    F[:, 2, 3] = -dt
+    Qd = np.asarray(cfg.q_diag_per_s) * dt
+    if cfg.q_motion != (0.0, 0.0):
+        Qd = Qd.copy()
+        Qd[:2] += (cfg.q_motion[0] * abs(v) * dt) ** 2
+        Qd[2] += (cfg.q_motion[1] * abs(w) * dt) ** 2
+    X[pred, 0] += k_ * v * dt * cm
+    X[pred, 1] += k_ * v * dt * sm
+    X[pred, 2] = wrap_angle(yaw + wc * dt)
+    P[pred] = np.einsum("kij,kjl,kml->kim", F, P[pred], F) + np.diag(Qd)
+
+
+def _update(X: NDArray[np.float64], P: NDArray[np.float64], u: NDArray[np.intp], T_icp: NDArray[np.float64],
+            R: NDArray[np.float64], gate: float, counts: _Counts) -> NDArray[np.intp]:
+    """The ICP update of the filters ``u`` (their matches ``T_icp``, world frame) in place, each
+    behind the chi-square ``gate`` (Joseph form, as filterpy's ``update``). Returns the filters updated."""
+    if not len(u):
+        return u
+    y = T_icp - X[u, :3]
+    y[:, 2] = wrap_angle(y[:, 2])
+    SI = np.linalg.inv(P[u, :3, :3] + R)
+    d2 = np.einsum("ki,kij,kj->k", y, SI, y)
+    counts.tried[u] += 1
+    counts.nis_sum[u] += d2
+    acc = d2 <= gate
+    counts.gated[u[~acc]] += 1
+    a = u[acc]
+    if len(a):
+        Pa = P[a]
+        Kg = np.einsum("kij,kjl->kil", Pa[:, :, :3], SI[acc])  # P H^T S^-1, (k, 5, 3)
+        X[a] += np.einsum("kij,kj->ki", Kg, y[acc])
+        X[a, 2] = wrap_angle(X[a, 2])
+        IKH = np.broadcast_to(np.eye(5), (len(a), 5, 5)).copy()
+        IKH[:, :, :3] -= Kg
+        P[a] = np.einsum("kij,kjl,kml->kim", IKH, Pa, IKH) + np.einsum("kij,jl,kml->kim", Kg, R, Kg)
+    return a
 
 
 def filter_frames_per_s(windows: list["Window"], wall_s: float) -> float:

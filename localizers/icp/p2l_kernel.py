@@ -71,6 +71,46 @@ def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max):
 
 
 @njit(cache=True)
+def _normal_equations(sel_i, mj, wx, wy, m, nrm, lin_map, ctrx, ctry):
+    """The Gauss-Newton system (upper triangle of ``A``, ``b``) and the squared residuals of the
+    pairs ``(sel_i, mj)`` (scan points in the world ``wx, wy``; map points ``m`` with normals
+    ``nrm`` where ``lin_map``: point to line, else point to point), the rotation about ``(ctrx, ctry)``."""
+    n_pairs = sel_i.shape[0]
+    A = np.zeros((3, 3))
+    b = np.zeros(3)
+    sq = 0.0
+    for t in range(n_pairs):
+        i, j = sel_i[t], mj[t]
+        prx, pry = -(wy[i] - ctry), wx[i] - ctrx  # perp(src - centre)
+        ex, ey = wx[i] - m[j, 0], wy[i] - m[j, 1]
+        if lin_map[j]:  # point to line: one row (n, n . perp), residual n . e
+            j0, j1 = nrm[j, 0], nrm[j, 1]
+            j2 = j0 * prx + j1 * pry
+            r = j0 * ex + j1 * ey
+            A[0, 0] += j0 * j0
+            A[0, 1] += j0 * j1
+            A[0, 2] += j0 * j2
+            A[1, 1] += j1 * j1
+            A[1, 2] += j1 * j2
+            A[2, 2] += j2 * j2
+            b[0] += j0 * r
+            b[1] += j1 * r
+            b[2] += j2 * r
+            sq += r * r
+        else:  # point to point: rows (1, 0, perp_x) and (0, 1, perp_y)
+            A[0, 0] += 1.0
+            A[0, 2] += prx
+            A[1, 1] += 1.0
+            A[1, 2] += pry
+            A[2, 2] += prx * prx + pry * pry
+            b[0] += ex
+            b[1] += ey
+            b[2] += prx * ex + pry * ey
+            sq += ex * ex + ey * ey
+    return A, b, sq
+
+
+@njit(cache=True)
 def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, items,
           max_corr, trim_ratio, min_pairs, max_iter, conv_m, conv_rad):
     """One point-to-line alignment of the scan ``(px, py)`` (base frame) from ``(x, y, yaw)``."""
@@ -111,37 +151,7 @@ def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, item
             ctry += wy[sel_i[t]]
         ctrx /= n_pairs
         ctry /= n_pairs
-        A = np.zeros((3, 3))
-        b = np.zeros(3)
-        sq = 0.0
-        for t in range(n_pairs):
-            i, j = sel_i[t], mj[t]
-            prx, pry = -(wy[i] - ctry), wx[i] - ctrx  # perp(src - centre)
-            ex, ey = wx[i] - m[j, 0], wy[i] - m[j, 1]
-            if lin_map[j]:  # point to line: one row (n, n . perp), residual n . e
-                j0, j1 = nrm[j, 0], nrm[j, 1]
-                j2 = j0 * prx + j1 * pry
-                r = j0 * ex + j1 * ey
-                A[0, 0] += j0 * j0
-                A[0, 1] += j0 * j1
-                A[0, 2] += j0 * j2
-                A[1, 1] += j1 * j1
-                A[1, 2] += j1 * j2
-                A[2, 2] += j2 * j2
-                b[0] += j0 * r
-                b[1] += j1 * r
-                b[2] += j2 * r
-                sq += r * r
-            else:  # point to point: rows (1, 0, perp_x) and (0, 1, perp_y)
-                A[0, 0] += 1.0
-                A[0, 2] += prx
-                A[1, 1] += 1.0
-                A[1, 2] += pry
-                A[2, 2] += prx * prx + pry * pry
-                b[0] += ex
-                b[1] += ey
-                b[2] += prx * ex + pry * ey
-                sq += ex * ex + ey * ey
+        A, b, sq = _normal_equations(sel_i, mj, wx, wy, m, nrm, lin_map, ctrx, ctry)
         A[1, 0], A[2, 0], A[2, 1] = A[0, 1], A[0, 2], A[1, 2]
         delta = np.linalg.solve(A + 1e-9 * np.eye(3), -b)
         dx, dy, dth = delta[0], delta[1], delta[2]

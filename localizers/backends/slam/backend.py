@@ -59,7 +59,12 @@ class PoseGraphSLAM:
         seq = inputs.seq
         start = inputs.T_world_start if inputs.T_world_start is not None else (
             seq.pose_gt[0] if seq.pose_gt is not None else np.zeros(3))
-        res = self.run_clouds(seq, inputs.clouds, start)
+        odom_pose = None
+        if self.cfg.odometry.source == "rio":  # radar + IMU recordings: the odometry from the radar's Doppler
+            from localizers.backends.rio import RadarInertialOdometry
+
+            odom_pose = RadarInertialOdometry(self.cfg.odometry.rio).run(BackEndInputs(seq, T_world_start=start)).poses
+        res = self.run_clouds(seq, inputs.clouds, start, odom_pose)
         res.map = build_map(res.poses, [inputs.clouds[i] for i in range(seq.n_frames)], self.cfg.map)
         return res
 

@@ -12,6 +12,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from localizers.backends.base import BackEndConfig
+from localizers.backends.rio import RIOConfig
 from localizers.icp.base import ICPConfig
 from localizers.mapping.occupancy import MapperConfig
 from ragnnarok.config import NonNeg3, Pos3, StrictConfig, tuple_of
@@ -25,8 +26,14 @@ class KeyframeConfig(StrictConfig):
 
 
 class OdometryConfig(StrictConfig):
-    """The odometry factor between consecutive keyframes and the odometry's bias state."""
+    """The odometry factor between consecutive keyframes and the odometry's bias state.
 
+    ``source``: where the odometry poses come from: the sequence's own (``wheel``: wheel odometry,
+    or a log's odometry poses), or radar-inertial odometry (``rio``: Doppler speed and gyro, with
+    the ``rio`` settings) for recordings without wheels."""
+
+    source: Literal["wheel", "rio"] = "wheel"
+    rio: RIOConfig = Field(default_factory=RIOConfig)
     sigma_base: Pos3 = (0.01, 0.01, 0.002)  # sigma = sigma_base + sigma_per_m * (m driven + rad turned)
     sigma_per_m: NonNeg3 = (0.01, 0.01, 0.003)
     # a bias state per keyframe (scale error, heading drift per metre, turn scale error; 1, rad/m,
