@@ -120,6 +120,8 @@ def test_radar_inertial_odometry_tracks_as_well_as_the_wheels():
         ate[name] = summarise(per_frame_errors(be.run(BackEndInputs(seq)).poses, seq.pose_gt)).ate_tr_mean
     assert ate["rio"] <= 1.1 * ate["wheel"], ate
     assert ate["doppler_only"] > ate["rio"]
+    m = RadarInertialOdometry().run(BackEndInputs(seq)).metrics  # the Doppler ego-speed against the truth
+    assert m["doppler_fitted_share"] > 0.9 and m["doppler_speed_error_mps_mean"] < 0.05, m
 
 
 def test_radar_inertial_odometry_runs_on_the_real_ti_bag():

@@ -59,6 +59,7 @@ class RadarInertialOdometry:
         gate = chi2.ppf(cfg.gate_probability, 1 if gyro else 2)
         poses = np.zeros((seq.n_frames, 3))
         rejected = 0
+        doppler_speed = np.full(seq.n_frames, np.nan)  # the Doppler fit's forward speed per frame (m/s)
         for k in range(seq.n_frames):
             f = seq.frame(k)
             if k:
@@ -79,6 +80,7 @@ class RadarInertialOdometry:
                 kf.P = F @ kf.P @ F.T + Q
             fit = frame_base_motion(f, use_gyro=False) if not gyro else frame_base_motion(f, use_gyro=True)
             if fit.ok:
+                doppler_speed[k] = float(fit.params[0])
                 sv = max(float(np.sqrt(fit.cov[0, 0])) if np.isfinite(fit.cov[0, 0]) else 0.0, cfg.doppler_sigma_mps)
                 if gyro:
                     z, R = np.array([fit.params[0]]), np.array([[sv * sv]])
@@ -98,5 +100,24 @@ class RadarInertialOdometry:
                     rejected += 1
             kf.x[2] = (kf.x[2] + np.pi) % (2 * np.pi) - np.pi
             poses[k] = kf.x[:3]
-        return BackEndResult("rio", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool),
-                             metrics={"doppler_rejected_share": rejected / max(seq.n_frames, 1)})
+        metrics = {"doppler_rejected_share": rejected / max(seq.n_frames, 1)}
+        if seq.pose_gt is not None:
+            metrics.update(doppler_speed_error(doppler_speed, np.asarray(seq.t, float), np.asarray(seq.pose_gt, float)))
+        return BackEndResult("rio", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool), metrics=metrics)
+
+
+def doppler_speed_error(speed: np.ndarray, t: np.ndarray, pose_gt: np.ndarray) -> dict[str, float]:
+    """The radar's Doppler ego-speed against the truth: the true forward speed (m/s) per frame from
+    ``pose_gt`` (central differences, projected on the heading); the mean and 90th percentile of
+    ``|speed - truth|`` over the frames with a fit (``speed`` finite)."""
+    if len(t) < 3:
+        return {}
+    vx, vy = np.gradient(pose_gt[:, 0], t), np.gradient(pose_gt[:, 1], t)
+    true = vx * np.cos(pose_gt[:, 2]) + vy * np.sin(pose_gt[:, 2])
+    ok = np.isfinite(speed)
+    if not ok.any():
+        return {}
+    err = np.abs(speed[ok] - true[ok])
+    return {"doppler_speed_error_mps_mean": float(err.mean()),
+            "doppler_speed_error_mps_p90": float(np.percentile(err, 90)),
+            "doppler_fitted_share": float(ok.mean())}
