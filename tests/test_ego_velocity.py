@@ -139,6 +139,10 @@ def test_radar_inertial_odometry_runs_on_the_real_ti_bag():
     path = float(np.linalg.norm(np.diff(res.poses[:, :2], axis=0), axis=1).sum())
     assert np.isfinite(res.poses).all() and 10.0 < path < 60.0  # about 20 s of walking at 1.1-1.4 m/s
     assert res.metrics["doppler_rejected_share"] < 0.2
+    # no jump: walking covers 0.15 m a frame; before the speed restarts, a run of gated measurements
+    # ended in one accepted update that moved the pose 1.14 m (and 0.99 m) within a frame
+    steps = np.linalg.norm(np.diff(res.poses[:, :2], axis=0), axis=1)
+    assert steps.max() < 0.5 and res.metrics["motion_restarts"] > 0, (steps.max(), res.metrics)
 
 
 def test_slam_takes_radar_inertial_odometry_where_there_are_no_wheels():

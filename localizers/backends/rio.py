@@ -30,6 +30,9 @@ class RIOConfig(BackEndConfig):
     doppler_sigma_mps: float = Field(0.03, gt=0)  # floor of the Doppler speed's sigma
     doppler_omega_sigma_radps: float = Field(0.05, gt=0)
     gate_probability: float = Field(0.997, gt=0, lt=1)
+    # after this many consecutive gated Doppler measurements the speed (and yaw rate) state restarts
+    # from the measurement, its correlation with the pose dropped; 0 = never
+    restart_after_rejected: int = Field(3, ge=0)
 
 
 class RadarInertialOdometry:
@@ -58,7 +61,7 @@ class RadarInertialOdometry:
         kf.P = np.diag([1e-6, 1e-6, 1e-6, 1.0] + ([1.0] if not gyro else []))
         gate = chi2.ppf(cfg.gate_probability, 1 if gyro else 2)
         poses = np.zeros((seq.n_frames, 3))
-        rejected = 0
+        rejected = run = restarts = 0
         doppler_speed = np.full(seq.n_frames, np.nan)  # the Doppler fit's forward speed per frame (m/s)
         for k in range(seq.n_frames):
             f = seq.frame(k)
@@ -96,14 +99,31 @@ class RadarInertialOdometry:
                 S = H @ kf.P @ H.T + R
                 if float(innov @ np.linalg.solve(S, innov)) <= gate:
                     kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=R)
+                    run = 0
                 else:
-                    rejected += 1
+                    rejected, run = rejected + 1, run + 1
+                    if cfg.restart_after_rejected and run >= cfg.restart_after_rejected:
+                        _restart_motion(kf, z, R)
+                        run, restarts = 0, restarts + 1
             kf.x[2] = (kf.x[2] + np.pi) % (2 * np.pi) - np.pi
             poses[k] = kf.x[:3]
-        metrics = {"doppler_rejected_share": rejected / max(seq.n_frames, 1)}
+        metrics = {"doppler_rejected_share": rejected / max(seq.n_frames, 1), "motion_restarts": float(restarts)}
         if seq.pose_gt is not None:
             metrics.update(doppler_speed_error(doppler_speed, np.asarray(seq.t, float), np.asarray(seq.pose_gt, float)))
         return BackEndResult("rio", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool), metrics=metrics)
+
+
+def _restart_motion(kf, z: np.ndarray, R: np.ndarray) -> None:
+    """The motion states (speed; and yaw rate with ``source: radar``) set to the measurement ``z``
+    with its covariance ``R``, uncorrelated with the pose. After a run of gated measurements (the
+    platform sped up faster than the speed's random walk allows), an accepted one would otherwise
+    move the pose through the grown pose-speed covariance: on the TI bag, jumps of 1.14 and 0.99 m
+    within one 0.1 s frame."""
+    idx = np.arange(3, 3 + len(z))
+    kf.x[idx] = z
+    kf.P[idx, :] = 0.0
+    kf.P[:, idx] = 0.0
+    kf.P[np.ix_(idx, idx)] = R
 
 
 def doppler_speed_error(speed: np.ndarray, t: np.ndarray, pose_gt: np.ndarray) -> dict[str, float]:
