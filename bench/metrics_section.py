@@ -80,7 +80,49 @@ def registered_section(records: list[CellRecord], out: Path, dataset: str, cache
     fig = _label_free_trajectories(records, cache, out) if figures else None
     if fig:
         lines += [f"Trajectories without ground truth (no reference to draw): ![trajectories]({dataset}/{fig})", ""]
+    fig = _label_free_maps(records, cache, out) if figures else None
+    if fig:
+        lines += [f"Maps built without ground truth (occupancy probability; the back end's own poses in red): "
+                  f"![maps]({dataset}/{fig})", ""]
     return lines
+
+
+def _label_free_maps(records: list[CellRecord], cache, out: Path) -> str | None:
+    """The map of every map-building cell that has no ground truth, one panel per front end and back
+    end, with its trajectory."""
+    rows = []
+    for r in records:
+        if not r.ok or r.backend == POINTCLOUD or r.protocol != "tracking":
+            continue
+        a = cache.get_arrays("cells", r.key)
+        if a is not None and "map_log_odds" in a and "ate_tr" not in a:
+            rows.append((r, a))
+    if not rows:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bench.palette import save_figure
+    from localizers.mapping.occupancy import OccupancyMap
+
+    fig, axes = plt.subplots(1, len(rows), figsize=(4.0 * len(rows), 4.0), squeeze=False)
+    for ax, (r, a) in zip(axes[0], rows):
+        m = OccupancyMap(a["map_log_odds"], float(a["map_resolution"]), a["map_origin"])
+        h, w = m.shape
+        x0, y0 = m.origin
+        ax.imshow(np.where(m.known(), 1.0 - m.probability(), 0.5), cmap="gray", vmin=0, vmax=1, origin="lower",
+                  extent=(x0, x0 + w * m.resolution, y0, y0 + h * m.resolution))
+        if "poses" in a:
+            p = np.asarray(a["poses"], float)
+            ax.plot(p[:, 0], p[:, 1], lw=0.8, color="tab:red")
+        ax.set_title(f"{r.frontend} / {r.backend}\n{r.sequence}", fontsize=8)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+    save_figure(fig, out / "label_free_maps")
+    plt.close(fig)
+    return "label_free_maps.png"
 
 
 def _label_free_trajectories(records: list[CellRecord], cache, out: Path) -> str | None:

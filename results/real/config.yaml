@@ -33,6 +33,8 @@ datasets:
   - slam[isam2]
   - ekf[p2p]
   - drifted_odometry
+  - external[kiss_slam]
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -64,6 +66,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -95,6 +98,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -126,6 +130,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -157,6 +162,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -188,6 +194,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -220,6 +227,8 @@ datasets:
   - slam[isam2]
   - ekf[p2p]
   - drifted_odometry
+  - external[kiss_slam]
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -251,6 +260,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -282,6 +292,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -313,6 +324,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -344,6 +356,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -375,6 +388,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -407,6 +421,8 @@ datasets:
   - slam[isam2]
   - ekf[p2p]
   - drifted_odometry
+  - external[kiss_slam]
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -438,6 +454,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -469,6 +486,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -500,6 +518,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -531,6 +550,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -562,6 +582,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -594,6 +615,8 @@ datasets:
   - slam[isam2]
   - ekf[p2p]
   - drifted_odometry
+  - external[kiss_slam]
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -625,6 +648,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -656,6 +680,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -687,6 +712,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -718,6 +744,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -749,6 +776,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -781,6 +809,8 @@ datasets:
   - slam[isam2]
   - ekf[p2p]
   - drifted_odometry
+  - external[kiss_slam]
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -812,6 +842,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -843,6 +874,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -874,6 +906,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -905,6 +938,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -936,6 +970,7 @@ datasets:
   backends:
   - slam[isam2]
   - drifted_odometry
+  - external[kiss_slam_odom]
   optional: true
   repair: null
   topics: null
@@ -966,6 +1001,7 @@ datasets:
   - ragnnarok_grid[radar_doppler_imu]
   backends:
   - rio[radar_imu]
+  - slam[rio]
   optional: true
   repair: null
   topics: null
@@ -1007,8 +1043,9 @@ frontends:
   optional: false
 backends:
 - params:
-    mode: isam2
-    robust: huber
+    optimiser:
+      mode: isam2
+      robust: huber
   sweep: {}
   kind: slam
   label: null
@@ -1039,6 +1076,40 @@ backends:
     source: radar_imu
   sweep: {}
   kind: rio
+  label: null
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params:
+    odometry:
+      source: rio
+  sweep: {}
+  kind: slam
+  label: slam[rio]
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params:
+    folder: /work/main/results/real_peer/none
+    pattern: '{sequence}.tum'
+    format: tum
+    name: kiss_slam
+  sweep: {}
+  kind: external
+  label: null
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params:
+    folder: /work/main/results/real_peer/odometry
+    pattern: '{dataset}.tum'
+    format: tum
+    name: kiss_slam_odom
+  sweep: {}
+  kind: external
   label: null
   preset: null
   sequences: null
@@ -1145,99 +1216,116 @@ expanded:
     protocol:
       kind: tracking
     config:
-      keyframe_dist_m: 0.5
-      keyframe_rot_rad: 0.35
-      odom_sigma_base:
-      - 0.01
-      - 0.01
-      - 0.002
-      odom_sigma_per_m:
-      - 0.01
-      - 0.01
-      - 0.003
-      odom_bias: true
-      odom_bias_prior_sigma:
-      - 0.05
-      - 0.05
-      - 0.05
-      odom_bias_walk:
-      - 0.0005
-      - 0.0005
-      - 0.0005
-      scan_icp:
-        engine: p2l
-        max_correspondence_m: 0.5
-        trim_ratio: 0.9
-        min_pairs: 20
-        max_iterations: 30
-        convergence_m: 0.001
-        convergence_rad: 0.0001
-        kiss_voxel_m: 0.1
-        nn: kdtree
-        nn_grid_m: 0.025
-      scan_sigma:
-      - 0.03
-      - 0.03
-      - 0.01
-      scan_covariance: icp
-      scan_min_fitness: 0.5
-      scan_good_fitness: 0.0
-      scan_yaw_seeds_rad:
-      - -0.35
-      - -0.17
-      - 0.17
-      - 0.35
-      scan_start_yaw_offsets_rad:
-      - -0.035
-      - -0.0175
-      - 0.0175
-      - 0.035
-      submap_keyframes: 5
-      loop_radius_m: 3.0
-      loop_min_gap: 40
-      loop_icp:
-        engine: p2l
-        max_correspondence_m: 0.5
-        trim_ratio: 0.9
-        min_pairs: 30
-        max_iterations: 40
-        convergence_m: 0.001
-        convergence_rad: 0.0001
-        kiss_voxel_m: 0.1
-        nn: kdtree
-        nn_grid_m: 0.025
-      loop_candidates: 3
-      loop_max_per_keyframe: 1
-      loop_min_overlap: 0.3
-      loop_candidate_gap: 10
-      loop_search_max_m: 15.0
-      loop_yaw_seeds: 1
-      loop_ambiguity_m: 1.0
-      loop_correlative_m: 6.0
-      loop_correlative_step_m: 0.3
-      loop_correlative_search: bnb
-      loop_correlative_per_keyframe: 1
-      loop_ambiguity_fitness: 0.05
-      loop_min_fitness: 0.6
-      loop_max_rmse_m: 0.05
-      loop_sigma:
-      - 0.05
-      - 0.05
-      - 0.02
-      loop_drift_per_sqrt_m:
-      - 0.1
-      - 0.1
-      - 0.05
-      loop_chi2_p: 0.999
-      loop_every: 2
+      keyframes:
+        dist_m: 0.5
+        rot_rad: 0.35
+      odometry:
+        source: wheel
+        rio:
+          source: radar_imu
+          accel_sigma_mps2: 1.0
+          omega_sigma_radps2: 1.0
+          gyro_sigma_radps: 0.01
+          doppler_sigma_mps: 0.03
+          doppler_omega_sigma_radps: 0.05
+          gate_probability: 0.997
+          restart_after_rejected: 3
+        sigma_base:
+        - 0.01
+        - 0.01
+        - 0.002
+        sigma_per_m:
+        - 0.01
+        - 0.01
+        - 0.003
+        bias: true
+        bias_prior_sigma:
+        - 0.05
+        - 0.05
+        - 0.05
+        bias_walk:
+        - 0.0005
+        - 0.0005
+        - 0.0005
+      scan:
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 20
+          max_iterations: 30
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+        submap_keyframes: 5
+        sigma:
+        - 0.03
+        - 0.03
+        - 0.01
+        covariance: icp
+        min_fitness: 0.5
+        start_yaw_offsets_rad:
+        - -0.035
+        - -0.0175
+        - 0.0175
+        - 0.035
+        good_fitness: 0.0
+        yaw_seeds_rad:
+        - -0.35
+        - -0.17
+        - 0.17
+        - 0.35
+      loops:
+        every: 2
+        min_gap: 40
+        radius_m: 3.0
+        search_max_m: 15.0
+        drift_per_sqrt_m:
+        - 0.1
+        - 0.1
+        - 0.05
+        candidates: 3
+        candidate_gap: 10
+        max_per_keyframe: 1
+        min_overlap: 0.3
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 30
+          max_iterations: 40
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+        yaw_seeds: 1
+        min_fitness: 0.6
+        max_rmse_m: 0.05
+        chi2_p: 0.999
+        sigma:
+        - 0.05
+        - 0.05
+        - 0.02
+        ambiguity_m: 1.0
+        ambiguity_fitness: 0.05
+        correlative:
+          half_width_m: 6.0
+          step_m: 0.3
+          search: bnb
+          per_keyframe: 1
+      revisits:
+        enabled: true
+        radius_m: 3.0
+        max_shift_m: 0.3
+        max_turn_rad: 0.05
+      optimiser:
+        mode: isam2
+        robust: huber
+        final_gnc: true
       icp_kernel: compiled
-      robust: huber
-      mode: isam2
-      final_gnc: true
-      revisit_factors: true
-      revisit_radius_m: 3.0
-      revisit_max_shift_m: 0.3
-      revisit_max_turn_rad: 0.05
       map:
         resolution: 0.1
         l_occ: 0.85
@@ -1309,3 +1397,152 @@ expanded:
       doppler_sigma_mps: 0.03
       doppler_omega_sigma_radps: 0.05
       gate_probability: 0.997
+      restart_after_rejected: 3
+  - label: slam[rio]
+    kind: slam
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      keyframes:
+        dist_m: 0.5
+        rot_rad: 0.35
+      odometry:
+        source: rio
+        rio:
+          source: radar_imu
+          accel_sigma_mps2: 1.0
+          omega_sigma_radps2: 1.0
+          gyro_sigma_radps: 0.01
+          doppler_sigma_mps: 0.03
+          doppler_omega_sigma_radps: 0.05
+          gate_probability: 0.997
+          restart_after_rejected: 3
+        sigma_base:
+        - 0.01
+        - 0.01
+        - 0.002
+        sigma_per_m:
+        - 0.01
+        - 0.01
+        - 0.003
+        bias: true
+        bias_prior_sigma:
+        - 0.05
+        - 0.05
+        - 0.05
+        bias_walk:
+        - 0.0005
+        - 0.0005
+        - 0.0005
+      scan:
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 20
+          max_iterations: 30
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+        submap_keyframes: 5
+        sigma:
+        - 0.03
+        - 0.03
+        - 0.01
+        covariance: icp
+        min_fitness: 0.5
+        start_yaw_offsets_rad:
+        - -0.035
+        - -0.0175
+        - 0.0175
+        - 0.035
+        good_fitness: 0.0
+        yaw_seeds_rad:
+        - -0.35
+        - -0.17
+        - 0.17
+        - 0.35
+      loops:
+        every: 2
+        min_gap: 40
+        radius_m: 3.0
+        search_max_m: 15.0
+        drift_per_sqrt_m:
+        - 0.1
+        - 0.1
+        - 0.05
+        candidates: 3
+        candidate_gap: 10
+        max_per_keyframe: 1
+        min_overlap: 0.3
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 30
+          max_iterations: 40
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+        yaw_seeds: 1
+        min_fitness: 0.6
+        max_rmse_m: 0.05
+        chi2_p: 0.999
+        sigma:
+        - 0.05
+        - 0.05
+        - 0.02
+        ambiguity_m: 1.0
+        ambiguity_fitness: 0.05
+        correlative:
+          half_width_m: 6.0
+          step_m: 0.3
+          search: bnb
+          per_keyframe: 1
+      revisits:
+        enabled: true
+        radius_m: 3.0
+        max_shift_m: 0.3
+        max_turn_rad: 0.05
+      optimiser:
+        mode: isam2
+        robust: huber
+        final_gnc: true
+      icp_kernel: compiled
+      map:
+        resolution: 0.1
+        l_occ: 0.85
+        l_free: -0.4
+        l_min: -4.0
+        l_max: 4.0
+        max_range_m: 10.0
+        margin_m: 1.0
+  - label: external[kiss_slam]
+    kind: external
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      folder: /work/main/results/real_peer/none
+      pattern: '{sequence}.tum'
+      format: tum
+      name: kiss_slam
+      time_tolerance_s: 0.05
+      align: start
+  - label: external[kiss_slam_odom]
+    kind: external
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      folder: /work/main/results/real_peer/odometry
+      pattern: '{dataset}.tum'
+      format: tum
+      name: kiss_slam_odom
+      time_tolerance_s: 0.05
+      align: start
