@@ -174,9 +174,10 @@ def _death_of(procs: list[Any], wait_s: float = 5.0) -> str:
     """How a pool's worker died (``killed by SIGKILL``), as far as its exit codes tell.
 
     The pool's own manager thread reaps the same processes; a ``join`` that races it can come back
-    with no exit code although the process is gone, so each is asked again until ``wait_s``. A
-    SIGTERM is the pool stopping its other workers after the death, so any other cause is named
-    first."""
+    with no exit code although the process is gone, so each is asked again until ``wait_s``. The
+    pool stops its other workers with SIGTERM after the death; a worker that inherited a Python
+    SIGTERM handler then ends with an exit code instead. So a signal other than SIGTERM is named
+    first, then an exit code, then SIGTERM."""
     import signal
     import time
 
@@ -194,7 +195,7 @@ def _death_of(procs: list[Any], wait_s: float = 5.0) -> str:
                 causes.append(f"killed by signal {-code}")
         elif code not in (None, 0):
             causes.append(f"exit code {code}")
-    causes.sort(key=lambda c: c == "killed by SIGTERM")
+    causes.sort(key=lambda c: 2 if c == "killed by SIGTERM" else (1 if c.startswith("exit code") else 0))
     return causes[0] if causes else "a worker process died"
 
 

@@ -390,19 +390,32 @@ def test_counts_in_front_end_and_back_end_params_are_bounded(tiny_dataset, tmp_p
         parse_matrix(doc, "m.yaml")
 
 
-def _sleep_forever() -> None:
+def _sleep_forever(ready) -> None:
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not a handler the test process may have set
+    ready.set()
     time.sleep(60)
 
 
+def _exit_15() -> None:
+    raise SystemExit(15)  # a worker whose inherited Python SIGTERM handler ran
+
+
 def test_a_death_is_named_by_its_own_signal_not_the_pools_sigterm():
-    """The pool SIGTERMs its other workers after one dies; the report names the death itself."""
+    """The pool SIGTERMs its other workers after one dies; the report names the death itself,
+    before an exit code and before SIGTERM."""
     import multiprocessing as mp
 
     from bench.executors import _death_of
 
-    stopped, killed = mp.Process(target=_sleep_forever), mp.Process(target=_sleep_forever)
-    stopped.start(), killed.start()
+    events = [mp.Event(), mp.Event()]
+    stopped, killed = (mp.Process(target=_sleep_forever, args=(e,)) for e in events)
+    handled = mp.Process(target=_exit_15)
+    for p, e in zip((stopped, killed), events):
+        p.start()
+        assert e.wait(10)
+    handled.start()
     os.kill(killed.pid, signal.SIGKILL)
     stopped.terminate()
-    assert _death_of([stopped, killed]) == "killed by SIGKILL"
+    assert _death_of([stopped, handled, killed]) == "killed by SIGKILL"
+    assert _death_of([stopped, handled]) == "exit code 15"
     assert _death_of([stopped]) == "killed by SIGTERM"

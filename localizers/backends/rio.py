@@ -1,38 +1,16 @@
-"""Radar-inertial odometry: an EKF over the radars' Doppler ego-velocity and the gyro, no wheels.
-
-State ``[x, y, yaw, v]`` (``T_world_base`` and the forward speed, m and rad). Each frame, the
-gyro's yaw rate over the frame integrates the heading (``source: radar_imu``), or the yaw rate
-fitted to the Doppler velocities does (``source: radar``, with the state ``[x, y, yaw, v, omega]``
-and omega measured). The Doppler speed of :func:`ragnnarok.ego_velocity.frame_base_motion` then
-updates ``v`` with its own variance (floored at ``doppler_sigma_mps``), after a chi-square gate.
-The filter is filterpy's EKF.
-"""
+"""The ``rio`` back end: radar-inertial odometry (:mod:`localizers.core.radar_inertial`) for
+recordings without wheels; it starts at the origin on a recording without ground truth."""
 
 from __future__ import annotations
 
-from typing import Literal
-
 import numpy as np
-from filterpy.kalman import ExtendedKalmanFilter
-from pydantic import Field
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
-from ragnnarok.data.errors import MissingInput
+from localizers.core.radar_inertial import RIOSettings, radar_inertial_odometry
 
 
-class RIOConfig(BackEndConfig):
-    """``source``: the yaw rate from the gyro (``radar_imu``) or from the Doppler (``radar``)."""
-
-    source: Literal["radar_imu", "radar"] = "radar_imu"
-    accel_sigma_mps2: float = Field(1.0, gt=0)  # random walk of the speed (m/s^2)
-    omega_sigma_radps2: float = Field(1.0, gt=0)  # random walk of the yaw rate (source radar)
-    gyro_sigma_radps: float = Field(0.01, gt=0)
-    doppler_sigma_mps: float = Field(0.03, gt=0)  # floor of the Doppler speed's sigma
-    doppler_omega_sigma_radps: float = Field(0.05, gt=0)
-    gate_probability: float = Field(0.997, gt=0, lt=1)
-    # after this many consecutive gated Doppler measurements the speed (and yaw rate) state restarts
-    # from the measurement, its correlation with the pose dropped; 0 = never
-    restart_after_rejected: int = Field(3, ge=0)
+class RIOConfig(RIOSettings, BackEndConfig):
+    """The settings of :class:`localizers.core.radar_inertial.RIOSettings`, as a back end's config."""
 
 
 class RadarInertialOdometry:
@@ -44,100 +22,6 @@ class RadarInertialOdometry:
         self.cfg = cfg
 
     def run(self, inputs: BackEndInputs) -> BackEndResult:
-        from scipy.stats import chi2
-
-        from ragnnarok.ego_velocity import frame_base_motion
-
-        cfg, seq = self.cfg, inputs.seq
-        if not seq.radars:
-            raise MissingInput(f"{seq.meta.name}: radar-inertial odometry needs radar scans")
-        gyro = cfg.source == "radar_imu"
-        if gyro and not len(seq.imu.values):
-            raise MissingInput(f"{seq.meta.name}: source 'radar_imu' needs IMU samples (or use source 'radar')")
-        n = 4 if gyro else 5
-        kf = ExtendedKalmanFilter(dim_x=n, dim_z=1 if gyro else 2)
-        start = inputs.start_pose(origin_without_truth=True)
-        kf.x = np.r_[start, np.zeros(n - 3)]
-        kf.P = np.diag([1e-6, 1e-6, 1e-6, 1.0] + ([1.0] if not gyro else []))
-        gate = chi2.ppf(cfg.gate_probability, 1 if gyro else 2)
-        poses = np.zeros((seq.n_frames, 3))
-        rejected = run = restarts = 0
-        doppler_speed = np.full(seq.n_frames, np.nan)  # the Doppler fit's forward speed per frame (m/s)
-        for k in range(seq.n_frames):
-            f = seq.frame(k)
-            if k:
-                dt = float(seq.t[k] - seq.t[k - 1])
-                w = float(np.mean(f.imu[:, 3])) if gyro and len(f.imu) else (0.0 if gyro else kf.x[4])
-                x, y, th, v = kf.x[:4]
-                kf.x[0], kf.x[1], kf.x[2] = x + v * np.cos(th) * dt, y + v * np.sin(th) * dt, th + w * dt
-                F = np.eye(n)
-                F[0, 2], F[0, 3] = -v * np.sin(th) * dt, np.cos(th) * dt
-                F[1, 2], F[1, 3] = v * np.cos(th) * dt, np.sin(th) * dt
-                Q = np.zeros((n, n))
-                Q[3, 3] = (cfg.accel_sigma_mps2 * dt) ** 2
-                if gyro:
-                    Q[2, 2] = (cfg.gyro_sigma_radps * dt) ** 2
-                else:
-                    F[2, 4] = dt
-                    Q[4, 4] = (cfg.omega_sigma_radps2 * dt) ** 2
-                kf.P = F @ kf.P @ F.T + Q
-            fit = frame_base_motion(f, use_gyro=False) if not gyro else frame_base_motion(f, use_gyro=True)
-            if fit.ok:
-                doppler_speed[k] = float(fit.params[0])
-                sv = max(float(np.sqrt(fit.cov[0, 0])) if np.isfinite(fit.cov[0, 0]) else 0.0, cfg.doppler_sigma_mps)
-                if gyro:
-                    z, R = np.array([fit.params[0]]), np.array([[sv * sv]])
-                    H = np.zeros((1, n))
-                    H[0, 3] = 1.0
-                else:
-                    sw = max(float(np.sqrt(fit.cov[1, 1])) if np.isfinite(fit.cov[1, 1]) else 0.0,
-                             cfg.doppler_omega_sigma_radps)
-                    z, R = np.asarray(fit.params[:2], float), np.diag([sv * sv, sw * sw])
-                    H = np.zeros((2, n))
-                    H[0, 3] = H[1, 4] = 1.0
-                innov = z - H @ kf.x
-                S = H @ kf.P @ H.T + R
-                if float(innov @ np.linalg.solve(S, innov)) <= gate:
-                    kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=R)
-                    run = 0
-                else:
-                    rejected, run = rejected + 1, run + 1
-                    if cfg.restart_after_rejected and run >= cfg.restart_after_rejected:
-                        _restart_motion(kf, z, R)
-                        run, restarts = 0, restarts + 1
-            kf.x[2] = (kf.x[2] + np.pi) % (2 * np.pi) - np.pi
-            poses[k] = kf.x[:3]
-        metrics = {"doppler_rejected_share": rejected / max(seq.n_frames, 1), "motion_restarts": float(restarts)}
-        if seq.pose_gt is not None:
-            metrics.update(doppler_speed_error(doppler_speed, np.asarray(seq.t, float), np.asarray(seq.pose_gt, float)))
+        seq = inputs.seq
+        poses, metrics = radar_inertial_odometry(seq, inputs.start_pose(origin_without_truth=True), self.cfg)
         return BackEndResult("rio", np.asarray(seq.t, float), poses, np.zeros(seq.n_frames, bool), metrics=metrics)
-
-
-def _restart_motion(kf, z: np.ndarray, R: np.ndarray) -> None:
-    """The motion states (speed; and yaw rate with ``source: radar``) set to the measurement ``z``
-    with its covariance ``R``, uncorrelated with the pose. After a run of gated measurements (the
-    platform sped up faster than the speed's random walk allows), an accepted one would otherwise
-    move the pose through the grown pose-speed covariance: on the TI bag, jumps of 1.14 and 0.99 m
-    within one 0.1 s frame."""
-    idx = np.arange(3, 3 + len(z))
-    kf.x[idx] = z
-    kf.P[idx, :] = 0.0
-    kf.P[:, idx] = 0.0
-    kf.P[np.ix_(idx, idx)] = R
-
-
-def doppler_speed_error(speed: np.ndarray, t: np.ndarray, pose_gt: np.ndarray) -> dict[str, float]:
-    """The radar's Doppler ego-speed against the truth: the true forward speed (m/s) per frame from
-    ``pose_gt`` (central differences, projected on the heading); the mean and 90th percentile of
-    ``|speed - truth|`` over the frames with a fit (``speed`` finite)."""
-    if len(t) < 3:
-        return {}
-    vx, vy = np.gradient(pose_gt[:, 0], t), np.gradient(pose_gt[:, 1], t)
-    true = vx * np.cos(pose_gt[:, 2]) + vy * np.sin(pose_gt[:, 2])
-    ok = np.isfinite(speed)
-    if not ok.any():
-        return {}
-    err = np.abs(speed[ok] - true[ok])
-    return {"doppler_speed_error_mps_mean": float(err.mean()),
-            "doppler_speed_error_mps_p90": float(np.percentile(err, 90)),
-            "doppler_fitted_share": float(ok.mean())}

@@ -15,6 +15,7 @@ from localizers.backends.slam.config import SLAMConfig
 from localizers.backends.slam.factors import keyframes, match_scan, submap
 from localizers.backends.slam.graph import PoseGraph, final_stage
 from localizers.backends.slam.loops import LoopSearch
+from localizers.core.radar_inertial import radar_inertial_odometry
 from localizers.mapping.occupancy import build_map
 from ragnnarok.data.errors import MissingInput
 from ragnnarok.data.sequence import Ragged, Sequence
@@ -61,9 +62,7 @@ class PoseGraphSLAM:
             seq.pose_gt[0] if seq.pose_gt is not None else np.zeros(3))
         odom_pose = None
         if self.cfg.odometry.source == "rio":  # radar + IMU recordings: the odometry from the radar's Doppler
-            from localizers.backends.rio import RadarInertialOdometry
-
-            odom_pose = RadarInertialOdometry(self.cfg.odometry.rio).run(BackEndInputs(seq, T_world_start=start)).poses
+            odom_pose, _ = radar_inertial_odometry(seq, start, self.cfg.odometry.rio)
         res = self.run_clouds(seq, inputs.clouds, start, odom_pose)
         res.map = build_map(res.poses, [inputs.clouds[i] for i in range(seq.n_frames)], self.cfg.map)
         return res

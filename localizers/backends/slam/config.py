@@ -12,7 +12,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from localizers.backends.base import BackEndConfig
-from localizers.backends.rio import RIOConfig
+from localizers.core.radar_inertial import RIOSettings
 from localizers.icp.base import ICPConfig
 from localizers.mapping.occupancy import MapperConfig
 from ragnnarok.config import NonNeg3, Pos3, StrictConfig, tuple_of
@@ -33,7 +33,7 @@ class OdometryConfig(StrictConfig):
     the ``rio`` settings) for recordings without wheels."""
 
     source: Literal["wheel", "rio"] = "wheel"
-    rio: RIOConfig = Field(default_factory=RIOConfig)
+    rio: RIOSettings = Field(default_factory=RIOSettings)
     sigma_base: Pos3 = (0.01, 0.01, 0.002)  # sigma = sigma_base + sigma_per_m * (m driven + rad turned)
     sigma_per_m: NonNeg3 = (0.01, 0.01, 0.003)
     # a bias state per keyframe (scale error, heading drift per metre, turn scale error; 1, rad/m,
