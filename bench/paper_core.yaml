@@ -49,6 +49,8 @@ backends:
     params: {icp: {engine: kiss}}
     protocol: {kind: perturbed_start, magnitudes: [[0.5, 10], [1.0, 20]], directions: 4, window_s: 29.0}
   - kind: dead_reckoning
+  - kind: rio           # radar-inertial odometry (Doppler speed + gyro) against the truth and the wheels
+    params: {source: radar_imu}
   - kind: slam          # radar SLAM on the simulator (bench/presets/slam/radar_simulator.yaml)
     preset: radar_simulator
     sequences: ["env1_office_t00"]
