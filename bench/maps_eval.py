@@ -74,21 +74,19 @@ def map_panels_figure(ref, panels, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from bench.palette import draw_occupancy, save_figure
+
     n = len(panels) + 1
     cols = 3
     rows = int(np.ceil(n / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows))
     axes = np.atleast_1d(axes).ravel()
     for ax, (title, m) in zip(axes, [("lidar reference", ref)] + panels):
-        img = np.where(m.known(), 1.0 - m.probability(), 0.8)
-        ext = [m.origin[0], m.origin[0] + m.shape[1] * m.resolution, m.origin[1], m.origin[1] + m.shape[0] * m.resolution]
-        ax.imshow(img, origin="lower", cmap="gray", extent=ext, vmin=0, vmax=1)
+        draw_occupancy(ax, m, unknown=0.8)
         ax.set_title(title, fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
     for ax in axes[n:]:
         ax.axis("off")
-    from bench.palette import save_figure
-
     save_figure(fig, Path(path).with_suffix(""), dpi=110)
     plt.close(fig)

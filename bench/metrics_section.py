@@ -77,26 +77,34 @@ def registered_section(records: list[CellRecord], out: Path, dataset: str, cache
         body = _markdown(df, kind)
         if body:
             lines += [f"**{title}**", ""] + body + [""]
-    fig = _label_free_trajectories(records, cache, out) if figures else None
+    truthless = _truthless_cells(records, cache) if figures else []
+    fig = _label_free_trajectories(truthless, out)
     if fig:
         lines += [f"Trajectories without ground truth (no reference to draw): ![trajectories]({dataset}/{fig})", ""]
-    fig = _label_free_maps(records, cache, out) if figures else None
+    fig = _label_free_maps(truthless, out)
     if fig:
         lines += [f"Maps built without ground truth (occupancy probability; the back end's own poses in red): "
                   f"![maps]({dataset}/{fig})", ""]
     return lines
 
 
-def _label_free_maps(records: list[CellRecord], cache, out: Path) -> str | None:
-    """The map of every map-building cell that has no ground truth, one panel per front end and back
-    end, with its trajectory."""
+def _truthless_cells(records: list[CellRecord], cache) -> list[tuple[CellRecord, dict]]:
+    """Every finished tracking back-end cell scored without ground truth, with its stored arrays
+    (read once for both figures)."""
     rows = []
     for r in records:
         if not r.ok or r.backend == POINTCLOUD or r.protocol != "tracking":
             continue
         a = cache.get_arrays("cells", r.key)
-        if a is not None and "map_log_odds" in a and "ate_tr" not in a:
+        if a is not None and "ate_tr" not in a:
             rows.append((r, a))
+    return rows
+
+
+def _label_free_maps(truthless: list[tuple[CellRecord, dict]], out: Path) -> str | None:
+    """The map of every map-building cell of ``truthless``, one panel per front end and back end,
+    with its trajectory."""
+    rows = [(r, a) for r, a in truthless if "map_log_odds" in a]
     if not rows:
         return None
     import matplotlib
@@ -104,16 +112,11 @@ def _label_free_maps(records: list[CellRecord], cache, out: Path) -> str | None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from bench.palette import save_figure
-    from localizers.mapping.occupancy import OccupancyMap
+    from bench.palette import draw_occupancy, occupancy_from_arrays, save_figure
 
     fig, axes = plt.subplots(1, len(rows), figsize=(4.0 * len(rows), 4.0), squeeze=False)
     for ax, (r, a) in zip(axes[0], rows):
-        m = OccupancyMap(a["map_log_odds"], float(a["map_resolution"]), a["map_origin"])
-        h, w = m.shape
-        x0, y0 = m.origin
-        ax.imshow(np.where(m.known(), 1.0 - m.probability(), 0.5), cmap="gray", vmin=0, vmax=1, origin="lower",
-                  extent=(x0, x0 + w * m.resolution, y0, y0 + h * m.resolution))
+        draw_occupancy(ax, occupancy_from_arrays(a), unknown=0.5)
         if "poses" in a:
             p = np.asarray(a["poses"], float)
             ax.plot(p[:, 0], p[:, 1], lw=0.8, color="tab:red")
@@ -125,15 +128,9 @@ def _label_free_maps(records: list[CellRecord], cache, out: Path) -> str | None:
     return "label_free_maps.png"
 
 
-def _label_free_trajectories(records: list[CellRecord], cache, out: Path) -> str | None:
-    """The poses of every tracking trajectory cell that has no ground truth, one panel per sequence."""
-    rows = []
-    for r in records:
-        if not r.ok or r.backend == POINTCLOUD or r.protocol != "tracking":
-            continue
-        a = cache.get_arrays("cells", r.key)
-        if a is not None and "poses" in a and "ate_tr" not in a:
-            rows.append((r, np.asarray(a["poses"], float)))
+def _label_free_trajectories(truthless: list[tuple[CellRecord, dict]], out: Path) -> str | None:
+    """The poses of every trajectory cell of ``truthless``, one panel per sequence."""
+    rows = [(r, np.asarray(a["poses"], float)) for r, a in truthless if "poses" in a]
     if not rows:
         return None
     import matplotlib

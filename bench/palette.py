@@ -1,4 +1,5 @@
-"""One colour per front end and one per back end, the same in every figure of a report."""
+"""Figure conventions shared by every report: one colour per front end and per back end, occupancy
+maps drawn one way, figures saved reproducibly."""
 
 from __future__ import annotations
 
@@ -25,3 +26,21 @@ def save_figure(fig, stem: Path, dpi: int = 120) -> None:
     fig.savefig(stem.with_suffix(".png"), dpi=dpi, bbox_inches="tight")
     with matplotlib.rc_context({"svg.hashsalt": stem.name}):
         fig.savefig(stem.with_suffix(".svg"), bbox_inches="tight", metadata={"Date": None})
+
+
+def occupancy_from_arrays(a: dict[str, Any]):
+    """The occupancy map a cell stored (``map_log_odds``, ``map_resolution``, ``map_origin``)."""
+    from localizers.mapping.occupancy import OccupancyMap
+
+    return OccupancyMap(a["map_log_odds"], float(a["map_resolution"]), a["map_origin"])
+
+
+def draw_occupancy(ax, m, unknown: float) -> None:
+    """``m`` (an ``OccupancyMap``) on ``ax`` in world metres: free white, occupied black, unknown
+    cells at grey level ``unknown`` (0 black .. 1 white)."""
+    import numpy as np
+
+    h, w = m.shape
+    x0, y0 = m.origin
+    ax.imshow(np.where(m.known(), 1.0 - m.probability(), unknown), origin="lower", cmap="gray", vmin=0, vmax=1,
+              extent=(x0, x0 + w * m.resolution, y0, y0 + h * m.resolution))

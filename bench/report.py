@@ -27,6 +27,7 @@ from bench.published import load_published, relations_lines, relations_table
 from bench.table3 import CONVENTIONS as TRAJ_CONVENTIONS
 from bench.table3 import TrajectoryRecord, aggregate as aggregate_trajectories, ordering_checks as t3_checks
 from bench.table3 import write_reports as write_table3
+from bench.palette import occupancy_from_arrays
 from bench.table3 import write_trajectories
 from localizers.core.metrics import PerFrameErrors
 from localizers.mapping.occupancy import OccupancyMap
@@ -77,10 +78,6 @@ def trajectory_records(records: list[CellRecord], cache: Cache) -> list[Trajecto
     return out
 
 
-def _map_from(a: dict[str, np.ndarray]) -> OccupancyMap:
-    return OccupancyMap(a["map_log_odds"], float(a["map_resolution"]), a["map_origin"])
-
-
 @functools.lru_cache(maxsize=8)
 def _reference_map(ref: SequenceRef, maps_dir: str) -> OccupancyMap:
     """The map a sequence is scored against; built or loaded once per report (read-only)."""
@@ -129,7 +126,7 @@ def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg:
     panels = []
     for r in rows:
         if r.sequence == seq:
-            m = _map_from(cache.get_arrays("cells", r.key))
+            m = occupancy_from_arrays(cache.get_arrays("cells", r.key))
             save_map(m, out / "maps" / f"{seq}_{r.frontend}_{r.backend}.yaml".replace("/", "_"))
             panels.append((f"{r.frontend} / {r.backend}", m))
     if figures and panels:

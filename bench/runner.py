@@ -326,6 +326,7 @@ class Runner:
             map_id = (key_of("ground_truth", ref.digest, ref.map_resolution_m) if ref.map_mode == "ground_truth"
                       else map_digest.get(ref.environment))
             mine_be = [b for b in bes if (ds.backends is None or b.family in ds.backends) and b.applies_to(ref.name)]
+            reads = {b.label: self._input_files_digest(b, ref) for b in mine_be}  # once per sequence, not per front end
 
             def template(cell_id: str, key: str, frontend: str, be: ResolvedBackend | None,
                          fe: ResolvedFrontEnd | None, fe_key: str | None) -> CellRecord:
@@ -354,14 +355,14 @@ class Runner:
                     if not be.spec.needs_clouds:
                         continue
                     key = key_of("backend", be.name, be_code[be.label], fe_key, be.config, be.protocol, map_id,
-                                 cfg.map_tolerance_m, *self._input_files_digest(be, ref))
+                                 cfg.map_tolerance_m, *reads[be.label])
                     cells.append(CellSpec(template(f"{ref.dataset}/{ref.name}/{fe.label}/{be.label}", key, fe.label,
                                                    be, fe, fe_key), be))
                 self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.root), cfg.maps_dir,
                                                    cfg.map_tolerance_m))
             dr = [CellSpec(template(f"{ref.dataset}/{ref.name}/{ODOMETRY}/{be.label}",
                                     key_of("backend", be.name, be_code[be.label], ref.digest, be.config, be.protocol,
-                                           *self._input_files_digest(be, ref)),
+                                           *reads[be.label]),
                                     ODOMETRY, be, None, None), be)
                   for be in mine_be if not be.spec.needs_clouds]
             if dr:
