@@ -24,8 +24,9 @@ def frame_yaw_rate(frame: Frame, source: str = "gyro") -> float:
 
     ``source='wheel'`` always uses the wheel odometry's omega.
     """
-    if source == "gyro" and len(frame.imu):
-        return float(np.mean(frame.imu[:, 3]))
+    n = len(frame.imu)
+    if source == "gyro" and n:
+        return float(frame.imu[:, 3].sum() / n)  # np.mean's value (the same pairwise sum), without its overhead
     if frame.odom is None:
         raise MissingInput(f"frame {frame.index}: no wheel odometry and no IMU samples for the yaw rate")
     return float(frame.odom[1])

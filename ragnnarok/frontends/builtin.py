@@ -130,6 +130,10 @@ class RaGNNarokConfig(FrontEndConfig):
       gyro), ``'radar_doppler'`` (speed and yaw rate fitted to the radars' Doppler velocities,
       :mod:`ragnnarok.ego_velocity`; no odometry, no IMU) or ``'radar_doppler_imu'`` (Doppler
       speed, gyro yaw rate): for radar + IMU recordings.
+    - ``kernels``: ``'compiled'`` runs a frame (preprocessing, grid, graph, GNN, history) as one
+      numba call (:mod:`ragnnarok.pipeline.compiled`; the same points as the numpy steps, GNN
+      scores to about 1e-7) where ``engine='numpy'``; ``'numpy'``, or another engine, runs the
+      numpy reference steps.
     - ``output_points``: ``'detections'`` (default) keeps this frame's static detections whose
       cell the GNN calls valid, at their measured positions, in the 10-frame history ("we keep
       a list of valid detections"; about 10 per frame x 10 frames, the paper's ~109 points);
@@ -155,6 +159,7 @@ class RaGNNarokConfig(FrontEndConfig):
     output_points: Literal["detections", "cells"] = "detections"
     compensate_latency: bool = True
     motion_source: Literal["wheel", "radar_doppler", "radar_doppler_imu"] = "wheel"
+    kernels: Literal["compiled", "numpy"] = "compiled"
 
 
 class RaGNNarok:
@@ -182,7 +187,7 @@ class RaGNNarok:
             self.checkpoint_path = path
             if cfg.engine == "numpy":
                 dense = DenseGNN(self.model)
-                self._infer = lambda x, A: dense(x, A)
+                self._infer = lambda nodes: dense(nodes, self._neighbours(nodes))
             else:
                 import torch
 
@@ -191,14 +196,29 @@ class RaGNNarok:
 
                 convs = pyg_layers(self.model) if cfg.engine == "pyg" else None
 
-                def infer(x, A):
+                def infer(nodes):
                     with torch.no_grad():
-                        xt = torch.from_numpy(np.asarray(x, np.float32))
-                        ei = torch.from_numpy(edge_index_from_matrix(A))
+                        xt = torch.from_numpy(np.asarray(nodes, np.float32))
+                        ei = torch.from_numpy(edge_index_from_matrix(self._neighbours(nodes)))
                         out = pyg_forward(convs, xt, ei) if convs is not None else self.model(xt, ei)
                     return out.numpy()
 
                 self._infer = infer
+        self._compiled = None
+        if cfg.kernels == "compiled" and cfg.engine == "numpy":
+            from ragnnarok.models.gnn import DenseGNN
+            from ragnnarok.pipeline.compiled import CompiledPipeline
+
+            self._compiled = CompiledPipeline(
+                layers=DenseGNN(self.model).layers if cfg.stage == "gnn" else None,
+                **cfg.model_dump(include={"min_range_m", "velocity_threshold_mps", "velocity_test",
+                                          "compensate_latency", "grid_resolution_m", "grid_half_extent_m",
+                                          "grid_frames", "graph_mode", "graph_radius_m", "max_neighbors",
+                                          "threshold", "grid_threshold", "history_frames", "output_points",
+                                          "stage"}))
+
+    def _neighbours(self, nodes: np.ndarray) -> np.ndarray:
+        return neighbor_matrix(nodes[:, :2], self.cfg.graph_radius_m, self.cfg.graph_mode, self.cfg.max_neighbors)
 
     def artifact_paths(self) -> list[Path]:
         return [self.checkpoint_path] if self.cfg.stage == "gnn" else []
@@ -207,6 +227,8 @@ class RaGNNarok:
         self.dr.reset()
         self.grid.reset()
         self.history.reset()
+        if self._compiled is not None:
+            self._compiled.reset()
         self._last_motion = (0.0, 0.0)
 
     def _with_radar_motion(self, frame: Frame) -> Frame:
@@ -228,6 +250,11 @@ class RaGNNarok:
         T = self.dr.update(frame)
         v = float(frame.odom[0])  # type: ignore[index]  (DeadReckoning checked it exists)
         w = frame_yaw_rate(frame, self._yaw_source)
+        if self._compiled is not None:
+            r = self._compiled.step(frame, T, v, w)
+            extra = {} if cfg.stage == "velocity" else {"n_nodes": r.n_nodes, "n_valid_nodes": r.n_valid_nodes}
+            return FrontEndOutput(r.points_base, detection_keep=r.detection_keep, dynamic_base=r.dynamic_base,
+                                  extra=extra)
         pre = preprocess(frame, v, w, cfg.min_range_m, cfg.velocity_threshold_mps, cfg.velocity_test,
                          cfg.compensate_latency)
         sel = pre.keep_range & pre.static
@@ -241,12 +268,9 @@ class RaGNNarok:
             scores = g.nodes[:, 3]
             keep = scores >= cfg.grid_threshold
         else:
-            A = neighbor_matrix(g.nodes[:, :2], cfg.graph_radius_m, cfg.graph_mode, cfg.max_neighbors)
-            scores = self._infer(g.nodes, A) if len(g.nodes) else np.zeros(0, np.float32)
+            scores = self._infer(g.nodes) if len(g.nodes) else np.zeros(0, np.float32)
             keep = scores > cfg.threshold
-        kept_cells = g.cells[keep]
-        cid = self.grid.cell_ids(pre.points_base[:, :2])
-        det_keep = sel & (cid >= 0) & self.grid.kept_mask(kept_cells)[np.maximum(cid, 0)]
+        det_keep = self.grid.kept_detections(pre.points_base, sel, g.cells[keep])
         current = pre.points_base[det_keep, :2] if cfg.output_points == "detections" else g.nodes[keep, :2]
         out = self.history.update(T, current)
         return FrontEndOutput(out, detection_keep=det_keep, dynamic_base=dynamic,

@@ -57,6 +57,12 @@ class OccupancyHistory:
         m[cells] = True
         return m
 
+    def kept_detections(self, points_base: NDArray[np.floating], selected: NDArray[np.bool_],
+                        kept_cells: NDArray[np.int64]) -> NDArray[np.bool_]:
+        """The ``selected`` detections ``(N, 2+)`` (base frame) whose cell is one of ``kept_cells``."""
+        cid = self.cell_ids(points_base[:, :2])
+        return selected & (cid >= 0) & self.kept_mask(kept_cells)[np.maximum(cid, 0)]
+
     def cell_ids(self, points_base: NDArray[np.floating]) -> NDArray[np.int64]:
         """Flat cell id of each point (``-1`` outside the grid)."""
         p = np.asarray(points_base, dtype=float)
