@@ -1,9 +1,11 @@
 """Library functions behind the ``slam`` and ``localize-log`` commands: one real laser log in,
 a typed result out (and its files written to an explicit folder).
 
-Both read a CARMEN log, optionally re-integrate its (already corrected) odometry with a
-seeded drift, run a back end with the lidar as the front end, and score the trajectory
-against the log's corrected poses.
+Each is a small matrix run through the :class:`~bench.runner.Runner` (:mod:`bench.single`): the
+log as a CARMEN dataset, optionally with its (already corrected) odometry re-integrated with a
+seeded drift, the lidar as the front end, the back end and the drifted odometry itself as cells,
+scored against the log's corrected poses. So the commands share the matrices' cache and cell keys:
+the same log, drift and settings give the values of ``bench/real.yaml``'s cells.
 """
 
 from __future__ import annotations
@@ -15,18 +17,19 @@ from typing import Any
 
 import numpy as np
 
-from localizers.backends.ekf import EKFConfig, EKFLocalizer
-from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
-from localizers.core.metrics import TrajectorySummary, per_frame_errors, summarise
+from bench.config import DatasetConfig, FrontEndVariant, OdometryDrift
 from bench.presets import preset_params
-from localizers.icp.base import ICPConfig
+from bench.single import SmallRun, backend, run_small
+from localizers.backends.ekf import EKFConfig
+from localizers.backends.slam import SLAMConfig
+from localizers.core.metrics import TrajectorySummary, per_frame_errors, summarise
 from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
 from localizers.tools.map_server import save_map
 from localizers.tools.tum import write_tum
 from ragnnarok.data import carmen
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.data.sequence import Sequence
-from ragnnarok.odometry import anchor, drifted_odometry, wheel_speeds_from_poses
+
+ODOMETRY = ("odometry", "drifted_odometry")  # the (front end, back end) labels of the odometry's cell
 
 
 @dataclass
@@ -54,41 +57,52 @@ class LogRunResult:
         return d
 
 
-def _odometry(seq: Sequence, drift: bool, seed: int) -> np.ndarray:
-    if seq.odom_pose is None:
-        raise ValueError(f"{seq.meta.name}: the log has no odometry poses")
-    return drifted_odometry(seq.odom_pose, np.random.default_rng(seed)) if drift else np.asarray(seq.odom_pose, float)
-
-
-def slam_on_log(log: str | Path, out: str | Path, cfg: SLAMConfig = SLAMConfig(), drift: bool = True,
-                seed: int = 0) -> LogRunResult:
-    """GTSAM pose-graph SLAM on a CARMEN log (lidar front end); writes TUM files, a g2o graph,
-    the map (map_server) and a JSON summary into ``out``."""
+def _run_on_log(log: str | Path, out: Path, label: str, kind: str, params: dict[str, Any], drift: bool, seed: int,
+                cache_dir: str | Path | None) -> tuple[Any, SmallRun, np.ndarray, np.ndarray]:
+    """The back end and the odometry as cells on ``log``: ``(sequence, run, estimate, odometry)``,
+    trajectories ``(F, 3)`` ``T_world_base``."""
     seq = carmen.read(log)
     if seq.pose_gt is None:
         raise ValueError(f"{log}: the log has no corrected poses to score against")
-    odo = _odometry(seq, drift, seed)
+    if seq.odom_pose is None:
+        raise ValueError(f"{seq.meta.name}: the log has no odometry poses")
     name = seq.meta.name
+    ds = DatasetConfig(name=name.replace(".", "_"), kind="carmen", path=str(Path(log).resolve()), map="ground_truth",
+                       odometry_drift=OdometryDrift(seed=seed) if drift else None)
+    run = run_small(f"{name}_{label}".replace("[", "_").replace("]", ""), ds, [FrontEndVariant(name="lidar")],
+                    [backend(kind, label, params), backend("dead_reckoning", ODOMETRY[1], {"source": "odom_pose"})],
+                    out, cache_dir, workers=1)
+    return seq, run, run.poses(run.cell("lidar", label)), run.poses(run.cell(*ODOMETRY))
+
+
+def _summary(result: LogRunResult, path: Path, **extra: Any) -> None:
+    atomic_write_text(path, json.dumps({**result.to_dict(), **extra}, indent=1, default=str))
+    result.files.append(str(path))
+
+
+def slam_on_log(log: str | Path, out: str | Path, cfg: SLAMConfig = SLAMConfig(), drift: bool = True,
+                seed: int = 0, cache_dir: str | Path | None = None) -> LogRunResult:
+    """GTSAM pose-graph SLAM on a CARMEN log (lidar front end), through the runner; writes TUM files,
+    the map (map_server), a JSON summary and the run's folder into ``out``."""
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     mode = cfg.optimiser.mode
-    res = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo,
-                                        g2o_path=out / f"{name}_{mode}.g2o")
-    odo_w = anchor(odo, seq.pose_gt[0])
+    label = f"slam[{mode}]"
+    seq, run, poses, odo_w = _run_on_log(log, out, label, "slam", cfg.model_dump(mode="json"), drift, seed,
+                                         cache_dir)
+    name = seq.meta.name
     files = [out / f"{name}_gt.tum", out / f"{name}_odometry.tum", out / f"{name}_slam_{mode}.tum"]
-    for f, poses in zip(files, (seq.pose_gt, odo_w, res.poses)):
-        write_tum(f, seq.t, poses)
+    for f, p in zip(files, (seq.pose_gt, odo_w, poses)):
+        write_tum(f, seq.t, p)
     scans = [seq.lidar[i] for i in range(seq.n_frames)]
     ref = build_map(seq.pose_gt, scans, MapperConfig(resolution=0.05))
-    est = build_map(res.poses, scans, MapperConfig(resolution=0.05), template=ref)
+    est = build_map(poses, scans, MapperConfig(resolution=0.05), template=ref)
     save_map(est, out / f"{name}_slam_{mode}.yaml")
-    result = LogRunResult(str(log), seq.n_frames, f"slam[{mode}]", summarise(per_frame_errors(odo_w, seq.pose_gt)),
-                          summarise(per_frame_errors(res.poses, seq.pose_gt)), res.metrics, compare_maps(est, ref),
-                          [str(f) for f in files + [out / f"{name}_{mode}.g2o", out / f"{name}_slam_{mode}.yaml"]])
-    summary = out / f"{name}_slam_{mode}.json"
-    atomic_write_text(summary, json.dumps({**result.to_dict(), "drift": drift, "seed": seed,
-                                           "config": cfg.model_dump(mode="json")}, indent=1, default=str))
-    result.files.append(str(summary))
+    rec = run.cell("lidar", label)
+    result = LogRunResult(str(log), seq.n_frames, label, summarise(per_frame_errors(odo_w, seq.pose_gt)),
+                          summarise(per_frame_errors(poses, seq.pose_gt)), dict(rec.metrics), compare_maps(est, ref),
+                          [str(f) for f in files + [out / f"{name}_slam_{mode}.yaml", run.run_dir]])
+    _summary(result, out / f"{name}_slam_{mode}.json", drift=drift, seed=seed, cell_key=rec.key,
+             config=cfg.model_dump(mode="json"))
     return result
 
 
@@ -97,28 +111,20 @@ SPARSE_LOG_EKF = EKFConfig(**preset_params("ekf", "sparse_log"))
 
 
 def localize_on_log(log: str | Path, out: str | Path, cfg: EKFConfig = SPARSE_LOG_EKF, drift: bool = True,
-                    seed: int = 0) -> LogRunResult:
-    """EKF + ICP localization on a CARMEN log in the map built from its corrected poses."""
-    import dataclasses
-
-    seq = carmen.read(log)
-    if seq.pose_gt is None:
-        raise ValueError(f"{log}: the log has no corrected poses to build a map from and score against")
-    odo = _odometry(seq, drift, seed)
-    s2 = dataclasses.replace(seq, odom=wheel_speeds_from_poses(seq.t, odo), odom_pose=odo)
-    m = build_map(seq.pose_gt, [seq.lidar[i] for i in range(seq.n_frames)], MapperConfig(resolution=0.05))
-    res = EKFLocalizer(cfg).run_clouds(s2, seq.lidar, m.occupied_points(), seq.pose_gt[0])
+                    seed: int = 0, cache_dir: str | Path | None = None) -> LogRunResult:
+    """EKF + ICP localization on a CARMEN log in the map built from its corrected poses, through the
+    runner (tracking from the first corrected pose); writes a TUM file, a JSON summary and the run's
+    folder into ``out``."""
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     engine = cfg.icp.engine
+    label = f"ekf[{engine}]"
+    seq, run, poses, odo_w = _run_on_log(log, out, label, "ekf", cfg.model_dump(mode="json"), drift, seed, cache_dir)
     tum = out / f"{seq.meta.name}_ekf_{engine}.tum"
-    write_tum(tum, seq.t, res.poses)
-    result = LogRunResult(str(log), seq.n_frames, f"ekf[{engine}]",
-                          summarise(per_frame_errors(anchor(odo, seq.pose_gt[0]), seq.pose_gt)),
-                          summarise(per_frame_errors(res.poses, seq.pose_gt)), res.metrics, files=[str(tum)])
-    summary = out / f"{seq.meta.name}_ekf_{engine}.json"
-    atomic_write_text(summary, json.dumps({**result.to_dict(), "drift": drift, "seed": seed,
-                                           "diagnostics": res.diagnostics, "config": cfg.model_dump(mode="json")},
-                                          indent=1, default=str))
-    result.files.append(str(summary))
+    write_tum(tum, seq.t, poses)
+    rec = run.cell("lidar", label)
+    result = LogRunResult(str(log), seq.n_frames, label, summarise(per_frame_errors(odo_w, seq.pose_gt)),
+                          summarise(per_frame_errors(poses, seq.pose_gt)), dict(rec.metrics),
+                          files=[str(tum), str(run.run_dir)])
+    _summary(result, out / f"{seq.meta.name}_ekf_{engine}.json", drift=drift, seed=seed, cell_key=rec.key,
+             diagnostics=rec.diagnostics, config=cfg.model_dump(mode="json"))
     return result

@@ -14,49 +14,55 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from bench.config import DatasetConfig, FrontEndVariant
 from bench.maps import reference_map
 from bench.reference_map import SIMULATOR_SLAM
-from ragnnarok.config import deep_merge
-from localizers.backends.ekf import EKFConfig, EKFLocalizer
-from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
-from localizers.core.metrics import per_frame_errors, summarise
+from bench.single import backend, run_small
 from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
 from localizers.tools.map_server import save_map
+from ragnnarok.config import deep_merge
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.data.sequence import Sequence
-from ragnnarok.frontends.discovery import create_frontend
-from ragnnarok.frontends.run import run_frontend
+from ragnnarok.data.sequence import SequenceMeta
+
+#: The radar SLAM of the figure: the simulator's, with denser keyframes and submaps for sparse clouds.
+MAPS_SLAM = deep_merge(SIMULATOR_SLAM, {"keyframes": {"dist_m": 0.3}, "scan": {"submap_keyframes": 10},
+                                        "loops": {"min_gap": 60}})
+POSES = {"ekf_in_map": ("ekf", {}), "slam": ("slam", MAPS_SLAM)}  # back-end label -> (kind, params)
 
 
-def evaluate_maps(seq: Sequence, frontends: list[str], out: str | Path, maps_dir: str | Path = "maps",
-                  resolution: float = 0.1, tolerance_m: float = 0.2) -> pd.DataFrame:
+def evaluate_maps(dataset: str | Path, sequence: SequenceMeta, frontends: list[str], out: str | Path,
+                  maps_dir: str | Path = "maps", resolution: float = 0.1, tolerance_m: float = 0.2,
+                  cache_dir: str | Path | None = None) -> pd.DataFrame:
+    """Each front end's clouds on one sequence of a native dataset folder, localized by EKF + ICP in
+    the reference map and by radar SLAM, through the runner (its cells and cache); each map built
+    from the cells' poses compared with the reference. Writes ``map_comparison.csv|md``, the maps,
+    ``maps.png`` and the run's folder into ``out``."""
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    ref = reference_map(seq.meta.environment, maps_dir)
-    ref_pts = ref.occupied_points()
+    ds = DatasetConfig(name="maps", kind="native", path=str(Path(dataset).resolve()), group="maps",
+                       sequences=[sequence.name])
+    run = run_small(f"maps_{sequence.name}", ds, [FrontEndVariant(name=fe) for fe in frontends],
+                    [backend(kind, label, params) for label, (kind, params) in POSES.items()], out, cache_dir,
+                    maps_dir)
+    ref = reference_map(sequence.environment, maps_dir)
     cfg = MapperConfig(resolution=resolution, max_range_m=10.0)
     rows, panels = [], []
     for fe in frontends:
-        run = run_frontend(create_frontend(fe), seq)
-        scans = [run.clouds[i] for i in range(seq.n_frames)]
-        loc = EKFLocalizer(EKFConfig()).run_clouds(seq, run.clouds, ref_pts, seq.pose_gt[0])
-        slam = PoseGraphSLAM(SLAMConfig(**deep_merge(SIMULATOR_SLAM, {
-            "keyframes": {"dist_m": 0.3}, "scan": {"submap_keyframes": 10}, "loops": {"min_gap": 60}}))
-        ).run_clouds(seq, run.clouds, seq.pose_gt[0])
-        for how, poses in (("ekf_in_map", loc.poses), ("slam", slam.poses)):
-            m = build_map(poses, scans, cfg)
-            save_map(m, out / f"{seq.meta.name}_{fe}_{how}.yaml")
-            c = compare_maps(m, ref, tolerance_m)
-            ate = summarise(per_frame_errors(poses, seq.pose_gt)).ate_tr_mean
-            rows.append({"frontend": fe, "poses": how, "ate_tr_mean": ate, **c})
+        for how in POSES:
+            rec = run.cell(fe, how)
+            clouds = run.clouds(rec)
+            m = build_map(run.poses(rec), [clouds[i] for i in range(clouds.n_frames)], cfg)
+            save_map(m, out / f"{sequence.name}_{fe}_{how}.yaml")
+            rows.append({"frontend": fe, "poses": how, "ate_tr_mean": rec.metrics["ate_tr_mean"],
+                         **compare_maps(m, ref, tolerance_m)})
             panels.append((f"{fe} / {how}", m))
     df = pd.DataFrame(rows)
     atomic_write_text(out / "map_comparison.csv", df.to_csv(index=False))
-    lines = [f"# Maps from front-end clouds vs the lidar reference ({seq.meta.name})", "",
+    lines = [f"# Maps from front-end clouds vs the lidar reference ({sequence.name})", "",
              f"Occupied-cell precision/recall within {tolerance_m} m; Chamfer = 0.5 (mean NN est->ref + "
              "mean NN ref->est) between occupied cell centres; radar maps at "
              f"{resolution} m. `ekf_in_map`: poses from EKF + ICP in the reference map; `slam`: GTSAM pose "
-             "graph on the front end's own clouds and wheel odometry (no map).", "",
+             "graph on the front end's own clouds and wheel odometry (no map). The cells: "
+             f"`{run.run_dir.name}/`.", "",
              "| front end | poses | ATE m | precision | recall | F1 | Chamfer m | cells |", "|---|---|---|---|---|---|---|---|"]
     for _, r in df.iterrows():
         lines.append(f"| {r['frontend']} | {r['poses']} | {r['ate_tr_mean']:.3f} | {r['precision']:.3f} | "

@@ -1,7 +1,7 @@
 """CLI end to end on a tiny dataset: simulate -> train -> eval-pointclouds -> eval-gnn."""
 
-import os
 import json
+import os
 from pathlib import Path
 
 import pandas as pd
@@ -118,7 +118,8 @@ def test_bench_command_checks_and_rejects_bad_matrices(tmp_path):
 def test_eval_maps_compares_radar_maps_with_the_reference(tiny_dataset, tmp_path):
     out = tmp_path / "maps"
     res = CliRunner().invoke(app, ["eval-maps", "--dataset", str(tiny_dataset), "--out", str(out),
-                                   "--frontends", "lidar,naive", "--maps-dir", str(ROOT / "maps")])
+                                   "--frontends", "lidar,naive", "--maps-dir", str(ROOT / "maps"),
+                                   "--cache-dir", str(tmp_path / "cache")])
     assert res.exit_code == 0, res.output
     df = pd.read_csv(out / "map_comparison.csv")
     assert set(df["poses"]) == {"ekf_in_map", "slam"} and set(df["frontend"]) == {"lidar", "naive"}
@@ -126,6 +127,15 @@ def test_eval_maps_compares_radar_maps_with_the_reference(tiny_dataset, tmp_path
     naive = df[df.frontend == "naive"]["precision"].max()
     assert lidar > naive  # the lidar's map matches the lidar reference better than raw radar's
     assert (out / "maps.png").stat().st_size > 5000
+    # the cells went through the runner: a second call computes nothing and gives the same table
+    again = CliRunner().invoke(app, ["eval-maps", "--dataset", str(tiny_dataset), "--out", str(out),
+                                     "--frontends", "lidar,naive", "--maps-dir", str(ROOT / "maps"),
+                                     "--cache-dir", str(tmp_path / "cache")])
+    assert again.exit_code == 0, again.output
+    (run,) = [p for p in out.iterdir() if p.is_dir() and (p / "run.json").exists()]
+    summary = json.loads((run / "run.json").read_text())["summary"]
+    assert summary["computed"] == 0 and summary["cached"] == summary["cells"] == 2 * 2 + 2  # + point-cloud cells
+    assert pd.read_csv(out / "map_comparison.csv").equals(df)
 
 
 def test_usage_errors_are_one_line_with_exit_2(tmp_path):

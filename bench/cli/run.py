@@ -237,6 +237,7 @@ def eval_maps(
     out: Path = typer.Option(wd("results/maps_quick"), help="Output folder."),
     frontends: str = typer.Option("lidar,naive,ragnnarok", help="Comma-separated front ends."),
     maps_dir: Path = typer.Option(wd("maps"), "--maps-dir", "--maps", help="Reference maps folder."),
+    cache_dir: Path = typer.Option(wd("cache"), help="The cache its cells share with the matrices."),
 ) -> None:
     """Maps from each front end's clouds (EKF poses and radar SLAM) vs the lidar reference (Figure 7)."""
     from bench.maps_eval import evaluate_maps
@@ -244,7 +245,7 @@ def eval_maps(
     from ragnnarok.sim.dataset import load_dataset
 
     seq = store.load(dataset / f"{sequence}.rseq") if sequence else load_dataset(dataset, split="test")[0]
-    evaluate_maps(seq, _split(frontends, "front end"), out, maps_dir)
+    evaluate_maps(dataset, seq.meta, _split(frontends, "front end"), out, maps_dir, cache_dir=cache_dir)
     typer.echo((out / "map_comparison.md").read_text())
 
 
@@ -257,12 +258,14 @@ def slam(
     drift: bool = typer.Option(True, help="Add seeded odometry drift (2 % scale, 0.01 rad/m): the fixtures' "
                                           "ODOM lines are already corrected."),
     seed: int = typer.Option(0, help="Seed of the drift noise."),
+    cache_dir: Path = typer.Option(wd("cache"), help="The cache its cells share with the matrices."),
 ) -> None:
     """GTSAM pose-graph SLAM on a CARMEN log with the lidar as the front end; ATE against the corrected poses."""
     from bench.logs import slam_on_log
     from localizers.backends.slam import SLAMConfig
 
-    r = slam_on_log(log, out, SLAMConfig(optimiser={"mode": mode.value, "robust": robust.value}), drift, seed)
+    r = slam_on_log(log, out, SLAMConfig(optimiser={"mode": mode.value, "robust": robust.value}), drift, seed,
+                    cache_dir)
     typer.echo(f"{Path(r.log).name}: odometry ATE {r.odometry.ate_tr_mean:.3f} m -> {r.backend} "
                f"{r.estimate.ate_tr_mean:.3f} m (x{r.reduction:.1f}); {r.metrics}; map vs reference "
                f"{r.map_vs_reference}; files in {out}")
@@ -276,6 +279,7 @@ def localize_log(
     nn: str = typer.Option("kdtree", help="p2p nearest neighbours: 'grid' (precomputed field) or 'kdtree'."),
     drift: bool = typer.Option(True, help="Predict with drifted odometry (see `slam`)."),
     seed: int = typer.Option(0, help="Seed of the drift noise."),
+    cache_dir: Path = typer.Option(wd("cache"), help="The cache its cells share with the matrices."),
 ) -> None:
     """EKF localization on a CARMEN log in a map built from its corrected poses (lidar front end)."""
     from bench.logs import SPARSE_LOG_EKF, localize_on_log
@@ -283,7 +287,7 @@ def localize_log(
     if nn not in ("grid", "kdtree"):
         raise typer.BadParameter(f"{nn!r} not allowed; allowed: ['grid', 'kdtree']", param_hint="--nn")
     cfg = SPARSE_LOG_EKF.model_copy(update={"icp": SPARSE_LOG_EKF.icp.model_copy(update={"engine": icp.value, "nn": nn})})
-    r = localize_on_log(log, out, cfg, drift, seed)
+    r = localize_on_log(log, out, cfg, drift, seed, cache_dir)
     typer.echo(f"{Path(r.log).name}: {r.backend} ATE {r.estimate.ate_tr_mean:.3f} m (p90 {r.estimate.ate_tr_p90:.3f}), "
                f"heading {r.estimate.ate_hd_mean_deg:.2f} deg; {r.metrics}")
 
