@@ -13,7 +13,7 @@ from scipy.stats import chi2
 
 from localizers.backends.slam.config import LoopConfig
 from localizers.backends.slam.factors import make_matcher, submap
-from localizers.backends.slam.revisits import nearest_spread
+from localizers.backends.slam.revisits import Closure, nearest_spread
 from localizers.icp.correlative import CorrelativeGrid
 from ragnnarok.geometry import relative, wrap_angle
 
@@ -53,19 +53,6 @@ def candidates(P: NDArray[np.floating], path_len: NDArray[np.floating], k: int, 
 
 
 @dataclass
-class Closure:
-    """A verified closure: keyframe ``k``'s pose in keyframe ``c``'s frame ``T_c_k``, its fit and the
-    heading offset of the ICP start that found it (rad, from the prediction)."""
-
-    c: int
-    k: int
-    T_c_k: NDArray[np.float64]
-    fitness: float
-    rmse: float
-    start_offset_rad: float
-
-
-@dataclass
 class LoopSearch:
     """The loop search over one run's keyframe ``scans`` (base frame each), with its counts."""
 
@@ -76,6 +63,9 @@ class LoopSearch:
     ambiguous: int = 0
     correlative_searches: int = 0
     grids: dict[int, CorrelativeGrid] = field(default_factory=dict)  # built once per candidate keyframe
+
+    def __post_init__(self) -> None:
+        self.gate = float(chi2.ppf(self.cfg.chi2_p, 3))  # the prediction gate of every candidate
 
     def close(self, k: int, P: NDArray[np.floating], path_len: NDArray[np.floating]) -> list[Closure]:
         """Keyframe ``k``'s closures (at most ``max_per_keyframe``) against the estimate ``P``."""
@@ -135,7 +125,6 @@ class _Verifier:
         self.cfg = self.search.cfg
         self.matcher = make_matcher(self.cfg.icp, self.sub_pts, self.search.icp_kernel)
         self.probe = None  # the cheaper matcher of the aliasing test, built once per candidate
-        self.gate = float(chi2.ppf(self.cfg.chi2_p, 3))
 
     def starts(self) -> list[NDArray[np.float64]]:
         """ICP's starts: the prediction, and headings spread over +/- 2 sigma with ``yaw_seeds`` > 1;
@@ -160,7 +149,7 @@ class _Verifier:
                 continue
             y = r.T_world_base - self.pred
             y[2] = wrap_angle(y[2])
-            if float(np.sum((y / self.s_grow) ** 2)) > self.gate:
+            if float(np.sum((y / self.s_grow) ** 2)) > self.search.gate:
                 continue
             if cfg.ambiguity_m > 0:
                 if self.probe is None:

@@ -24,14 +24,17 @@ from ragnnarok.geometry import relative, transform_points, wrap_angle
 
 
 @dataclass(frozen=True)
-class RevisitMatch:
-    """A verified revisit: keyframe ``k``'s pose in keyframe ``c``'s frame, ``T_c_k`` (x, y, yaw; m, rad)."""
+class Closure:
+    """A verified match between keyframes: ``k``'s pose in ``c``'s frame ``T_c_k`` (x, y, yaw; m, rad),
+    its fit, and for a loop closure the heading offset of the ICP start that found it (rad, from the
+    prediction; 0 for a revisit, which starts at the prediction)."""
 
     c: int
     k: int
     T_c_k: NDArray[np.float64]
     fitness: float
     rmse: float
+    start_offset_rad: float = 0.0
 
 
 def candidates(poses_kf: NDArray[np.floating], k: int, radius_m: float, min_gap: int, n_max: int) -> list[int]:
@@ -63,7 +66,7 @@ def nearest_spread(near: NDArray[np.integer], dist: NDArray[np.floating], gap: i
 def revisit_matches(poses_kf: NDArray[np.floating], scans: Sequence[NDArray[np.floating]],
                     make_matcher: Callable[[NDArray[np.float64]], object], *, radius_m: float, min_gap: int,
                     n_candidates: int, min_fitness: float, max_rmse_m: float,
-                    max_correction: tuple[float, float], min_points: int) -> list[RevisitMatch]:
+                    max_correction: tuple[float, float], min_points: int) -> list[Closure]:
     """Every verified revisit of the keyframes at ``poses_kf`` (N, 3; world frame) with scans
     ``scans`` (N arrays (M, 2), base frame, m). ``make_matcher(points)`` builds a scan matcher
     (``align(points_base, T_init) -> ICPResult``) on a submap given in its candidate keyframe's
@@ -72,7 +75,7 @@ def revisit_matches(poses_kf: NDArray[np.floating], scans: Sequence[NDArray[np.f
     the relative pose by at most ``max_correction`` (m, rad) from the optimised one."""
     P = np.asarray(poses_kf, float)
     matchers: dict[int, object | None] = {}
-    out: list[RevisitMatch] = []
+    out: list[Closure] = []
     for k in range(len(P)):
         for c in candidates(P, k, radius_m, min_gap, n_candidates):
             if c not in matchers:
@@ -90,5 +93,5 @@ def revisit_matches(poses_kf: NDArray[np.floating], scans: Sequence[NDArray[np.f
             if (float(np.hypot(T[0] - pred[0], T[1] - pred[1])) > max_correction[0]
                     or abs(float(wrap_angle(T[2] - pred[2]))) > max_correction[1]):
                 continue
-            out.append(RevisitMatch(c, k, T, float(r.fitness), float(r.rmse)))
+            out.append(Closure(c, k, T, float(r.fitness), float(r.rmse)))
     return out
