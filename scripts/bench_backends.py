@@ -1,7 +1,7 @@
 """Back-end speed on this machine (one core): EKF + ICP per engine, the batched restart windows of
 the localization protocols against filterpy window by window, and pose-graph SLAM on Intel.
 
-    .venv/bin/python scripts/bench_backends.py [--dataset data/paper] [--out results/backend_benchmark.md]
+    .venv/bin/python scripts/bench_backends.py [--dataset work/data/paper] [--out results/backend_benchmark.md]
 
 All numbers of one table come from one run. "Filter-frames" are frames filtered by one filter:
 a protocol with 60 restart windows of 580 frames is 34,800 filter-frames. The "before" column runs
@@ -36,7 +36,7 @@ from ragnnarok.sim.dataset import load_dataset  # noqa: E402
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--dataset", type=Path, default=Path("data/paper"))
+    ap.add_argument("--dataset", type=Path, default=Path("work/data/paper"))
     ap.add_argument("--maps", type=Path, default=Path("maps"))
     ap.add_argument("--out", type=Path, default=None)
     a = ap.parse_args()
@@ -62,8 +62,11 @@ def main() -> None:
     wins = plan_windows(seq.t, seq.pose_gt, seq.meta.name, proto)
     ff = sum(w.stop - w.start for w in wins)
     lines += ["", f"## Restart windows of the paper matrix's kidnapped protocol ({len(wins)} windows, {ff} filter-frames)",
-              "", "| front end | ICP | before: filterpy, window by window (filter-frames/s) | after: batched "
-              "(filter-frames/s) | speed-up |", "|---|---|---|---|---|"]
+              "", "filterpy window by window, then the batched filters with numpy's ICP (`nn_kernel: numpy`, the "
+              "reference) and with the compiled one (`nn_kernel: compiled`, the default; the grid's batched ICP is "
+              "one numba call per scan, the same poses to the last bit, tested): filter-frames per second.", "",
+              "| front end | ICP | filterpy | batched, numpy | batched, compiled | compiled / filterpy | "
+              "compiled / numpy | same poses |", "|---|---|---|---|---|---|---|---|"]
     for fe, run in runs.items():
         inputs = BackEndInputs(seq, run.clouds, m)
         for nn in ("kdtree", "grid"):
@@ -73,10 +76,16 @@ def main() -> None:
                 EKFLocalizer(cfg).run_clouds(seq.frames(w.start, w.stop), run.clouds.slice(w.start, w.stop), m,
                                              w.T_world_start)
             before = ff / (time.perf_counter() - t0)
-            t0 = time.perf_counter()
-            EKFLocalizer(cfg).run_windows(inputs, wins)
-            after = ff / (time.perf_counter() - t0)
-            lines.append(f"| {fe} | p2p/{nn} | {before:.0f} | {after:.0f} | {after / before:.1f}x |")
+            rate, poses = {}, {}
+            for kernel in ("numpy", "compiled", "numpy", "compiled"):  # alternately; the faster of two runs
+                k_cfg = cfg.model_copy(update={"icp": cfg.icp.model_copy(update={"nn_kernel": kernel})})
+                t0 = time.perf_counter()
+                res = EKFLocalizer(k_cfg).run_windows(inputs, wins)
+                rate[kernel] = max(rate.get(kernel, 0.0), ff / (time.perf_counter() - t0))
+                poses[kernel] = np.concatenate([r.poses for r in res])
+            same = "yes" if np.array_equal(poses["numpy"], poses["compiled"]) else "no"
+            lines.append(f"| {fe} | p2p/{nn} | {before:.0f} | {rate['numpy']:.0f} | {rate['compiled']:.0f} | "
+                         f"{rate['compiled'] / before:.1f}x | {rate['compiled'] / rate['numpy']:.2f}x | {same} |")
     from ragnnarok.data import carmen
 
     log = Path(__file__).resolve().parents[2] / "shared/fixtures/real_lidar/intel-corrected.log.gz"

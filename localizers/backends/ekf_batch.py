@@ -40,6 +40,16 @@ class BatchPointToPoint(PointToPointICP):
         p = np.asarray(points_base, float).reshape(-1, 2)
         p = p[np.isfinite(p).all(1)]
         T = np.array(T_init, float, copy=True).reshape(-1, 3)
+        if self.field is not None and cfg.nn_kernel == "compiled":
+            from localizers.icp.nn_kernel import align_batch_grid
+
+            f = self.field
+            if f.nearest32 is None:
+                f.nearest32 = f.nearest.astype(np.int32)
+            return align_batch_grid(np.ascontiguousarray(p), T, float(f.lo[0]), float(f.lo[1]), float(f.res),
+                                    f.nearest32, self.map, float(cfg.max_correspondence_m), float(cfg.trim_ratio),
+                                    int(cfg.min_pairs), int(cfg.max_iterations), float(cfg.convergence_m),
+                                    float(cfg.convergence_rad))
         K, N = len(T), len(p)
         ok = np.zeros(K, bool)
         if N < cfg.min_pairs or K == 0:
@@ -53,18 +63,14 @@ class BatchPointToPoint(PointToPointICP):
             c, s = np.cos(T[r, 2]), np.sin(T[r, 2])
             px = c[:, None] * p[None, :, 0] - s[:, None] * p[None, :, 1] + T[r, 0, None]
             py = s[:, None] * p[None, :, 0] + c[:, None] * p[None, :, 1] + T[r, 1, None]
-            d, idx = self._nn(np.column_stack([px.ravel(), py.ravel()]))
+            d, idx = self._nn_xy(px.ravel(), py.ravel())
             d, idx = d.reshape(len(r), N), idx.reshape(len(r), N)
             valid = np.isfinite(d)
             n_ok = valid.sum(1)
             sel = valid
             if cfg.trim_ratio < 1.0:
                 keep = np.maximum(cfg.min_pairs, np.ceil(cfg.trim_ratio * n_ok).astype(np.int64))
-                trim = n_ok > cfg.min_pairs
-                order = np.argsort(d, axis=1, kind="stable")
-                rank = np.empty_like(order)
-                np.put_along_axis(rank, order, np.arange(N)[None, :].repeat(len(r), 0), axis=1)
-                sel = np.where(trim[:, None], valid & (rank < keep[:, None]), valid)
+                sel = trimmed(d, valid, keep, n_ok > cfg.min_pairs, cfg.nn_kernel)
             n = sel.sum(1)
             bad = n < cfg.min_pairs
             failed[r[bad]] = True
@@ -92,6 +98,21 @@ class BatchPointToPoint(PointToPointICP):
             running[rr[conv]] = False
         ok = ~failed
         return T, ok
+
+
+def trimmed(d: NDArray[np.float64], valid: NDArray[np.bool_], keep: NDArray[np.int64], trim: NDArray[np.bool_],
+            kernel: str = "compiled") -> NDArray[np.bool_]:
+    """Per row of ``d (K, N)``: the ``keep`` smallest valid distances where ``trim`` (ties to the lower
+    index), else every valid one. ``'compiled'``: a selection per row
+    (:func:`localizers.icp.nn_kernel.trim_rows`); ``'numpy'``: ranks from a stable sort (the reference)."""
+    if kernel == "compiled":
+        from localizers.icp.nn_kernel import trim_rows
+
+        return trim_rows(d, valid, keep, trim)
+    order = np.argsort(d, axis=1, kind="stable")
+    rank = np.empty_like(order)
+    np.put_along_axis(rank, order, np.arange(d.shape[1])[None, :].repeat(len(d), 0), axis=1)
+    return np.where(trim[:, None], valid & (rank < keep[:, None]), valid)
 
 
 def supports(cfg: "EKFConfig") -> bool:
@@ -236,4 +257,4 @@ def filter_frames_per_s(windows: list["Window"], wall_s: float) -> float:
     return float(sum(w.stop - w.start for w in windows)) / max(wall_s, 1e-12)
 
 
-__all__ = ["BatchPointToPoint", "filter_frames_per_s", "run_batch", "supports"]
+__all__ = ["BatchPointToPoint", "filter_frames_per_s", "run_batch", "supports", "trimmed"]

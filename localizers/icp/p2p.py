@@ -30,6 +30,7 @@ class NearestField:
         owner[ij[:, 1], ij[:, 0]] = np.arange(len(points))
         _, (ri, ci) = ndimage.distance_transform_edt(owner < 0, return_indices=True)
         self.nearest = owner[ri, ci]
+        self.nearest32: NDArray[np.int32] | None = None  # for the compiled lookup, made on its first use
         self.shape = shape
 
     def query(self, q: NDArray[np.float64]) -> NDArray[np.int64]:
@@ -58,12 +59,28 @@ class PointToPointICP:
             self.tree = cKDTree(self.map)
 
     def _nn(self, pw: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """``(d, idx)``: distance to the nearest map point of each query ``pw (M, 2)`` (inf beyond
+        ``max_correspondence_m``) and its index (0 where there is none)."""
         if self.tree is not None:
             d, idx = self.tree.query(pw, distance_upper_bound=self.cfg.max_correspondence_m)
             return d, np.where(np.isfinite(d), idx, 0)
-        idx = self.field.query(pw)  # type: ignore[union-attr]
+        return self._nn_xy(np.ascontiguousarray(pw[:, 0]), np.ascontiguousarray(pw[:, 1]))
+
+    def _nn_xy(self, x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """:meth:`_nn` of the queries ``(x, y)`` (flat arrays)."""
+        if self.tree is not None:
+            return self._nn(np.column_stack([x, y]))
+        if self.cfg.nn_kernel == "compiled":
+            from localizers.icp.nn_kernel import field_nearest
+
+            f = self.field
+            if f.nearest32 is None:  # the raster at half the bytes (fewer cache misses), the same values
+                f.nearest32 = f.nearest.astype(np.int32)
+            return field_nearest(x, y, float(f.lo[0]), float(f.lo[1]), float(f.res), f.nearest32, self.map,
+                                 float(self.cfg.max_correspondence_m))
+        idx = self.field.query(np.column_stack([x, y]))  # type: ignore[union-attr]
         q = self.map[np.maximum(idx, 0)]
-        d = np.hypot(pw[:, 0] - q[:, 0], pw[:, 1] - q[:, 1])
+        d = np.hypot(x - q[:, 0], y - q[:, 1])
         d[(idx < 0) | (d > self.cfg.max_correspondence_m)] = np.inf
         return d, np.maximum(idx, 0)
 

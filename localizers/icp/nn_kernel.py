@@ -1,0 +1,237 @@
+"""Compiled (numba) lookup of :class:`localizers.icp.p2p.NearestField`: the nearest map point of
+every query and its distance in one pass, element by element with the same operations as the
+numpy lookup (so the same indices and the same distances, tested equal), without its temporaries.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def field_nearest(x, y, lo_x, lo_y, res, nearest, map_pts, max_correspondence_m):
+    """``(d, idx)`` per query ``(x[i], y[i])`` (world frame, m): the distance to the map point the
+    raster ``nearest`` names for the query's cell (inf outside the raster or beyond
+    ``max_correspondence_m``) and that point's index (0 where there is none)."""
+    n = x.shape[0]
+    rows, cols = nearest.shape
+    d = np.empty(n)
+    idx = np.empty(n, np.int64)
+    for i in range(n):
+        c = np.int64(math.floor((x[i] - lo_x) / res))
+        r = np.int64(math.floor((y[i] - lo_y) / res))
+        j = nearest[r, c] if (r >= 0 and r < rows and c >= 0 and c < cols) else -1
+        k = max(j, 0)
+        dist = math.hypot(x[i] - map_pts[k, 0], y[i] - map_pts[k, 1])
+        d[i] = np.inf if (j < 0 or dist > max_correspondence_m) else dist
+        idx[i] = k
+    return d, idx
+
+
+@njit(cache=True)
+def _kth(a, k):
+    """The ``k``-th smallest (0-based) of ``a``; ``a`` is reordered (quickselect)."""
+    lo, hi = 0, a.shape[0] - 1
+    while lo < hi:
+        pivot = a[(lo + hi) // 2]
+        i, j = lo, hi
+        while i <= j:
+            while a[i] < pivot:
+                i += 1
+            while a[j] > pivot:
+                j -= 1
+            if i <= j:
+                a[i], a[j] = a[j], a[i]
+                i += 1
+                j -= 1
+        if k <= j:
+            hi = j
+        elif k >= i:
+            lo = i
+        else:
+            break
+    return a[k]
+
+
+@njit(cache=True)
+def trim_rows(d, valid, keep, trim):
+    """Per row of ``d (K, N)``: the ``keep[k]`` smallest valid distances where ``trim[k]`` (ties to
+    the lower index, as ranks from a stable sort), else every valid one."""
+    K, N = d.shape
+    sel = np.zeros((K, N), np.bool_)
+    buf = np.empty(N)
+    for k in range(K):
+        if not trim[k]:
+            sel[k] = valid[k]
+            continue
+        m = 0
+        for j in range(N):
+            if valid[k, j]:
+                buf[m] = d[k, j]
+                m += 1
+        t = _kth(buf[:m], keep[k] - 1)
+        less = 0
+        for j in range(N):
+            if valid[k, j] and d[k, j] < t:
+                less += 1
+        room = keep[k] - less  # the ties at t that fit, lowest index first
+        for j in range(N):
+            if valid[k, j]:
+                if d[k, j] < t:
+                    sel[k, j] = True
+                elif d[k, j] == t and room > 0:
+                    sel[k, j] = True
+                    room -= 1
+    return sel
+
+
+@njit(cache=True)
+def _block(a, lo, n):
+    """numpy's pairwise sum of a block of at most 128 values: 8 running sums, then the rest."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += a[lo + i]
+        return res
+    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
+    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
+    i = 8
+    while i < n - (n % 8):
+        r0 += a[lo + i]
+        r1 += a[lo + i + 1]
+        r2 += a[lo + i + 2]
+        r3 += a[lo + i + 3]
+        r4 += a[lo + i + 4]
+        r5 += a[lo + i + 5]
+        r6 += a[lo + i + 6]
+        r7 += a[lo + i + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += a[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True)
+def _pairwise(a, lo, n):
+    """numpy's pairwise sum of ``a[lo:lo + n]`` (float64, contiguous), operation for operation: the
+    same value as ``a[lo:lo + n].sum()`` to the last bit (tested). numpy halves a range of more than
+    128 values (the first half a multiple of 8) and adds the halves' sums; here its recursion runs on
+    an explicit stack (a recursive function cannot be loaded from numba's cache)."""
+    if n <= 128:
+        return _block(a, lo, n)
+    s_lo = np.empty(64, np.int64)
+    s_n = np.empty(64, np.int64)
+    s_state = np.empty(64, np.int64)
+    vals = np.empty(64)
+    top, nv = 0, 0
+    s_lo[0], s_n[0], s_state[0] = lo, n, 0
+    while top >= 0:
+        m = s_n[top]
+        if m <= 128:
+            vals[nv] = _block(a, s_lo[top], m)
+            nv += 1
+            top -= 1
+            continue
+        half = m // 2
+        half -= half % 8
+        if s_state[top] == 0:  # the first half
+            s_state[top] = 1
+            top += 1
+            s_lo[top], s_n[top], s_state[top] = s_lo[top - 1], half, 0
+        elif s_state[top] == 1:  # the second half
+            s_state[top] = 2
+            top += 1
+            s_lo[top], s_n[top], s_state[top] = s_lo[top - 1] + half, m - half, 0
+        else:  # both halves summed: first + second
+            vals[nv - 2] = vals[nv - 2] + vals[nv - 1]
+            nv -= 1
+            top -= 1
+    return vals[0]
+
+
+@njit(cache=True)
+def align_batch_grid(p, T0, lo_x, lo_y, res, nearest, map_pts, max_corr, trim_ratio, min_pairs, max_iterations,
+                     convergence_m, convergence_rad):
+    """:meth:`localizers.backends.ekf_batch.BatchPointToPoint.align_batch` with the nearest field, pose
+    by pose: the numpy version's operations in its order (its row sums as :func:`_pairwise`), so the
+    same poses to the last bit (tested). ``p (N, 2)`` the scan (base frame, finite), ``T0 (K, 3)``."""
+    K, N = T0.shape[0], p.shape[0]
+    T = T0.copy()
+    ok = np.zeros(K, np.bool_)
+    if N < min_pairs or K == 0:
+        return T, ok
+    px, py, d = np.empty(N), np.empty(N), np.empty(N)
+    dx, dy = np.empty(N), np.empty(N)
+    idx = np.empty(N, np.int64)
+    valid, sel = np.empty((1, N), np.bool_), np.empty(N, np.bool_)
+    keep, trim = np.empty(1, np.int64), np.empty(1, np.bool_)
+    w = np.empty(N)
+    terms = np.empty(N)
+    for k in range(K):
+        failed = False
+        for _ in range(max_iterations):
+            c, s = math.cos(T[k, 2]), math.sin(T[k, 2])
+            n_ok = 0
+            for j in range(N):
+                px[j] = c * p[j, 0] - s * p[j, 1] + T[k, 0]
+                py[j] = s * p[j, 0] + c * p[j, 1] + T[k, 1]
+                cc = np.int64(math.floor((px[j] - lo_x) / res))
+                rr = np.int64(math.floor((py[j] - lo_y) / res))
+                i = nearest[rr, cc] if (rr >= 0 and rr < nearest.shape[0] and cc >= 0 and cc < nearest.shape[1]) else -1
+                m = max(i, 0)
+                dist = math.hypot(px[j] - map_pts[m, 0], py[j] - map_pts[m, 1])
+                d[j] = np.inf if (i < 0 or dist > max_corr) else dist
+                idx[j] = m
+                valid[0, j] = d[j] < np.inf
+                n_ok += valid[0, j]
+            if trim_ratio < 1.0:
+                keep[0] = max(min_pairs, np.int64(math.ceil(trim_ratio * n_ok)))
+                trim[0] = n_ok > min_pairs
+                sel[:] = trim_rows(d.reshape(1, N), valid, keep, trim)[0]
+            else:
+                sel[:] = valid[0]
+            n = 0
+            for j in range(N):
+                n += sel[j]
+            if n < min_pairs:
+                failed = True
+                break
+            nn_ = np.float64(n)
+            for j in range(N):
+                w[j] = 1.0 if sel[j] else 0.0
+                dx[j], dy[j] = map_pts[idx[j], 0], map_pts[idx[j], 1]
+            for j in range(N):
+                terms[j] = w[j] * px[j]
+            csx = _pairwise(terms, 0, N) / nn_
+            for j in range(N):
+                terms[j] = w[j] * py[j]
+            csy = _pairwise(terms, 0, N) / nn_
+            for j in range(N):
+                terms[j] = w[j] * dx[j]
+            cdx = _pairwise(terms, 0, N) / nn_
+            for j in range(N):
+                terms[j] = w[j] * dy[j]
+            cdy = _pairwise(terms, 0, N) / nn_
+            for j in range(N):
+                ax, ay, bx, by = px[j] - csx, py[j] - csy, dx[j] - cdx, dy[j] - cdy
+                terms[j] = w[j] * (ax * by - ay * bx)
+            num = _pairwise(terms, 0, N)
+            for j in range(N):
+                ax, ay, bx, by = px[j] - csx, py[j] - csy, dx[j] - cdx, dy[j] - cdy
+                terms[j] = w[j] * (ax * bx + ay * by)
+            th = math.atan2(num, _pairwise(terms, 0, N))
+            cth, sth = math.cos(th), math.sin(th)
+            tx = cdx - (cth * csx - sth * csy)
+            ty = cdy - (sth * csx + cth * csy)
+            x, y = T[k, 0], T[k, 1]
+            T[k, 0], T[k, 1] = cth * x - sth * y + tx, sth * x + cth * y + ty
+            T[k, 2] = math.atan2(math.sin(T[k, 2] + th), math.cos(T[k, 2] + th))
+            if math.hypot(tx, ty) < convergence_m and abs(th) < convergence_rad:
+                break
+        ok[k] = not failed
+    return T, ok

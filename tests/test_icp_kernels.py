@@ -1,0 +1,66 @@
+"""The compiled nearest-field lookup and the batched filters' trimming equal their numpy references:
+element by element on constructed inputs, and bit for bit through the batched restart windows."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from localizers.backends import BackEndInputs
+from localizers.backends.ekf import EKFConfig
+from localizers.backends.ekf_batch import run_batch, trimmed
+from localizers.icp import ICPConfig
+from localizers.icp.p2p import PointToPointICP
+from localizers.protocols import Window
+from test_backends import room_points, synthetic_sequence
+
+
+def test_field_lookup_equals_numpy(rng):
+    mp = room_points(0.05)
+    fast = PointToPointICP(ICPConfig(nn="grid"), mp)
+    ref = PointToPointICP(ICPConfig(nn="grid", nn_kernel="numpy"), mp)
+    q = np.concatenate([rng.uniform(mp.min(0) - 3, mp.max(0) + 3, (20000, 2)),  # some outside the raster
+                        mp[rng.integers(0, len(mp), 2000)] + rng.normal(0, 0.3, (2000, 2))])
+    d1, i1 = fast._nn(q)
+    d0, i0 = ref._nn(q)
+    assert np.array_equal(d1, d0) and np.array_equal(i1, i0)
+    assert 0.1 < np.isfinite(d0).mean() < 0.9  # both kinds of answers occur
+
+
+def test_trimming_equals_stable_ranks_with_ties(rng):
+    for _ in range(200):
+        K, N = int(rng.integers(1, 8)), int(rng.integers(1, 300))
+        d = np.round(rng.uniform(0, 0.5, (K, N)), int(rng.integers(1, 4)))  # coarse rounding: many ties
+        d[rng.random((K, N)) < 0.2] = np.inf
+        valid = np.isfinite(d)
+        n_ok = valid.sum(1)
+        keep = np.maximum(7, np.ceil(0.85 * n_ok).astype(np.int64))
+        trim = n_ok > 7
+        got, want = trimmed(d, valid, keep, trim, "compiled"), trimmed(d, valid, keep, trim, "numpy")
+        assert np.array_equal(got, want)
+
+
+def test_batched_windows_are_bit_identical_with_the_compiled_kernels():
+    rng = np.random.default_rng(5)
+    seq = synthetic_sequence(600, rng, n_beams=90)
+    mp = room_points(0.05)
+    wins = [Window(0, 600, seq.pose_gt[0] + [0.3, -0.2, 0.1], 0, 0, 0),
+            Window(150, 600, seq.pose_gt[150] + [-0.6, 0.2, -0.3], 0, 1, 0),
+            Window(300, 550, seq.pose_gt[300] + [0.05, 0.05, 0.0], 1, 0, 1)]
+    out = {}
+    for kernel in ("compiled", "numpy"):
+        cfg = EKFConfig(icp=ICPConfig(nn="grid", nn_kernel=kernel))
+        out[kernel] = run_batch(cfg, BackEndInputs(seq, seq.lidar, mp), wins)
+    for a, b in zip(out["compiled"], out["numpy"]):
+        assert np.array_equal(a.poses, b.poses) and np.array_equal(a.lost, b.lost)
+        assert {k: v for k, v in a.metrics.items() if not k.endswith("_ms_per_frame")} == \
+               {k: v for k, v in b.metrics.items() if not k.endswith("_ms_per_frame")}
+
+
+def test_compiled_pairwise_sum_is_numpys_to_the_last_bit(rng):
+    """The batched align's sums reproduce numpy's (pairwise summation), so its poses are numpy's."""
+    from localizers.icp.nn_kernel import _pairwise
+
+    for n in list(range(0, 300)) + [511, 512, 513, 1000, 1024, 4097, 20000]:
+        a = rng.normal(0, 1, n) * 10.0 ** rng.integers(-3, 4)
+        assert _pairwise(a, 0, n) == a.sum(), n
+    assert _pairwise(np.full(1000, 0.1), 0, 1000) != sum([0.1] * 1000)  # a plain loop would differ
