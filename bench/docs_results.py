@@ -129,6 +129,9 @@ def paper(root: Path) -> list[str]:
     dr = _get(t3, frontend="odometry", group="unseen", backend="dead_reckoning")
     if dr is not None:
         rows.append(f"dead reckoning {_f(dr['ate_tr_mean'])}")
+    rio = _get(t3, frontend="odometry", group="unseen", backend="rio[radar_imu]")
+    if rio is not None:
+        rows.append(f"radar-inertial odometry (Doppler speed + gyro, no wheels) {_f(rio['ate_tr_mean'])}")
     out.append(f"- **Tracking from the true start (the paper's Table III protocol**, `results/{run}/paper/table3.csv`; "
                "unseen mean ATE in m): " + "; ".join(rows) + ".")
     out += _paper_restarts(d, run)

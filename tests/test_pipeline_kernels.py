@@ -8,6 +8,7 @@ import pytest
 
 from ragnnarok.frontends.discovery import create_frontend
 from ragnnarok.pipeline import kernels as K
+from ragnnarok.selection import kth_smallest
 from ragnnarok.pipeline.graph import neighbor_matrix
 
 
@@ -25,7 +26,7 @@ def test_quickselect_equals_numpy_partition(rng):
         if rng.random() < 0.5:
             a = np.round(a, 1)  # many ties
         k = int(rng.integers(0, len(a)))
-        assert K._kth_smallest(a.copy(), k) == np.partition(a, k)[k]
+        assert kth_smallest(a.copy(), k) == np.partition(a, k)[k]
 
 
 @pytest.mark.parametrize("layout", ["lattice", "random", "clustered"])

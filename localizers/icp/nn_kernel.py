@@ -10,6 +10,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ragnnarok.selection import kth_smallest
+
 
 @njit(cache=True)
 def field_nearest(x, y, lo_x, lo_y, res, nearest, map_pts, max_correspondence_m):
@@ -32,31 +34,6 @@ def field_nearest(x, y, lo_x, lo_y, res, nearest, map_pts, max_correspondence_m)
 
 
 @njit(cache=True)
-def _kth(a, k):
-    """The ``k``-th smallest (0-based) of ``a``; ``a`` is reordered (quickselect)."""
-    lo, hi = 0, a.shape[0] - 1
-    while lo < hi:
-        pivot = a[(lo + hi) // 2]
-        i, j = lo, hi
-        while i <= j:
-            while a[i] < pivot:
-                i += 1
-            while a[j] > pivot:
-                j -= 1
-            if i <= j:
-                a[i], a[j] = a[j], a[i]
-                i += 1
-                j -= 1
-        if k <= j:
-            hi = j
-        elif k >= i:
-            lo = i
-        else:
-            break
-    return a[k]
-
-
-@njit(cache=True)
 def trim_rows(d, valid, keep, trim):
     """Per row of ``d (K, N)``: the ``keep[k]`` smallest valid distances where ``trim[k]`` (ties to
     the lower index, as ranks from a stable sort), else every valid one."""
@@ -72,7 +49,7 @@ def trim_rows(d, valid, keep, trim):
             if valid[k, j]:
                 buf[m] = d[k, j]
                 m += 1
-        t = _kth(buf[:m], keep[k] - 1)
+        t = kth_smallest(buf[:m], keep[k] - 1)
         less = 0
         for j in range(N):
             if valid[k, j] and d[k, j] < t:
@@ -155,6 +132,14 @@ def _pairwise(a, lo, n):
 
 
 @njit(cache=True)
+def _weighted_sum(terms, w, v):
+    """numpy's ``(w * v).sum()`` over one row (``terms`` is scratch of the row's length)."""
+    for j in range(v.shape[0]):
+        terms[j] = w[j] * v[j]
+    return _pairwise(terms, 0, v.shape[0])
+
+
+@njit(cache=True)
 def align_batch_grid(p, T0, lo_x, lo_y, res, nearest, map_pts, max_corr, trim_ratio, min_pairs, max_iterations,
                      convergence_m, convergence_rad):
     """:meth:`localizers.backends.ekf_batch.BatchPointToPoint.align_batch` with the nearest field, pose
@@ -205,18 +190,8 @@ def align_batch_grid(p, T0, lo_x, lo_y, res, nearest, map_pts, max_corr, trim_ra
             for j in range(N):
                 w[j] = 1.0 if sel[j] else 0.0
                 dx[j], dy[j] = map_pts[idx[j], 0], map_pts[idx[j], 1]
-            for j in range(N):
-                terms[j] = w[j] * px[j]
-            csx = _pairwise(terms, 0, N) / nn_
-            for j in range(N):
-                terms[j] = w[j] * py[j]
-            csy = _pairwise(terms, 0, N) / nn_
-            for j in range(N):
-                terms[j] = w[j] * dx[j]
-            cdx = _pairwise(terms, 0, N) / nn_
-            for j in range(N):
-                terms[j] = w[j] * dy[j]
-            cdy = _pairwise(terms, 0, N) / nn_
+            csx, csy = _weighted_sum(terms, w, px) / nn_, _weighted_sum(terms, w, py) / nn_
+            cdx, cdy = _weighted_sum(terms, w, dx) / nn_, _weighted_sum(terms, w, dy) / nn_
             for j in range(N):
                 ax, ay, bx, by = px[j] - csx, py[j] - csy, dx[j] - cdx, dy[j] - cdy
                 terms[j] = w[j] * (ax * by - ay * bx)

@@ -20,6 +20,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ragnnarok.selection import kth_smallest
+
 from ragnnarok.pipeline.gnn_kernel import gnn_kernel
 
 
@@ -145,31 +147,6 @@ def grid_update_kernel(pts, stamps, new_base, T, k, n_frames, half, res, n_cells
 
 
 @njit(cache=True)
-def _kth_smallest(a, k):
-    """The ``k``-th smallest (0-based) of ``a``; ``a`` is reordered (quickselect)."""
-    lo, hi = 0, a.shape[0] - 1
-    while lo < hi:
-        pivot = a[(lo + hi) // 2]
-        i, j = lo, hi
-        while i <= j:
-            while a[i] < pivot:
-                i += 1
-            while a[j] > pivot:
-                j -= 1
-            if i <= j:
-                a[i], a[j] = a[j], a[i]
-                i += 1
-                j -= 1
-        if k <= j:
-            hi = j
-        elif k >= i:
-            lo = i
-        else:
-            break
-    return a[k]
-
-
-@njit(cache=True)
 def neighbours_kernel(pos, radius, knn, max_neighbors):
     """:func:`ragnnarok.pipeline.graph.neighbor_matrix` as neighbour lists: ``(start (N + 1,),
     nbr)``, centre ``i``'s neighbours ``nbr[start[i]:start[i + 1]]`` in increasing index."""
@@ -202,7 +179,7 @@ def neighbours_kernel(pos, radius, knn, max_neighbors):
                 within[j] = d2[j] <= r2
                 key[j] = (d2[j] if within[j] else np.inf) + j * 1e-12
                 d2[j] = key[j]
-            kth = _kth_smallest(d2, max_neighbors - 1)  # reorders d2, rebuilt for the next row
+            kth = kth_smallest(d2, max_neighbors - 1)  # reorders d2, rebuilt for the next row
             for j in range(n):
                 if key[j] <= kth and within[j]:
                     nbr[e] = j
@@ -267,7 +244,7 @@ def lattice_neighbours_kernel(pos, ix, iy, radius, knn, max_neighbors):
             for j in range(n):
                 shell[m] = key[j]
                 m += (dd[j] == b) & (key[j] < np.inf)
-            kth = _kth_smallest(shell[:m], k - 1 - before)
+            kth = kth_smallest(shell[:m], k - 1 - before)
             for j in range(n):
                 nbr[e] = j
                 e += key[j] <= kth
