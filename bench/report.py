@@ -18,7 +18,7 @@ import yaml
 from tqdm import tqdm
 
 from bench.cache import Cache, key_of
-from bench.records import POINTCLOUD, CellRecord
+from bench.records import ODOMETRY, POINTCLOUD, CellRecord
 from bench.baseline_strength import mark, strength_labels
 from bench.relocalization import paired_checks, window_table, write_relocalization
 from bench.config import MatrixConfig
@@ -525,7 +525,8 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
     simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
     t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)
     t3_lines, trs, t3 = _table3_part(ds, recs, out, ctx, simulated_radar)
-    lines += t2_lines + t3_lines + registered_section(recs, out, ds.name, ctx.cache, ctx.cfg.figures)
+    lines += t2_lines + t3_lines + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache,
+                                                                                         ctx.cfg.figures)
     win = window_table(recs, ctx.cache)
     lines += _reacquisition_part(ds, win, trs, out, ctx, weak)
     lines += _generalisation_part(ds, mine, per_seq, trs, win, out, ctx)
@@ -539,6 +540,32 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
                   for x in ml] + [""]
     _collect_verdicts(ds.name, t2, per_seq, t3, trs, win, weak, out, ctx, verdicts)
     return lines
+
+
+def radar_inertial_lines(recs: list[Any], out: Path) -> list[str]:
+    """Radar-inertial odometry against the truth, where a dataset has both: per back end and group,
+    the Doppler ego-speed error (mean, 90th percentile, share of frames with a fit) and the mean ATE,
+    beside wheel dead reckoning's (``<dataset>/radar_inertial.csv``)."""
+    rows = [{"backend": r.backend, "group": r.group, "sequence": r.sequence, **r.metrics} for r in recs
+            if isinstance(r, CellRecord) and r.ok and r.frontend == ODOMETRY
+            and ("doppler_speed_error_mps_mean" in r.metrics or r.backend_kind == "dead_reckoning")]
+    if not any("doppler_speed_error_mps_mean" in r for r in rows):
+        return []
+    cols = ["doppler_speed_error_mps_mean", "doppler_speed_error_mps_p90", "doppler_fitted_share", "ate_tr_mean"]
+    df = pd.DataFrame(rows).reindex(columns=["backend", "group", "sequence", *cols])
+    t = df.groupby(["backend", "group"], sort=False).agg(sequences=("sequence", "nunique"),
+                                                        **{c: (c, "mean") for c in cols}).reset_index()
+    atomic_write_text(out / "radar_inertial.csv", t.to_csv(index=False))
+    lines = [f"### Radar-inertial odometry against the truth: [`csv`]({out.name}/radar_inertial.csv)", "",
+             "The Doppler ego-speed (fitted to each scan's static detections) against the true forward speed, "
+             "and the trajectory's mean ATE, beside wheel dead reckoning; means over each group's sequences.", "",
+             "| back end | group | sequences | speed error mean m/s | speed error p90 m/s | frames with a fit | "
+             "ATE mean m |", "|---|---|---|---|---|---|---|"]
+    for r in t.itertuples():
+        lines.append(f"| {r.backend} | {r.group} | {r.sequences} | {fmt_number(r.doppler_speed_error_mps_mean, 4)} | "
+                     f"{fmt_number(r.doppler_speed_error_mps_p90, 4)} | {fmt_number(r.doppler_fitted_share, 3)} | "
+                     f"{fmt_number(r.ate_tr_mean, 3)} |")
+    return lines + [""]
 
 
 def _labels(cfg: MatrixConfig) -> list[str]:

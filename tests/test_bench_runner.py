@@ -680,3 +680,18 @@ def test_a_figure_saved_twice_is_the_same_bytes(tmp_path):
     plt.close(fig)
     assert {s: (tmp_path / f"one.{s}").read_bytes() for s in ("png", "svg")} == first
     assert b"<dc:date>" not in first["svg"]
+
+
+def test_the_report_checks_radar_inertial_odometry_against_the_truth(tiny_dataset, tmp_path):
+    """A matrix with radar-inertial odometry on simulated data: the report's section gives the Doppler
+    ego-speed error against the true speed and the ATE beside wheel dead reckoning's."""
+    doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}], figures=False,
+                 backends=[{"kind": "dead_reckoning"}, {"kind": "rio", "params": {"source": "radar_imu"}}])
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    assert s.failed == 0
+    report = (Path(s.run_dir) / "report.md").read_text()
+    assert "### Radar-inertial odometry against the truth" in report
+    t = pd.read_csv(Path(s.run_dir) / "tiny" / "radar_inertial.csv")
+    rio = t[t.backend == "rio[radar_imu]"]
+    assert len(rio) and (rio.doppler_speed_error_mps_mean < 0.05).all() and (rio.doppler_fitted_share > 0.9).all()
+    assert (t[t.backend == "dead_reckoning"].ate_tr_mean > 0).all()
