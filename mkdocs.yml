@@ -73,6 +73,7 @@ nav:
       - decisions/0014-label-free-metrics.md
       - decisions/0015-radcloud-full-training-split.md
       - decisions/0016-slam-defaults.md
+      - decisions/0017-compiled-paths-prove-themselves.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:
