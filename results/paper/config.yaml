@@ -6,10 +6,10 @@ description: 'The paper''s tables on the simulator''s `paper` preset (seed 0). S
   paper''s protocol), kidnapped restarts from seeded wrong poses (3 per trial, 5 initial-error
   levels x 4 directions, 29 s each) and perturbed starts (KISS-ICP, 2 levels x 4 directions).'
 seed: 0
-data_root: /work/main/data
-cache_dir: /work/main/cache
-maps_dir: /work/main/maps
-results_dir: /work/main/results
+data_root: /tmp/paper/work/data
+cache_dir: /work/main/work/cache
+maps_dir: /tmp/paper/work/maps
+results_dir: /tmp/paper/results
 datasets:
 - name: paper
   kind: preset
@@ -31,6 +31,11 @@ datasets:
   topics: null
   max_frames: null
   sequences: null
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 frontends:
 - params: {}
   sweep: {}
@@ -92,6 +97,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -101,6 +107,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -111,6 +118,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     magnitudes:
@@ -140,6 +148,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     magnitudes:
@@ -160,30 +169,24 @@ backends:
   sweep: {}
   kind: dead_reckoning
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
 - params:
-    keyframe_dist_m: 0.3
-    submap_keyframes: 10
-    loop_min_gap: 60
-    loop_max_per_keyframe: 3
-    loop_ambiguity_m: 0.0
-    loop_correlative_m: 0.0
-    odom_bias: false
-    odom_sigma_base:
-    - 0.02
-    - 0.02
-    - 0.01
-    odom_sigma_per_m:
-    - 0.05
-    - 0.05
-    - 0.12
-    revisit_factors: false
-    loop_every: 1
+    source: radar_imu
+  sweep: {}
+  kind: rio
+  label: null
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params: {}
   sweep: {}
   kind: slam
   label: null
+  preset: radar_simulator
   sequences:
   - env1_office_t00
   protocol:
@@ -192,6 +195,7 @@ backends:
   sweep: {}
   kind: mapping
   label: null
+  preset: null
   sequences:
   - env1_office_t00
   protocol:
@@ -203,7 +207,7 @@ latency:
   radarhd_runs: 5
 figures: true
 map_tolerance_m: 0.2
-base_dir: /work/main
+base_dir: /tmp/paper
 expanded:
   frontends:
   - label: naive
@@ -234,6 +238,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: false
     family: ragnnarok_velocity
   - label: ragnnarok_grid
@@ -257,6 +262,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: false
     family: ragnnarok_grid
   - label: ragnnarok
@@ -280,6 +286,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: false
     family: ragnnarok
   - label: ragnnarok[authors_final]
@@ -303,6 +310,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: true
     family: ragnnarok[authors_final]
   - label: ragnnarok[authors_paper_era]
@@ -326,6 +334,7 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
     optional: true
     family: ragnnarok[authors_paper_era]
   - label: radcloud
@@ -572,6 +581,20 @@ expanded:
     config:
       yaw_rate_source: gyro
       source: integrate
+  - label: rio[radar_imu]
+    kind: rio
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      source: radar_imu
+      accel_sigma_mps2: 1.0
+      omega_sigma_radps2: 1.0
+      gyro_sigma_radps: 0.01
+      doppler_sigma_mps: 0.03
+      doppler_omega_sigma_radps: 0.05
+      gate_probability: 0.997
+      restart_after_rejected: 3
   - label: slam[isam2]
     kind: slam
     sequences:
@@ -579,99 +602,116 @@ expanded:
     protocol:
       kind: tracking
     config:
-      keyframe_dist_m: 0.3
-      keyframe_rot_rad: 0.35
-      odom_sigma_base:
-      - 0.02
-      - 0.02
-      - 0.01
-      odom_sigma_per_m:
-      - 0.05
-      - 0.05
-      - 0.12
-      odom_bias: false
-      odom_bias_prior_sigma:
-      - 0.05
-      - 0.05
-      - 0.05
-      odom_bias_walk:
-      - 0.0005
-      - 0.0005
-      - 0.0005
-      scan_icp:
-        engine: p2l
-        max_correspondence_m: 0.5
-        trim_ratio: 0.9
-        min_pairs: 20
-        max_iterations: 30
-        convergence_m: 0.001
-        convergence_rad: 0.0001
-        kiss_voxel_m: 0.1
-        nn: kdtree
-        nn_grid_m: 0.025
-      scan_sigma:
-      - 0.03
-      - 0.03
-      - 0.01
-      scan_covariance: icp
-      scan_min_fitness: 0.5
-      scan_good_fitness: 0.0
-      scan_yaw_seeds_rad:
-      - -0.35
-      - -0.17
-      - 0.17
-      - 0.35
-      scan_start_yaw_offsets_rad:
-      - -0.035
-      - -0.0175
-      - 0.0175
-      - 0.035
-      submap_keyframes: 10
-      loop_radius_m: 3.0
-      loop_min_gap: 60
-      loop_icp:
-        engine: p2l
-        max_correspondence_m: 0.5
-        trim_ratio: 0.9
-        min_pairs: 30
-        max_iterations: 40
-        convergence_m: 0.001
-        convergence_rad: 0.0001
-        kiss_voxel_m: 0.1
-        nn: kdtree
-        nn_grid_m: 0.025
-      loop_candidates: 3
-      loop_max_per_keyframe: 3
-      loop_min_overlap: 0.3
-      loop_candidate_gap: 10
-      loop_search_max_m: 15.0
-      loop_yaw_seeds: 1
-      loop_ambiguity_m: 0.0
-      loop_correlative_m: 0.0
-      loop_correlative_step_m: 0.3
-      loop_correlative_search: bnb
-      loop_correlative_per_keyframe: 1
-      loop_ambiguity_fitness: 0.05
-      loop_min_fitness: 0.6
-      loop_max_rmse_m: 0.05
-      loop_sigma:
-      - 0.05
-      - 0.05
-      - 0.02
-      loop_drift_per_sqrt_m:
-      - 0.1
-      - 0.1
-      - 0.05
-      loop_chi2_p: 0.999
-      loop_every: 1
+      keyframes:
+        dist_m: 0.3
+        rot_rad: 0.35
+      odometry:
+        source: wheel
+        rio:
+          source: radar_imu
+          accel_sigma_mps2: 1.0
+          omega_sigma_radps2: 1.0
+          gyro_sigma_radps: 0.01
+          doppler_sigma_mps: 0.03
+          doppler_omega_sigma_radps: 0.05
+          gate_probability: 0.997
+          restart_after_rejected: 3
+        sigma_base:
+        - 0.02
+        - 0.02
+        - 0.01
+        sigma_per_m:
+        - 0.05
+        - 0.05
+        - 0.12
+        bias: false
+        bias_prior_sigma:
+        - 0.05
+        - 0.05
+        - 0.05
+        bias_walk:
+        - 0.0005
+        - 0.0005
+        - 0.0005
+      scan:
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 20
+          max_iterations: 30
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+        submap_keyframes: 10
+        sigma:
+        - 0.03
+        - 0.03
+        - 0.01
+        covariance: icp
+        min_fitness: 0.5
+        start_yaw_offsets_rad:
+        - -0.035
+        - -0.0175
+        - 0.0175
+        - 0.035
+        good_fitness: 0.0
+        yaw_seeds_rad:
+        - -0.35
+        - -0.17
+        - 0.17
+        - 0.35
+      loops:
+        every: 1
+        min_gap: 60
+        radius_m: 3.0
+        search_max_m: 15.0
+        drift_per_sqrt_m:
+        - 0.1
+        - 0.1
+        - 0.05
+        candidates: 3
+        candidate_gap: 10
+        max_per_keyframe: 3
+        min_overlap: 0.3
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 30
+          max_iterations: 40
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+        yaw_seeds: 1
+        min_fitness: 0.6
+        max_rmse_m: 0.05
+        chi2_p: 0.999
+        sigma:
+        - 0.05
+        - 0.05
+        - 0.02
+        ambiguity_m: 0.0
+        ambiguity_fitness: 0.05
+        correlative:
+          half_width_m: 0.0
+          step_m: 0.3
+          search: bnb
+          per_keyframe: 1
+      revisits:
+        enabled: false
+        radius_m: 3.0
+        max_shift_m: 0.3
+        max_turn_rad: 0.05
+      optimiser:
+        mode: isam2
+        robust: huber
+        final_gnc: true
       icp_kernel: compiled
-      robust: huber
-      mode: isam2
-      final_gnc: true
-      revisit_factors: false
-      revisit_radius_m: 3.0
-      revisit_max_shift_m: 0.3
-      revisit_max_turn_rad: 0.05
       map:
         resolution: 0.1
         l_occ: 0.85

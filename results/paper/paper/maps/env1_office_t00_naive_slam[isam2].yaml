@@ -1,8 +1,8 @@
 image: env1_office_t00_naive_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -5.554688371524711
-- -7.087697007601471
+- -5.554687200212351
+- -7.30051697843083
 - 0.0
 negate: 0
 occupied_thresh: 0.65

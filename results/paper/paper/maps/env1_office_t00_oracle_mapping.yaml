@@ -1,8 +1,8 @@
 image: env1_office_t00_oracle_mapping.pgm
 resolution: 0.1
 origin:
-- -1.1843082420095774
-- -1.771224635406703
+- -1.18430849302676
+- -1.7487453985267294
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: env1_office_t00_radcloud_mapping.pgm
 resolution: 0.1
 origin:
-- -3.1418453600366005
-- -2.8973371919578996
+- -3.8267716515314114
+- -3.469719547871188
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok_grid_mapping.pgm
 resolution: 0.1
 origin:
-- -2.3346199750248466
-- -3.79935172732268
+- -2.33462002228437
+- -3.7993518293255057
 - 0.0
 negate: 0
 occupied_thresh: 0.65

@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok_velocity_mapping.pgm
 resolution: 0.1
 origin:
-- -5.618565975860863
-- -5.63429069377915
+- -5.618565975861154
+- -5.140606150331074
 - 0.0
 negate: 0
 occupied_thresh: 0.65

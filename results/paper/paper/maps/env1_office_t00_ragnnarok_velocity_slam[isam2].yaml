@@ -1,8 +1,8 @@
 image: env1_office_t00_ragnnarok_velocity_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -5.550192847228438
-- -5.678271485214698
+- -5.550192839379256
+- -5.008621317914779
 - 0.0
 negate: 0
 occupied_thresh: 0.65
