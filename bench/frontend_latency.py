@@ -37,6 +37,7 @@ class LatencyResult:
     nodes: np.ndarray
     split_ms: dict[str, np.ndarray] = field(default_factory=dict)  # compiled: stage -> per frame
     gflops: float = float("nan")
+    floor_kflop: float = float("nan")
     floor_us: float = float("nan")
     load: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
@@ -144,10 +145,10 @@ def measure(seq, checkpoint: str, frames: int = 1500, graph_mode: str = "knn", w
             gflops = _gflops()
     finally:
         torch.set_num_threads(torch_threads)
-    med = int(np.median(nodes))
-    floor_us = _floor_flops(med, fes["compiled"].cfg.max_neighbors) / (gflops * 1e9) * 1e6
+    flops = _floor_flops(int(np.median(nodes)), fes["compiled"].cfg.max_neighbors)
     return LatencyResult(seq.meta.name, graph_mode, n, {k: v * 1e3 for k, v in lat.items()}, nodes,
-                         {s: split[:, i] for i, s in enumerate(STAGES)}, gflops, floor_us, os.getloadavg())
+                         {s: split[:, i] for i, s in enumerate(STAGES)}, gflops, flops / 1e3,
+                         flops / (gflops * 1e9) * 1e6, os.getloadavg())
 
 
 def report(r: LatencyResult, command: str) -> str:
@@ -177,7 +178,7 @@ def report(r: LatencyResult, command: str) -> str:
     lines.append(f"| Python (odometry, inputs, output) | {max(comp - kernel, 0.0):.4f} | "
                  f"{max(comp - kernel, 0.0) / comp:.0%} |")
     lines += ["", f"Arithmetic floor at the median {np.median(nodes):.0f} nodes: graph and sparse GNN "
-              f"{_floor_flops(int(np.median(nodes)), 32) / 1e3:.0f} kFLOP at this core's float32 rate "
+              f"{r.floor_kflop:.0f} kFLOP at this core's float32 rate "
               f"({r.gflops:.0f} GFLOP/s, 512^2 matrix product) = {r.floor_us:.1f} us; the compiled median is "
               f"{comp * 1e3 / r.floor_us:.0f}x above it.", "",
               "Paper (Table I): 7.3 ms on a Raspberry Pi 5, 1.3 ms on a desktop GPU (T1000), model inference."]

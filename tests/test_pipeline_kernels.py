@@ -70,17 +70,18 @@ def test_lattice_neighbour_lists_equal_the_generic_kernel_on_grid_nodes(rng, res
 def test_gnn_kernel_scores_the_reference_to_float32_rounding(rng):
     from conftest import fixture_path
 
-    from ragnnarok.models.gnn import CompiledGNN, DenseGNN, load_checkpoint
-    from ragnnarok.pipeline.graph import neighbour_lists
+    from ragnnarok.models.gnn import DenseGNN, load_checkpoint
+    from ragnnarok.pipeline.gnn_kernel import gnn_kernel
 
     model = load_checkpoint(fixture_path("authors_checkpoints", "RaGNNarok_final_RaGNNarok_ds.pth"))
-    dense, compiled = DenseGNN(model), CompiledGNN(model)
+    dense = DenseGNN(model)
+    weights = [a for layer in dense.layers for a in layer]
     for n in (1, 5, 40, 107, 178):
         cells = rng.choice(51 * 51, n, replace=False)
         c = -5 + 0.2 * np.arange(51)
         x = np.column_stack([c[cells // 51], c[cells % 51], np.zeros(n), rng.integers(1, 21, n) / 20]).astype(np.float32)
         ref = dense(x, neighbor_matrix(x[:, :2]))
-        got = compiled.scores(x, *neighbour_lists(x[:, :2]))
+        got = gnn_kernel(x, *K.neighbours_kernel(x[:, :2], 10.0, True, 32), *weights)
         assert got.dtype == np.float32 and np.abs(got - ref).max() < 1e-6
         assert n < 40 or ref.std() > 0.01  # a real spread of scores, not a constant that would match anyway
 

@@ -176,6 +176,7 @@ class RaGNNarok:
         self.grid = OccupancyHistory(cfg.grid_resolution_m, cfg.grid_half_extent_m, cfg.grid_frames)
         self.history = DetectionHistory(cfg.history_frames)
         self._infer = None
+        dense = None
         if cfg.stage == "gnn":
             from ragnnarok.models.gnn import DenseGNN, load_checkpoint
 
@@ -206,11 +207,10 @@ class RaGNNarok:
                 self._infer = infer
         self._compiled = None
         if cfg.kernels == "compiled" and cfg.engine == "numpy":
-            from ragnnarok.models.gnn import DenseGNN
             from ragnnarok.pipeline.compiled import CompiledPipeline
 
             self._compiled = CompiledPipeline(
-                layers=DenseGNN(self.model).layers if cfg.stage == "gnn" else None,
+                layers=dense.layers if dense is not None else None,
                 **cfg.model_dump(include={"min_range_m", "velocity_threshold_mps", "velocity_test",
                                           "compensate_latency", "grid_resolution_m", "grid_half_extent_m",
                                           "grid_frames", "graph_mode", "graph_radius_m", "max_neighbors",

@@ -5,7 +5,7 @@ State-dict compatible with the authors' checkpoints and with PyG's ``SAGEConv``
 on the node itself): ``h_i' = W_l mean_{j in N(i)} h_j + b_l + W_r h_i``, a node
 without neighbours aggregating zeros.
 
-Three engines give the same outputs (and :class:`CompiledGNN`, the numpy path as a numba kernel):
+Three engines give the same outputs (and :mod:`ragnnarok.pipeline.gnn_kernel`, the numpy path as a numba kernel):
 - ``"torch"``: this module with sparse mean aggregation (``index_add_``), trainable;
 - ``"numpy"``: a dense fast path (row-normalised adjacency times features) in float32
   numpy for per-frame inference, where graphs have a few hundred nodes;
@@ -109,19 +109,6 @@ class DenseGNN:
                 np.maximum(h, 0.0, out=h)
         z = h[:, 0]
         return (1.0 / (1.0 + np.exp(-z))).astype(np.float32)
-
-
-class CompiledGNN(DenseGNN):
-    """:class:`DenseGNN` in one compiled call on neighbour lists (:mod:`ragnnarok.pipeline.gnn_kernel`;
-    scores equal to about 1e-7)."""
-
-    def scores(self, x: NDArray[np.float32], start: NDArray[np.int64], nbr: NDArray[np.int64]) -> NDArray[np.float32]:
-        """``x (N, 4)`` and centre ``i``'s neighbours ``nbr[start[i]:start[i + 1]]`` -> ``p_valid (N,)``."""
-        from ragnnarok.pipeline.gnn_kernel import gnn_kernel
-
-        if len(x) == 0:
-            return np.zeros(0, np.float32)
-        return gnn_kernel(np.ascontiguousarray(x, np.float32), start, nbr, *(a for layer in self.layers for a in layer))
 
 
 def pyg_layers(model: RaGNNarokGNN):

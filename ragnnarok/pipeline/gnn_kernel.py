@@ -3,7 +3,7 @@
 Float32 like the reference; numba's products go through scipy's BLAS, not numpy's, so the scores
 agree with the numpy path to about 1e-7, not bit for bit (tested: ``tests/test_pipeline_kernels.py``).
 ``start (N + 1,)``/``nbr``: centre ``i``'s neighbours ``nbr[start[i]:start[i + 1]]``
-(:func:`ragnnarok.pipeline.graph.neighbour_lists`); weights as ``DenseGNN.layers``.
+(:func:`ragnnarok.pipeline.kernels.neighbours_kernel`); weights as ``DenseGNN.layers``.
 """
 
 from __future__ import annotations

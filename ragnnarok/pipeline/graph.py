@@ -41,17 +41,6 @@ def neighbor_matrix(pos: NDArray[np.floating], radius: float = 10.0, mode: str =
     return (key <= kth) & within
 
 
-def neighbour_lists(pos: NDArray[np.floating], radius: float = 10.0, mode: str = "knn",
-                    max_neighbors: int = 32) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
-    """:func:`neighbor_matrix` as lists, in one compiled call: ``(start (N + 1,), nbr)``, centre
-    ``i``'s neighbours ``nbr[start[i]:start[i + 1]]`` in increasing index (the same sets)."""
-    if mode not in GRAPH_MODES:
-        raise ValueError(f"graph mode must be one of {GRAPH_MODES}, not {mode!r}")
-    from ragnnarok.pipeline.kernels import neighbours_kernel
-
-    return neighbours_kernel(np.asarray(pos)[:, :2], float(radius), mode == "knn", int(max_neighbors))
-
-
 def edge_index_from_matrix(A: NDArray[np.bool_]) -> NDArray[np.int64]:
     """``(2, E)`` edge index ``[source j, target i]`` from a neighbour matrix."""
     i, j = np.nonzero(A)

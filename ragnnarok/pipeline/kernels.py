@@ -82,15 +82,6 @@ def _cell(x, y, half, res, n_cells):
 
 
 @njit(cache=True)
-def cell_ids_kernel(xy, half, res, n_cells):
-    """Flat cell id of each point ``xy (N, 2+)`` (base frame), ``-1`` outside the grid."""
-    out = np.empty(xy.shape[0], np.int64)
-    for i in range(xy.shape[0]):
-        out[i] = _cell(xy[i, 0], xy[i, 1], half, res, n_cells)
-    return out
-
-
-@njit(cache=True)
 def grid_update_kernel(pts, stamps, new_base, T, k, n_frames, half, res, n_cells, centres, occ, seen):
     """One step of :meth:`ragnnarok.pipeline.grid.OccupancyHistory.update` (without labels).
 
@@ -343,7 +334,6 @@ def frame_step(det, mounts, counts, taus, v, omega, T, k, prm, stage, win_pts, w
     valid nodes, window points, window stamps, history, history lengths)``."""
     P, keep, static = preprocess_kernel(det, mounts, counts, taus, v, omega, prm[0], prm[1], prm[2] > 0,
                                         prm[3] > 0)
-    n = P.shape[0]
     sel = keep & static
     dyn = keep & ~static
     dynamic = _rows(P, dyn, 3).astype(np.float32)
