@@ -9,14 +9,18 @@ from pathlib import Path
 
 import pytest
 
-from bench.compare import TIMING
+from bench.compare import TIMING, read_non_timing
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def _committed(cell: str) -> dict[str, float]:
-    path = ROOT / "results" / "real" / "cells" / f"{cell}.json"
-    return {k: v for k, v in json.loads(path.read_text())["metrics"].items() if not re.search(TIMING, k)}
+    """The committed real matrix's non-timing values of one cell (from its tracked ``metrics.csv``)."""
+    values = read_non_timing(ROOT / "results" / "real")
+    cell_id = cell.replace("_s0_", "_s0/").replace("-corrected_lidar_", "-corrected/lidar/")
+    got = values.xs(cell_id, level="cell_id")
+    assert len(got), cell_id
+    return {k: float(v) for k, v in got.items()}
 
 
 def _same(got: dict[str, float], want: dict[str, float]) -> None:
