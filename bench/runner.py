@@ -221,13 +221,16 @@ class Runner:
     # ------------------------------------------------------------------ planning
     def _frontend_artifacts(self, fe: ResolvedFrontEnd) -> list[str]:
         """Digests of the files ``fe`` depends on (its paths are kept in ``artifact_paths``)."""
-        from ragnnarok.frontends.base import UsesFiles
+        from ragnnarok.frontends.base import RuntimeDependent, UsesFiles
         from ragnnarok.frontends.discovery import create_frontend
 
         inst = create_frontend(fe.name, fe.params)
         paths = [Path(p) for p in inst.artifact_paths()] if isinstance(inst, UsesFiles) else []
         self.artifact_paths[fe.label] = paths
-        return [file_digest(p, self.cache.root) for p in paths]
+        digests = [file_digest(p, self.cache.root) for p in paths]
+        if isinstance(inst, RuntimeDependent):  # e.g. the inference engine `auto` resolved to here
+            digests.append(key_of("runtime", inst.runtime_identity()))
+        return digests
 
     @staticmethod
     def frontend_code(fe: ResolvedFrontEnd) -> str:

@@ -44,8 +44,6 @@ class BatchPointToPoint(PointToPointICP):
             from localizers.icp.nn_kernel import align_batch_grid
 
             f = self.field
-            if f.nearest32 is None:
-                f.nearest32 = f.nearest.astype(np.int32)
             return align_batch_grid(np.ascontiguousarray(p), T, float(f.lo[0]), float(f.lo[1]), float(f.res),
                                     f.nearest32, self.map, float(cfg.max_correspondence_m), float(cfg.trim_ratio),
                                     int(cfg.min_pairs), int(cfg.max_iterations), float(cfg.convergence_m),

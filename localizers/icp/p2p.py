@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -30,8 +31,13 @@ class NearestField:
         owner[ij[:, 1], ij[:, 0]] = np.arange(len(points))
         _, (ri, ci) = ndimage.distance_transform_edt(owner < 0, return_indices=True)
         self.nearest = owner[ri, ci]
-        self.nearest32: NDArray[np.int32] | None = None  # for the compiled lookup, made on its first use
         self.shape = shape
+
+    @functools.cached_property
+    def nearest32(self) -> NDArray[np.int32]:
+        """:attr:`nearest` as int32, for the compiled lookups: half the bytes (fewer cache misses), the
+        same values; made on first use."""
+        return self.nearest.astype(np.int32)
 
     def query(self, q: NDArray[np.float64]) -> NDArray[np.int64]:
         """Index of the nearest map point per query, ``-1`` outside the raster."""
@@ -74,8 +80,6 @@ class PointToPointICP:
             from localizers.icp.nn_kernel import field_nearest
 
             f = self.field
-            if f.nearest32 is None:  # the raster at half the bytes (fewer cache misses), the same values
-                f.nearest32 = f.nearest.astype(np.int32)
             return field_nearest(x, y, float(f.lo[0]), float(f.lo[1]), float(f.res), f.nearest32, self.map,
                                  float(self.cfg.max_correspondence_m))
         idx = self.field.query(np.column_stack([x, y]))  # type: ignore[union-attr]

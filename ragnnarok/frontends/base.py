@@ -58,3 +58,12 @@ class UsesFiles(Protocol):
     """
 
     def artifact_paths(self) -> list[Path]: ...
+
+
+@runtime_checkable
+class RuntimeDependent(Protocol):
+    """A front end whose output depends on a choice made on the running machine (e.g. an inference
+    engine picked by ``auto``): ``runtime_identity`` names what was chosen, and benchmark caching
+    keys the front end's cells on it, so one machine's numbers are never served to another."""
+
+    def runtime_identity(self) -> dict[str, str]: ...

@@ -11,10 +11,10 @@ from __future__ import annotations
 from collections import deque
 from importlib import resources
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 from pydantic import Field
-import torch
 
 from ragnnarok.adc.render import RADARHD, RADCLOUD, render_cube
 from ragnnarok.config import PathStr
@@ -24,7 +24,11 @@ from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
 from ragnnarok.frontends.registry import register_frontend
 from ragnnarok.geometry import transform_points
 from ragnnarok.models.checkpoint import load_into
-from ragnnarok.models.radcloud import RadCloudUNet, decode, encode_cube
+from ragnnarok.models.engine import LazyEngine
+from ragnnarok.models.radcloud import N_ANGLE, N_CHIRPS, N_RANGE, RadCloudUNet, decode, encode_cube
+
+#: How the network runs (ragnnarok.models.engine): torch fp32 is the reference.
+EngineChoice = Literal["torch", "onnx", "torch_bf16", "auto"]
 
 
 def _shipped(folder: str) -> Path:
@@ -74,6 +78,7 @@ def _paths(frame: Frame, radar: str, who: str):
 
 class RadCloudConfig(FrontEndConfig):
     checkpoint: PathStr | None = None
+    engine: EngineChoice = "torch"
     threshold: float = 0.5
     radar: str = "front"
     seed: int = 0
@@ -88,10 +93,14 @@ class RadCloudFrontEnd:
         self.cfg = cfg
         self.checkpoint_path = Path(cfg.checkpoint) if cfg.checkpoint else default_radcloud_checkpoint()
         self.model = _load(RadCloudUNet(), self.checkpoint_path, "radcloud")
+        self.net = LazyEngine(self.model, cfg.engine, (N_CHIRPS, N_RANGE, N_ANGLE))
         self.rng = np.random.default_rng(cfg.seed)
 
     def artifact_paths(self) -> list[Path]:
         return [self.checkpoint_path]
+
+    def runtime_identity(self) -> dict[str, str]:
+        return {"engine": self.net.engine.value}
 
     def reset(self, meta: SequenceMeta) -> None:
         self.rng = np.random.default_rng([self.cfg.seed, meta.trial, meta.seed or 0])
@@ -99,8 +108,7 @@ class RadCloudFrontEnd:
     def process(self, frame: Frame) -> FrontEndOutput:
         r = _paths(frame, self.cfg.radar, "radcloud")
         x = encode_cube(render_cube(r.paths, RADCLOUD, self.rng)).transpose(2, 0, 1)[None]
-        with torch.no_grad():
-            logits = self.model(torch.from_numpy(np.ascontiguousarray(x)))[0, 0].numpy()
+        logits = self.net(x)[0, 0]
         pts = decode(logits, self.cfg.threshold)
         return FrontEndOutput(_now(frame, r, transform_points(r.T_base_radar, pts), self.cfg.compensate_latency).astype(np.float32))
 
@@ -111,6 +119,7 @@ class RadarHDConfig(FrontEndConfig):
     scored (``evaluated=False``); back ends see no cloud there."""
 
     checkpoint: PathStr | None = None
+    engine: EngineChoice = "torch"
     infer_every: int = Field(1, ge=1)
     threshold: int = 2  # on the uint8 output image (RadarHD's evaluation uses 2)
     radar: str = "front"
@@ -123,16 +132,20 @@ class RadarHDFrontEnd:
     name = "radarhd"
 
     def __init__(self, cfg: RadarHDConfig) -> None:
-        from ragnnarok.models.radarhd import HISTORY, RadarHDUNet
+        from ragnnarok.models.radarhd import HISTORY, N_AZ, N_R, RadarHDUNet
 
         self.cfg = cfg
         self.checkpoint_path = Path(cfg.checkpoint) if cfg.checkpoint else default_radarhd_checkpoint()
         self.model = _load(RadarHDUNet(), self.checkpoint_path, "radarhd")
+        self.net = LazyEngine(self.model, cfg.engine, (HISTORY + 1, N_R, N_AZ))
         self.history: deque = deque(maxlen=HISTORY + 1)
         self.rng = np.random.default_rng(cfg.seed)
 
     def artifact_paths(self) -> list[Path]:
         return [self.checkpoint_path]
+
+    def runtime_identity(self) -> dict[str, str]:
+        return {"engine": self.net.engine.value}
 
     def reset(self, meta: SequenceMeta) -> None:
         self.history.clear()
@@ -147,8 +160,7 @@ class RadarHDFrontEnd:
         if frame.index % self.cfg.infer_every:
             return FrontEndOutput(np.zeros((0, 2), np.float32), evaluated=False)
         frames = [self.history[0]] * (self.history.maxlen - len(self.history)) + list(self.history)
-        x = torch.from_numpy(np.stack(frames).astype(np.float32)[None] / 255.0)
-        with torch.no_grad():
-            img = to_image(self.model(x)[0, 0])
+        x = np.stack(frames).astype(np.float32)[None] / 255.0
+        img = to_image(self.net(x)[0, 0])
         pts = decode_hd(img, self.cfg.threshold)
         return FrontEndOutput(_now(frame, r, transform_points(r.T_base_radar, pts), self.cfg.compensate_latency).astype(np.float32))
