@@ -74,6 +74,7 @@ nav:
       - decisions/0015-radcloud-full-training-split.md
       - decisions/0016-slam-defaults.md
       - decisions/0017-compiled-paths-prove-themselves.md
+      - decisions/0018-baselines-on-onnx-runtime.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

@@ -32,7 +32,7 @@ class EngineCheck:
 
     def markdown(self, run: str, reference: str) -> str:
         lines = ["# Inference engines against torch fp32 (validation trial)", "",
-                 f"Run `{run}` (`ragnnarok bench bench/engines.yaml`), spread from `{reference}`: the standard "
+                 f"Run `{run}` (`ragnnarok bench engines`), spread from `{reference}`: the standard "
                  "deviation of each metric over that run's evaluated trials (the same front end and back end). "
                  "`scripts/compare_engines.py` writes this file.", "",
                  "| front end | engine | cell | metric | torch fp32 | engine | difference | trial sd | within |",

@@ -1,6 +1,6 @@
 """Compare the baselines' inference engines with torch fp32 (issue 29; docs/decisions/0018).
 
-    .venv/bin/ragnnarok bench bench/engines.yaml
+    .venv/bin/ragnnarok bench engines
     .venv/bin/python scripts/compare_engines.py work/results/engines --reference results/paper --out results/engines.md
 """
 

@@ -27,7 +27,8 @@ from ragnnarok.models.checkpoint import load_into
 from ragnnarok.models.engine import LazyEngine
 from ragnnarok.models.radcloud import N_ANGLE, N_CHIRPS, N_RANGE, RadCloudUNet, decode, encode_cube
 
-#: How the network runs (ragnnarok.models.engine): torch fp32 is the reference.
+#: How the network runs (ragnnarok.models.engine): torch fp32 is the reference; onnx, the default, gave its
+#: metrics exactly on the validation trial (docs/decisions/0018).
 EngineChoice = Literal["torch", "onnx", "torch_bf16", "auto"]
 
 
@@ -78,7 +79,7 @@ def _paths(frame: Frame, radar: str, who: str):
 
 class RadCloudConfig(FrontEndConfig):
     checkpoint: PathStr | None = None
-    engine: EngineChoice = "torch"
+    engine: EngineChoice = "onnx"
     threshold: float = 0.5
     radar: str = "front"
     seed: int = 0
@@ -119,7 +120,7 @@ class RadarHDConfig(FrontEndConfig):
     scored (``evaluated=False``); back ends see no cloud there."""
 
     checkpoint: PathStr | None = None
-    engine: EngineChoice = "torch"
+    engine: EngineChoice = "onnx"
     infer_every: int = Field(1, ge=1)
     threshold: int = 2  # on the uint8 output image (RadarHD's evaluation uses 2)
     radar: str = "front"
