@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import fnmatch
 import itertools
+import os
 from enum import Enum
 from importlib import resources
 from pathlib import Path
@@ -540,12 +541,30 @@ def resolve(cfg: MatrixConfig, src: str = "<matrix>") -> tuple[list[ResolvedFron
     return fes, bes
 
 
+def portable(value: Any, base: str | Path | None) -> Any:
+    """``value`` with every absolute path string under ``base``'s parent written relative to ``base``
+    (``/home/me/suite/work/maps`` -> ``work/maps``, ``/home/me/shared/x`` -> ``../shared/x``), recursively
+    through lists and dicts, so that committed outputs carry no machine's folders."""
+    if base is None:
+        return value
+    if isinstance(value, dict):
+        return {k: portable(v, base) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return type(value)(portable(v, base) for v in value)
+    if isinstance(value, (str, Path)) and os.path.isabs(str(value)):
+        root = os.path.abspath(str(base))
+        if os.path.abspath(str(value)).startswith(os.path.dirname(root) + os.sep) or os.path.abspath(str(value)) == root:
+            return os.path.relpath(os.path.abspath(str(value)), root)
+    return value
+
+
 def dump_resolved(cfg: MatrixConfig) -> str:
-    """The expanded config as YAML (every default filled in), written next to each run's results."""
+    """The expanded config as YAML (every default filled in), written next to each run's results;
+    paths relative to the matrix's folder (``base_dir``, written as ``.``)."""
     fes, bes = resolve(cfg)
     doc = cfg.model_dump(mode="json")
     doc["expanded"] = {"frontends": [dataclasses.asdict(f) for f in fes],
                        "backends": [{"label": b.label, "kind": b.name, "sequences": list(b.sequences or []) or None,
                                      "protocol": b.protocol.model_dump(mode="json"),
                                      "config": b.config.model_dump(mode="json")} for b in bes]}
-    return yaml.safe_dump(doc, sort_keys=False)
+    return yaml.safe_dump(portable(doc, cfg.base_dir), sort_keys=False)

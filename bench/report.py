@@ -21,7 +21,7 @@ from bench.cache import Cache, key_of
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
 from bench.baseline_strength import mark, strength_labels
 from bench.relocalization import paired_checks, window_table, write_relocalization
-from bench.config import MatrixConfig
+from bench.config import MatrixConfig, portable
 from bench.datasets import SequenceRef
 from bench.published import load_published, relations_lines, relations_table
 from bench.table3 import CONVENTIONS as TRAJ_CONVENTIONS
@@ -610,7 +610,8 @@ def _table3_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_r
     if any(ctx.by_name[n].map_mode == "ground_truth" for n in gt_of):
         first = sorted({(r.group != "unseen", r.sequence) for r in trs})[0][1]
         map_of = {first: _reference_map(ctx.by_name[first], ctx.cfg.maps_dir)}
-    write_table3(t3, trs, out, {"dataset": ds.name, "command": f"ragnnarok bench {ctx.cfg.name}"}, ctx.cfg.maps_dir,
+    write_table3(t3, trs, out, {"dataset": ds.name, "command": f"ragnnarok bench {ctx.cfg.name}",
+                                   "maps_shown": portable(ctx.cfg.maps_dir, ctx.cfg.base_dir)}, ctx.cfg.maps_dir,
                  gt_of, map_of, ctx.cfg.figures, paper_rows=simulated_radar, labels=_labels(ctx.cfg))
     write_trajectories(trs, t_of, gt_of, out)
     lines = [f"### Trajectory errors (Table III): [`md`]({ds.name}/table3.md), [`csv`]({ds.name}/table3.csv), "

@@ -31,7 +31,7 @@ import yaml
 import ragnnarok
 from bench.cache import Cache, file_digest, key_of
 from bench.cells import CellSpec, Task, cached_result, run_task
-from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, resolve
+from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
 from bench.datasets import SequenceRef, prepare_dataset
 from bench.executors import Executor, LocalExecutor, sigterm_as_interrupt
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
@@ -438,7 +438,7 @@ class Runner:
                     raise
                 summary.wall_s = time.perf_counter() - t0
                 atomic_write_text(stage / "run.json", json.dumps({"report_key": self._report_key,
-                                                                  "summary": asdict(summary)}, indent=1))
+                                                                  "summary": portable(asdict(summary), self.cfg.base_dir)}, indent=1))
                 old = parent / f".{self.run_dir.name}.{os.getpid()}.old"
                 if self.run_dir.exists():
                     os.replace(self.run_dir, old)

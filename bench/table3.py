@@ -89,7 +89,7 @@ def write_reports(table: pd.DataFrame, results: list[TrajectoryRecord], out: str
     head = ("| front end | back end | group | ATE trans m (mean / p90 / RMSE) | ATE rot deg (mean / p90) | "
             "RTE trans m (mean) | RTE rot deg (mean) | RPE trans m (evo) | lost | gated |")
     lines = ["# Trajectory errors (the paper's Table III)", "", f"Dataset: `{meta.get('dataset')}`. Command: "
-             f"`{meta.get('command')}`. Reference maps: `{maps_dir}/<env>.yaml` (lidar with ground-truth poses, "
+             f"`{meta.get('command')}`. Reference maps: `{meta.get('maps_shown', maps_dir)}/<env>.yaml` (lidar with ground-truth poses, "
              "lidar SLAM on one mapping trial per environment) or, for logs, the map at their corrected poses.", "",
              CONVENTIONS, "", "## Ours", "", head, "|" + "---|" * 10]
     for _, r in table.iterrows():

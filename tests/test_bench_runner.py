@@ -695,3 +695,21 @@ def test_the_report_checks_radar_inertial_odometry_against_the_truth(tiny_datase
     rio = t[t.backend == "rio[radar_imu]"]
     assert len(rio) and (rio.doppler_speed_error_mps_mean < 0.05).all() and (rio.doppler_fitted_share > 0.9).all()
     assert (t[t.backend == "dead_reckoning"].ate_tr_mean > 0).all()
+
+
+def test_a_runs_written_files_carry_no_machine_folders(tiny_dataset, tmp_path):
+    """config.yaml, run.json and the tables name paths relative to the matrix's folder, so a committed
+    run does not carry the folders of the machine that made it."""
+    doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}], backends=[{"kind": "dead_reckoning"}])
+    doc.update(cache_dir="cache", results_dir="results")
+    (tmp_path / "m.yaml").write_text(yaml.safe_dump(doc))
+    Runner(load_matrix(tmp_path / "m.yaml"), LocalExecutor(1), progress=False).run()
+    run = tmp_path / "results" / "t"
+    files = [run / "config.yaml", run / "run.json", run / "report.md", *run.glob("*/table3.md")]
+    assert len(files) == 4
+    for f in files:
+        assert str(tmp_path) not in f.read_text(), f.name
+    cfg = yaml.safe_load((run / "config.yaml").read_text())
+    assert cfg["results_dir"] == "results" and cfg["base_dir"] == "."
+    assert cfg["datasets"][0]["path"] == os.path.relpath(tiny_dataset, tmp_path)
+    assert json.loads((run / "run.json").read_text())["summary"]["run_dir"] == os.path.join("results", "t")
