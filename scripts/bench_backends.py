@@ -98,6 +98,9 @@ def main() -> None:
             lines += ["", f"Pose-graph SLAM on the Intel log ({mode}): {res.metrics['keyframes']:.0f} keyframes, "
                           f"{res.metrics['loop_closures']:.0f} loop closures, ATE {ate:.3f} m, "
                           f"{res.metrics['slam_wall_s']:.1f} s including scan matching."]
+    import subprocess
+
+    lines += ["", f"`uptime` at the end of the run: {subprocess.run(['uptime'], capture_output=True, text=True).stdout.strip()}"]
     text = "\n".join(lines)
     print(text)
     if a.out:
