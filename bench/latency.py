@@ -2,10 +2,11 @@
 
 Measured here on this machine's CPU, one thread and all threads, in one process:
 RaGNNarok's GNN on a typical graph (our numpy fast path and torch_geometric's SAGEConv),
-RaGNNarok's whole front end per frame, RadCloud's U-Net on its (40, 64, 48) input (model
-forward only, and with the input encoding). Inference time does not depend on the weights.
-RadarHD's UNet1 on its (41, 256, 64) input (forward only, and with the encoding of the
-new frame's cube; the 40 older images are kept from earlier frames).
+RadCloud's U-Net on its (40, 64, 48) input (model forward only, and with the input encoding),
+RadarHD's UNet1 on its (41, 256, 64) input (forward only, and with the encoding of the new
+frame's cube; the 40 older images are kept from earlier frames). Each baseline is timed on the
+torch fp32 reference and on ONNX Runtime, the front ends' default engine (ragnnarok.models.engine).
+Inference time does not depend on the weights.
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ def _time(fn, n: int, warm: int = 3) -> np.ndarray:
 
 def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -> list[dict]:
     from ragnnarok.adc.render import RADARHD, RADCLOUD, render_cube
+    from ragnnarok.models.engine import LazyEngine, resolve_engine
     from ragnnarok.models.gnn import DenseGNN, RaGNNarokGNN, pyg_forward, pyg_layers
     from ragnnarok.models.radarhd import RadarHDUNet, encode_frame
     from ragnnarok.models.radcloud import RadCloudUNet, encode_cube
@@ -46,11 +48,11 @@ def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -
     dense = DenseGNN(gnn)
     convs = pyg_layers(gnn)
     unet = RadCloudUNet().eval()
+    hd = RadarHDUNet().eval()
     paths = np.column_stack([rng.uniform(1, 8, 160), rng.uniform(-1, 1, 160), rng.uniform(-1, 1, (160, 2)),
                              rng.normal(0, 10, (160, 2)), np.zeros((160, 2))])
     cube = render_cube(paths, RADCLOUD, rng)
-    xin = torch.from_numpy(np.ascontiguousarray(encode_cube(cube).transpose(2, 0, 1)[None]))
-    hd = RadarHDUNet().eval()
+    xin = np.ascontiguousarray(encode_cube(cube).transpose(2, 0, 1)[None])
     hd_cube = render_cube(paths, RADARHD, rng)
     hd_hist = np.stack([encode_frame(hd_cube, RADARHD.range_res_m)] * 41).astype(np.float32)
     rows = []
@@ -64,35 +66,42 @@ def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -
         with torch.no_grad():
             pyg_forward(convs, torch.from_numpy(x), torch.from_numpy(edge_index_from_matrix(neighbor_matrix(x[:, :2]))))
 
-    def rc_model():
-        with torch.no_grad():
-            unet(xin)
+    def baselines(engine: str):
+        """The baselines' timed steps on ``engine``, built under the current thread setting."""
+        rc = LazyEngine(unet, engine, xin.shape[1:])
+        net = LazyEngine(hd, engine, hd_hist.shape)
 
-    def rc_full():
-        t = torch.from_numpy(np.ascontiguousarray(encode_cube(cube).transpose(2, 0, 1)[None]))
-        with torch.no_grad():
-            unet(t)
+        def rc_model():
+            rc(xin)
 
-    def hd_model():
-        with torch.no_grad():
-            hd(torch.from_numpy(hd_hist[None] / 255.0))
+        def rc_full():
+            rc(np.ascontiguousarray(encode_cube(cube).transpose(2, 0, 1)[None]))
 
-    def hd_full():
-        hd_hist[-1] = encode_frame(hd_cube, RADARHD.range_res_m)
-        with torch.no_grad():
-            hd(torch.from_numpy(hd_hist[None] / 255.0))
+        def hd_model():
+            net((hd_hist / 255.0)[None])
 
-    timed = (("RaGNNarok GNN + graph (numpy fast path)", gnn_np, frames),
-             ("RaGNNarok GNN + graph (torch_geometric)", gnn_pyg, frames),
-             ("RadCloud U-Net forward", rc_model, radcloud_runs),
-             ("RadCloud encoding + U-Net", rc_full, radcloud_runs),
-             ("RadarHD UNet1 forward", hd_model, radarhd_runs),
-             ("RadarHD encoding + UNet1", hd_full, radarhd_runs))
+        def hd_full():
+            hd_hist[-1] = encode_frame(hd_cube, RADARHD.range_res_m)
+            net((hd_hist / 255.0)[None])
+
+        return ((f"RadCloud U-Net forward ({engine})", rc_model, radcloud_runs),
+                (f"RadCloud encoding + U-Net ({engine})", rc_full, radcloud_runs),
+                (f"RadarHD UNet1 forward ({engine})", hd_model, radarhd_runs),
+                (f"RadarHD encoding + UNet1 ({engine})", hd_full, radarhd_runs))
+
+    try:
+        engines = ["torch", resolve_engine("onnx").value]
+    except ValueError:  # ONNX Runtime not installed: the reference alone
+        engines = ["torch"]
     torch_before = torch.get_num_threads()
     try:
         for threads in sorted({1, all_cores}):
             torch.set_num_threads(threads)
             with threadpool_limits(threads):  # numpy's BLAS too; restored on the way out
+                timed = [("RaGNNarok GNN + graph (numpy fast path)", gnn_np, frames),
+                         ("RaGNNarok GNN + graph (torch_geometric)", gnn_pyg, frames)]
+                for e in engines:
+                    timed += baselines(e)
                 for name, fn, n in timed:
                     t = _time(fn, n, warm=1 if n < 10 else 3)
                     rows.append({"model": name, "threads": threads, "median_ms": float(np.median(t)),

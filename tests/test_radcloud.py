@@ -103,7 +103,8 @@ def test_latency_report_states_the_measured_rows():
     finally:
         torch.set_num_threads(before)
     assert sorted({r["threads"] for r in rows}) == sorted({1, cores})
-    assert len(rows) == 6 * len({1, cores})
+    assert len(rows) == 10 * len({1, cores})  # two RaGNNarok rows, four per baseline engine (torch, onnx)
+    assert {r['model'] for r in rows} >= {'RadCloud U-Net forward (onnx)', 'RadarHD UNet1 forward (torch)'}
     assert all(r["median_ms"] > 0 and r["p90_ms"] >= r["median_ms"] for r in rows)
     text = report(rows)
     for r in rows:  # every measured row is in the table with its numbers and its ratio to RaGNNarok
