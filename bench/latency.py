@@ -32,6 +32,14 @@ def _time(fn, n: int, warm: int = 3) -> np.ndarray:
     return 1e3 * np.array(out)
 
 
+def _load() -> float:
+    """The machine's 1-minute load average (NaN where the platform has none): beside every timing."""
+    try:
+        return float(os.getloadavg()[0])
+    except (AttributeError, OSError):
+        return float("nan")
+
+
 def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -> list[dict]:
     from ragnnarok.adc.render import RADARHD, RADCLOUD, render_cube
     from ragnnarok.models.engine import LazyEngine, resolve_engine
@@ -105,7 +113,7 @@ def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -
                 for name, fn, n in timed:
                     t = _time(fn, n, warm=1 if n < 10 else 3)
                     rows.append({"model": name, "threads": threads, "median_ms": float(np.median(t)),
-                                 "p90_ms": float(np.percentile(t, 90))})
+                                 "p90_ms": float(np.percentile(t, 90)), "load_1min": _load()})
     finally:
         torch.set_num_threads(torch_before)  # the caller's setting
     return rows
@@ -120,6 +128,10 @@ def report(rows: list[dict], command: str = ".venv/bin/ragnnarok bench-latency")
         base = next(x for x in rows if x["threads"] == r["threads"] and x["model"].endswith("(numpy fast path)"))
         lines.append(f"| {r['model']} | {r['threads']} | {r['median_ms']:.3f} | {r['p90_ms']:.3f} | "
                      f"{r['median_ms'] / base['median_ms']:.1f}x |")
+    loads = [r["load_1min"] for r in rows if "load_1min" in r]
+    if loads:
+        lines += ["", f"Load average (1 min) while measured: {min(loads):.2f} to {max(loads):.2f} on "
+                      f"{os.cpu_count()} cores; above the core count the timings include waiting for a core."]
     pi = ", ".join(f"{k} {v[0]} ms" for k, v in PAPER_TABLE1.items())
     gpu = ", ".join(f"{k} {v[1]} ms" for k, v in PAPER_TABLE1.items())
     lines += ["", f"The paper (Table I): Raspberry Pi 5: {pi}; desktop GPU (T1000): {gpu}. "
