@@ -3,10 +3,10 @@ description: 'Quick matrix on the simulator''s `quick` preset (seed 0): every bu
   front end (and the authors'' checkpoints and RadCloud where present) x EKF + ICP,
   dead reckoning, pose-graph SLAM and occupancy mapping; Table I on this machine.'
 seed: 0
-data_root: /work/main/work/data
-cache_dir: /work/main/work/cache
-maps_dir: /work/main/work/maps
-results_dir: /work/main/results
+data_root: work/data
+cache_dir: work/cache
+maps_dir: work/maps
+results_dir: work/results
 datasets:
 - name: quick
   kind: preset
@@ -188,7 +188,7 @@ latency:
   radarhd_runs: 3
 figures: true
 map_tolerance_m: 0.2
-base_dir: /work/main
+base_dir: .
 expanded:
   frontends:
   - label: naive
@@ -220,6 +220,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok_velocity
   - label: ragnnarok_grid
@@ -244,6 +245,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok_grid
   - label: ragnnarok
@@ -268,6 +270,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok
   - label: ragnnarok[authors_final]
@@ -292,6 +295,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: true
     family: ragnnarok[authors_final]
   - label: ragnnarok[authors_paper_era]
@@ -316,12 +320,14 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: true
     family: ragnnarok[authors_paper_era]
   - label: radcloud
     name: radcloud
     params:
       checkpoint: null
+      engine: onnx
       threshold: 0.5
       radar: front
       seed: 0
@@ -332,6 +338,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
+      engine: onnx
       infer_every: 20
       threshold: 2
       radar: front
@@ -370,6 +377,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -412,6 +420,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -467,6 +476,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -523,6 +533,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -563,99 +574,118 @@ expanded:
     protocol:
       kind: tracking
     config:
-      keyframe_dist_m: 0.3
-      keyframe_rot_rad: 0.35
-      odom_sigma_base:
-      - 0.02
-      - 0.02
-      - 0.01
-      odom_sigma_per_m:
-      - 0.05
-      - 0.05
-      - 0.12
-      odom_bias: false
-      odom_bias_prior_sigma:
-      - 0.05
-      - 0.05
-      - 0.05
-      odom_bias_walk:
-      - 0.0005
-      - 0.0005
-      - 0.0005
-      scan_icp:
-        engine: p2l
-        max_correspondence_m: 0.5
-        trim_ratio: 0.9
-        min_pairs: 20
-        max_iterations: 30
-        convergence_m: 0.001
-        convergence_rad: 0.0001
-        kiss_voxel_m: 0.1
-        nn: kdtree
-        nn_grid_m: 0.025
-      scan_sigma:
-      - 0.03
-      - 0.03
-      - 0.01
-      scan_covariance: icp
-      scan_min_fitness: 0.5
-      scan_good_fitness: 0.0
-      scan_yaw_seeds_rad:
-      - -0.35
-      - -0.17
-      - 0.17
-      - 0.35
-      scan_start_yaw_offsets_rad:
-      - -0.035
-      - -0.0175
-      - 0.0175
-      - 0.035
-      submap_keyframes: 10
-      loop_radius_m: 3.0
-      loop_min_gap: 60
-      loop_icp:
-        engine: p2l
-        max_correspondence_m: 0.5
-        trim_ratio: 0.9
-        min_pairs: 30
-        max_iterations: 40
-        convergence_m: 0.001
-        convergence_rad: 0.0001
-        kiss_voxel_m: 0.1
-        nn: kdtree
-        nn_grid_m: 0.025
-      loop_candidates: 3
-      loop_max_per_keyframe: 3
-      loop_min_overlap: 0.3
-      loop_candidate_gap: 10
-      loop_search_max_m: 15.0
-      loop_yaw_seeds: 1
-      loop_ambiguity_m: 0.0
-      loop_correlative_m: 0.0
-      loop_correlative_step_m: 0.3
-      loop_correlative_search: bnb
-      loop_correlative_per_keyframe: 1
-      loop_ambiguity_fitness: 0.05
-      loop_min_fitness: 0.6
-      loop_max_rmse_m: 0.05
-      loop_sigma:
-      - 0.05
-      - 0.05
-      - 0.02
-      loop_drift_per_sqrt_m:
-      - 0.1
-      - 0.1
-      - 0.05
-      loop_chi2_p: 0.999
-      loop_every: 1
+      keyframes:
+        dist_m: 0.3
+        rot_rad: 0.35
+      odometry:
+        source: wheel
+        rio:
+          source: radar_imu
+          accel_sigma_mps2: 1.0
+          omega_sigma_radps2: 1.0
+          gyro_sigma_radps: 0.01
+          doppler_sigma_mps: 0.03
+          doppler_omega_sigma_radps: 0.05
+          gate_probability: 0.997
+          restart_after_rejected: 3
+        sigma_base:
+        - 0.02
+        - 0.02
+        - 0.01
+        sigma_per_m:
+        - 0.05
+        - 0.05
+        - 0.12
+        bias: false
+        bias_prior_sigma:
+        - 0.05
+        - 0.05
+        - 0.05
+        bias_walk:
+        - 0.0005
+        - 0.0005
+        - 0.0005
+      scan:
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 20
+          max_iterations: 30
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+          nn_kernel: compiled
+        submap_keyframes: 10
+        sigma:
+        - 0.03
+        - 0.03
+        - 0.01
+        covariance: icp
+        min_fitness: 0.5
+        start_yaw_offsets_rad:
+        - -0.035
+        - -0.0175
+        - 0.0175
+        - 0.035
+        good_fitness: 0.0
+        yaw_seeds_rad:
+        - -0.35
+        - -0.17
+        - 0.17
+        - 0.35
+      loops:
+        every: 1
+        min_gap: 60
+        radius_m: 3.0
+        search_max_m: 15.0
+        drift_per_sqrt_m:
+        - 0.1
+        - 0.1
+        - 0.05
+        candidates: 3
+        candidate_gap: 10
+        max_per_keyframe: 3
+        min_overlap: 0.3
+        icp:
+          engine: p2l
+          max_correspondence_m: 0.5
+          trim_ratio: 0.9
+          min_pairs: 30
+          max_iterations: 40
+          convergence_m: 0.001
+          convergence_rad: 0.0001
+          kiss_voxel_m: 0.1
+          nn: kdtree
+          nn_grid_m: 0.025
+          nn_kernel: compiled
+        yaw_seeds: 1
+        min_fitness: 0.6
+        max_rmse_m: 0.05
+        chi2_p: 0.999
+        sigma:
+        - 0.05
+        - 0.05
+        - 0.02
+        ambiguity_m: 0.0
+        ambiguity_fitness: 0.05
+        correlative:
+          half_width_m: 0.0
+          step_m: 0.3
+          search: bnb
+          per_keyframe: 1
+      revisits:
+        enabled: false
+        radius_m: 3.0
+        max_shift_m: 0.3
+        max_turn_rad: 0.05
+      optimiser:
+        mode: isam2
+        robust: huber
+        final_gnc: true
       icp_kernel: compiled
-      robust: huber
-      mode: isam2
-      final_gnc: true
-      revisit_factors: false
-      revisit_radius_m: 3.0
-      revisit_max_shift_m: 0.3
-      revisit_max_turn_rad: 0.05
       map:
         resolution: 0.1
         l_occ: 0.85
