@@ -45,17 +45,21 @@ def main() -> None:
     lines = [f"# Back-end benchmark (one core, {seq.meta.name}, {seq.n_frames} frames, map {len(m)} points)", "",
              "Command: `.venv/bin/python scripts/bench_backends.py --out results/backend_benchmark.md`", "",
              "## EKF + ICP, tracking (one filter over the whole trial)", "",
+             "p2p/kdtree is the exact nearest neighbour: the compiled bucket search (the default) and scipy's "
+             "k-d tree (scipy, `nn_kernel: numpy`, the reference) give the same poses (tested).", "",
              "| front end | points/frame | ICP engine | EKF+ICP frames/s | ICP ms/frame | EKF ms/frame | ATE mean m | ATE p90 m |",
              "|---|---|---|---|---|---|---|---|"]
     runs = {fe: run_frontend(create_frontend(fe), seq) for fe in ("naive", "ragnnarok")}
     for fe, run in runs.items():
-        for eng, nn in (("p2p", "kdtree"), ("p2p", "grid"), ("p2l", "kdtree"), ("kiss", "kdtree"), ("open3d", "kdtree")):
-            loc = EKFLocalizer(EKFConfig(icp=ICPConfig(engine=eng, nn=nn)))
+        for eng, nn, kernel in (("p2p", "kdtree", "numpy"), ("p2p", "kdtree", "compiled"), ("p2p", "grid", "compiled"),
+                                ("p2l", "kdtree", "compiled"), ("kiss", "kdtree", "compiled"),
+                                ("open3d", "kdtree", "compiled")):
+            loc = EKFLocalizer(EKFConfig(icp=ICPConfig(engine=eng, nn=nn, nn_kernel=kernel)))
             t0 = time.perf_counter()
             res = loc.run_clouds(seq, run.clouds, m, seq.pose_gt[0])
             el = time.perf_counter() - t0
             s = summarise(per_frame_errors(res.poses, seq.pose_gt))
-            lines.append(f"| {fe} | {run.clouds.counts().mean():.0f} | {eng}{'/' + nn if eng == 'p2p' else ''} | "
+            lines.append(f"| {fe} | {run.clouds.counts().mean():.0f} | {eng}{'/' + nn if eng == 'p2p' else ''}{' (scipy)' if kernel == 'numpy' else ''} | "
                          f"{seq.n_frames / el:.0f} | {res.metrics['icp_ms_per_frame']:.3f} | "
                          f"{res.metrics['ekf_ms_per_frame']:.3f} | {s.ate_tr_mean:.3f} | {s.ate_tr_p90:.3f} |")
     proto = KidnappedProtocol(magnitudes=((0.25, 5), (0.5, 10), (1.0, 20), (1.5, 30), (2.0, 40)), directions=4, restarts=3)

@@ -1,5 +1,6 @@
-"""The compiled nearest-field lookup and the batched filters' trimming equal their numpy references:
-element by element on constructed inputs, and bit for bit through the batched restart windows."""
+"""The compiled nearest-neighbour lookups (the nearest field's, the k-d tree's exact search as a
+bucket search) and the batched filters' trimming equal their numpy / scipy references: element by
+element on constructed inputs and on a real laser map, and bit for bit through the filters."""
 
 from __future__ import annotations
 
@@ -64,3 +65,68 @@ def test_compiled_pairwise_sum_is_numpys_to_the_last_bit(rng):
         a = rng.normal(0, 1, n) * 10.0 ** rng.integers(-3, 4)
         assert _pairwise(a, 0, n) == a.sum(), n
     assert _pairwise(np.full(1000, 0.1), 0, 1000) != sum([0.1] * 1000)  # a plain loop would differ
+
+
+def _intel_map_and_scans():
+    """A real map nobody here drew (the Intel log's scans at its corrected poses, every 4th scan,
+    float positions, not a lattice) and the log itself."""
+    from conftest import fixture_path
+
+    from ragnnarok.data import carmen
+    from ragnnarok.geometry import transform_points
+
+    seq = carmen.read(fixture_path("real_lidar", "intel-corrected.log.gz"))
+    pts = np.concatenate([transform_points(seq.pose_gt[i], seq.lidar[i]) for i in range(0, seq.n_frames, 4)])
+    return seq, np.ascontiguousarray(pts[:, :2], float)
+
+
+def test_bucket_search_is_the_kd_trees_answer_on_a_real_map(rng):
+    seq, mp = _intel_map_and_scans()
+    fast = PointToPointICP(ICPConfig(), mp)  # nn='kdtree', nn_kernel='compiled': the bucket search
+    ref = PointToPointICP(ICPConfig(nn_kernel="numpy"), mp)  # scipy's cKDTree
+    assert fast.buckets is not None and fast.tree is None and ref.tree is not None
+    r = ICPConfig().max_correspondence_m
+    near = mp[rng.integers(0, len(mp), 50000)]
+    ang = rng.uniform(0, 2 * np.pi, len(near))
+    q = np.concatenate([rng.uniform(mp.min(0) - 2, mp.max(0) + 2, (100000, 2)),  # some outside the map
+                        near + rng.normal(0, 0.3, near.shape),
+                        near + r * np.column_stack([np.cos(ang), np.sin(ang)])])  # at the bound, either side of it
+    d1, i1 = fast._nn(q)
+    d0, i0 = ref._nn(q)
+    assert np.array_equal(d1, d0) and np.array_equal(i1, i0)
+    assert 0.2 < np.isfinite(d0).mean() < 0.9  # both kinds of answers occur
+
+
+def test_bucket_search_on_a_lattice_map_ties_only_between_equally_near_points():
+    """Queries at the corners of a lattice map's cells are equally near four map points: the
+    distance is the k-d tree's, the index one of the nearest (the lowest), the rest the same."""
+    mp = room_points(0.05)
+    fast = PointToPointICP(ICPConfig(), mp)
+    ref = PointToPointICP(ICPConfig(nn_kernel="numpy"), mp)
+    q = mp + 0.025
+    d1, i1 = fast._nn(q)
+    d0, i0 = ref._nn(q)
+    assert np.array_equal(d1, d0)
+    f = np.isfinite(d0)
+    assert np.array_equal(np.hypot(*(q[f] - mp[i1[f]]).T), np.hypot(*(q[f] - mp[i0[f]]).T))
+    assert (i1 != i0).any()  # real ties, answered differently, equally near
+
+
+def test_ekf_tracking_on_a_real_log_is_bit_identical_with_the_bucket_search():
+    """The tracking filter (filterpy EKF + point-to-point ICP, as in the paper matrix's tracking
+    cells) over 400 real scans of the Intel log in its own map, with the real logs' EKF settings:
+    the same poses and metrics either way."""
+    from bench.logs import SPARSE_LOG_EKF
+    from localizers.backends.ekf import EKFLocalizer
+
+    seq, mp = _intel_map_and_scans()
+    seq = seq.frames(0, 400)
+    out = {}
+    for kernel in ("compiled", "numpy"):
+        cfg = SPARSE_LOG_EKF.model_copy(update={"icp": SPARSE_LOG_EKF.icp.model_copy(update={"nn_kernel": kernel})})
+        out[kernel] = EKFLocalizer(cfg).run_clouds(seq, seq.lidar, mp, seq.pose_gt[0] + [0.2, -0.1, 0.05])
+    a, b = out["compiled"], out["numpy"]
+    assert np.array_equal(a.poses, b.poses) and np.array_equal(a.lost, b.lost)
+    assert {k: v for k, v in a.metrics.items() if not k.endswith("_ms_per_frame")} == \
+           {k: v for k, v in b.metrics.items() if not k.endswith("_ms_per_frame")}
+    assert np.abs(a.poses[-1, :2] - seq.pose_gt[-1, :2]).max() < 0.5  # it tracked: the test is not vacuous

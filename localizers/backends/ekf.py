@@ -26,12 +26,12 @@ from pydantic import Field
 from scipy.stats import chi2
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
+from localizers.backends.motion_inputs import yaw_rates
 from localizers.icp.base import ICPConfig, ScanMatcher, make_matcher
 from ragnnarok.config import Float3, NonNeg2, NonNeg3, NonNeg5, Pos3
 from ragnnarok.data.errors import MissingInput
 from ragnnarok.data.sequence import Ragged, Sequence
 from ragnnarok.geometry import compose, invert, wrap_angle
-from ragnnarok.odometry import frame_yaw_rate
 
 
 class EKFConfig(BackEndConfig):
@@ -135,6 +135,9 @@ class EKFLocalizer:
             odo = np.asarray(seq.odom_pose, float)
         elif seq.odom is None:
             raise MissingInput(f"{seq.meta.name}: EKF prediction needs wheel odometry")
+        else:
+            wheel_v = np.asarray(seq.odom, dtype=float)[:, 0]
+            yaw_rate = yaw_rates(seq, cfg.yaw_rate_source)
         ekf = _EKF(dim_x=5, dim_z=3)
         ekf.x = np.array([*(np.asarray(T_world_start, float) + cfg.init_perturbation), 0.0, 1.0])
         ekf.P = np.diag([*np.square(np.asarray(cfg.init_sigma) + np.abs(cfg.init_perturbation)), 1e-4, 1e-4])
@@ -148,13 +151,11 @@ class EKFLocalizer:
         t_icp = t_ekf = 0.0
         last_ok_t = float(seq.t[0])
         for i in range(n):
-            fr = seq.frame(i)
             t0 = time.perf_counter()
             if i > 0 and cfg.motion_model == "odometry_increment":
                 _predict_increment(ekf, compose(invert(odo[i - 1]), odo[i]), float(seq.t[i] - seq.t[i - 1]), cfg)
             elif i > 0:
-                _predict_wheels(ekf, float(fr.odom[0]), frame_yaw_rate(fr, cfg.yaw_rate_source),  # type: ignore[index]
-                                float(seq.t[i] - seq.t[i - 1]), cfg)
+                _predict_wheels(ekf, float(wheel_v[i]), float(yaw_rate[i]), float(seq.t[i] - seq.t[i - 1]), cfg)
             t1 = time.perf_counter()
             res = matcher.align(clouds[i], ekf.x[:3])
             t2 = time.perf_counter()

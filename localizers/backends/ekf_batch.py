@@ -19,10 +19,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from localizers.backends.base import BackEndInputs, BackEndResult
+from localizers.backends.motion_inputs import yaw_rates
 from localizers.icp.p2p import PointToPointICP
 from ragnnarok.data.errors import MissingInput
 from ragnnarok.geometry import wrap_angle
-from ragnnarok.odometry import frame_yaw_rate
 
 if TYPE_CHECKING:  # pragma: no cover
     from localizers.backends.ekf import EKFConfig
@@ -148,6 +148,7 @@ def run_batch(cfg: "EKFConfig", inputs: BackEndInputs, windows: list["Window"],
     fail_n = np.zeros(K)
     t = np.asarray(seq.t, float)
     odom = np.asarray(seq.odom, float)
+    yaw_rate = yaw_rates(seq, cfg.yaw_rate_source)
     t_icp = t_ekf = 0.0
     for i in range(int(start.min()), int(stop.max())):
         t0 = time.perf_counter()
@@ -162,7 +163,7 @@ def run_batch(cfg: "EKFConfig", inputs: BackEndInputs, windows: list["Window"],
             continue
         pred = act[start[act] < i]
         if len(pred):  # prediction, exactly _EKF.predict_x and filterpy's P = F P F^T + Q
-            _predict(X, P, pred, float(odom[i, 0]), frame_yaw_rate(seq.frame(i), cfg.yaw_rate_source),
+            _predict(X, P, pred, float(odom[i, 0]), float(yaw_rate[i]),
                      float(t[i] - t[i - 1]), cfg)
         t1 = time.perf_counter()
         T_icp, ok = icp.align_batch(clouds[i], X[act, :3])

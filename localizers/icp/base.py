@@ -42,8 +42,9 @@ class ICPConfig(StrictConfig):
     # less accurate on real maps: on the Intel log from perturbed starts median 0.087 vs 0.04 m, tested by hand)
     nn: Literal["grid", "kdtree"] = "kdtree"
     nn_grid_m: float = Field(0.025, gt=0)  # at 0.025 m as accurate as the k-d tree (tested), at 0.05 m not
-    # the grid lookup (and the batched filters' trimming) as compiled loops ('compiled', the same values)
-    # or numpy ('numpy', the reference)
+    # the nearest-neighbour lookups (the grid's, and the k-d tree's exact search as a bucket search) and
+    # the batched filters' trimming as compiled loops ('compiled', the same values) or numpy / scipy
+    # ('numpy', the reference)
     nn_kernel: Literal["compiled", "numpy"] = "compiled"
 
     def selected_code(self) -> tuple[str, ...]:

@@ -1,6 +1,12 @@
-"""Compiled (numba) lookup of :class:`localizers.icp.p2p.NearestField`: the nearest map point of
-every query and its distance in one pass, element by element with the same operations as the
-numpy lookup (so the same indices and the same distances, tested equal), without its temporaries.
+"""Compiled (numba) nearest-neighbour lookups of the point-to-point ICP, each with the same values
+as its numpy / scipy reference (tested equal), without their temporaries and per-call overhead:
+
+- :func:`field_nearest`: :class:`localizers.icp.p2p.NearestField`'s raster lookup, element by
+  element with the numpy lookup's operations;
+- :func:`bucket_nearest`: the exact nearest map point within the correspondence distance, the
+  k-d tree's answer (``cKDTree.query`` with ``distance_upper_bound``), from a bucket raster
+  (:class:`localizers.icp.p2p.BucketIndex`): the same distance to the last bit, and the same index
+  except where two map points are exactly equally near (then either is the nearest).
 """
 
 from __future__ import annotations
@@ -30,6 +36,40 @@ def field_nearest(x, y, lo_x, lo_y, res, nearest, map_pts, max_correspondence_m)
         dist = math.hypot(x[i] - map_pts[k, 0], y[i] - map_pts[k, 1])
         d[i] = np.inf if (j < 0 or dist > max_correspondence_m) else dist
         idx[i] = k
+    return d, idx
+
+
+@njit(cache=True)
+def bucket_nearest(x, y, lo_x, lo_y, cell, nx, ny, start, px, py, index, max_correspondence_m):
+    """``(d, idx)`` per query ``(x[i], y[i])`` (world frame, m): the distance to the nearest map point
+    if it is nearer than ``max_correspondence_m`` (else inf) and that point's index (0 where there is
+    none). The map is bucketed in square cells of side ``cell >= max_correspondence_m`` from
+    ``(lo_x, lo_y)``, ``nx`` by ``ny``: bucket ``b = row * nx + col`` holds the points
+    ``px/py[start[b]:start[b + 1]]``, map indices ``index[...]``; a point within the distance lies
+    in the query's bucket or one of its eight neighbours. Distances as the k-d tree computes them
+    (``sqrt(dx * dx + dy * dy)``, strictly nearer than the bound); ties go to the lower index."""
+    n = x.shape[0]
+    d = np.empty(n)
+    idx = np.zeros(n, np.int64)
+    bound2 = max_correspondence_m * max_correspondence_m
+    for i in range(n):
+        qx, qy = x[i], y[i]
+        cx = np.int64(math.floor((qx - lo_x) / cell))
+        cy = np.int64(math.floor((qy - lo_y) / cell))
+        best, bj = np.inf, np.int64(-1)
+        for row in range(max(cy - 1, 0), min(cy + 2, ny)):
+            for col in range(max(cx - 1, 0), min(cx + 2, nx)):
+                b = row * nx + col
+                for k in range(start[b], start[b + 1]):
+                    dx, dy = qx - px[k], qy - py[k]
+                    d2 = dx * dx + dy * dy
+                    if d2 < best or (d2 == best and index[k] < bj):
+                        best, bj = d2, index[k]
+        if bj >= 0 and best < bound2:
+            d[i] = math.sqrt(best)
+            idx[i] = bj
+        else:
+            d[i] = np.inf
     return d, idx
 
 

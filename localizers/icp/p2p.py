@@ -49,7 +49,42 @@ class NearestField:
         return out
 
 
+class BucketIndex:
+    """The map's points bucketed in square cells of ``cell`` m (at least the correspondence
+    distance), sorted by bucket, for :func:`localizers.icp.nn_kernel.bucket_nearest`: the exact
+    nearest neighbour within the distance searches the query's bucket and its eight neighbours."""
+
+    def __init__(self, points: NDArray[np.float64], cell: float) -> None:
+        self.cell = float(cell)
+        self.lo = points.min(0) - cell
+        self.nx, self.ny = (int(v) for v in np.floor((points.max(0) + cell - self.lo) / cell) + 1)
+        ij = np.floor((points - self.lo) / cell).astype(np.int64)
+        bucket = ij[:, 1] * self.nx + ij[:, 0]
+        order = np.argsort(bucket, kind="stable")
+        self.index = order.astype(np.int64)
+        self.start = np.zeros(self.nx * self.ny + 1, np.int64)
+        np.cumsum(np.bincount(bucket, minlength=self.nx * self.ny), out=self.start[1:])
+        self.px = np.ascontiguousarray(points[order, 0])
+        self.py = np.ascontiguousarray(points[order, 1])
+
+    def nearest(self, x: NDArray[np.float64], y: NDArray[np.float64], max_correspondence_m: float
+                ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """``(d, idx)`` of the queries ``(x, y)`` (flat, contiguous): as ``cKDTree.query`` with
+        ``distance_upper_bound`` (inf and index 0 where no point is that near)."""
+        from localizers.icp.nn_kernel import bucket_nearest
+
+        return bucket_nearest(x, y, float(self.lo[0]), float(self.lo[1]), self.cell, self.nx, self.ny, self.start,
+                              self.px, self.py, self.index, float(max_correspondence_m))
+
+
 class PointToPointICP:
+    """Point-to-point ICP (trimmed, closed-form 2D Kabsch) of a scan against a fixed map.
+
+    Nearest neighbours (``cfg.nn``): ``'kdtree'``, the exact nearest map point, through
+    :class:`BucketIndex`'s compiled search (``nn_kernel='compiled'``) or scipy's k-d tree
+    (``'numpy'``, the reference; the same neighbours and distances); ``'grid'``, a precomputed
+    :class:`NearestField`."""
+
     name = "p2p"
 
     def __init__(self, cfg: ICPConfig, map_points_world: NDArray[np.floating]) -> None:
@@ -57,11 +92,14 @@ class PointToPointICP:
         self.map = np.asarray(map_points_world, float)
         if len(self.map) == 0:
             raise ValueError("ICP needs a non-empty map")
+        self.field: NearestField | None = None
+        self.tree: cKDTree | None = None
+        self.buckets: BucketIndex | None = None
         if cfg.nn == "grid":
             self.field = NearestField(self.map, cfg.nn_grid_m, cfg.max_correspondence_m + 1.0)
-            self.tree = None
+        elif cfg.nn_kernel == "compiled":
+            self.buckets = BucketIndex(self.map, cfg.max_correspondence_m)
         else:
-            self.field = None
             self.tree = cKDTree(self.map)
 
     def _nn(self, pw: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
@@ -70,12 +108,17 @@ class PointToPointICP:
         if self.tree is not None:
             d, idx = self.tree.query(pw, distance_upper_bound=self.cfg.max_correspondence_m)
             return d, np.where(np.isfinite(d), idx, 0)
+        if self.buckets is not None:
+            return self.buckets.nearest(np.ascontiguousarray(pw[:, 0]), np.ascontiguousarray(pw[:, 1]),
+                                        self.cfg.max_correspondence_m)
         return self._nn_xy(np.ascontiguousarray(pw[:, 0]), np.ascontiguousarray(pw[:, 1]))
 
     def _nn_xy(self, x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
         """:meth:`_nn` of the queries ``(x, y)`` (flat arrays)."""
         if self.tree is not None:
             return self._nn(np.column_stack([x, y]))
+        if self.buckets is not None:
+            return self.buckets.nearest(x, y, self.cfg.max_correspondence_m)
         if self.cfg.nn_kernel == "compiled":
             from localizers.icp.nn_kernel import field_nearest
 
