@@ -5,6 +5,10 @@ from __future__ import annotations
 
 from numba import njit
 
+from ragnnarok.numba_cache import configure
+
+configure()  # numba's cache folder named by the compiled sources: an edited callee is never served stale
+
 
 @njit(cache=True)
 def kth_smallest(a, k):

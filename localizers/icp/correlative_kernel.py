@@ -12,6 +12,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ragnnarok.numba_cache import configure
+
+configure()  # numba's cache folder named by the compiled sources: an edited callee is never served stale
+
 
 @njit(cache=True)
 def _score(grid, base, a, ox, oy, k, width, n_i, n_j):

@@ -16,7 +16,10 @@ import math
 import numpy as np
 from numba import njit
 
+from ragnnarok.numba_cache import configure
 from ragnnarok.selection import kth_smallest
+
+configure()  # numba's cache folder named by the compiled sources: an edited callee is never served stale
 
 
 @njit(cache=True)

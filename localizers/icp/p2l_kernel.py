@@ -19,6 +19,10 @@ import math
 import numpy as np
 from numba import njit
 
+from ragnnarok.numba_cache import configure
+
+configure()  # numba's cache folder named by the compiled sources: an edited callee is never served stale
+
 
 @njit(cache=True)
 def build_grid(m, cell):

@@ -11,6 +11,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ragnnarok.numba_cache import configure
+
+configure()  # numba's cache folder named by the compiled sources: an edited callee is never served stale
+
 
 @njit(cache=True)
 def gnn_kernel(x, start, nbr, Wl1, bl1, Wr1, Wl2, bl2, Wr2, Wl3, bl3, Wr3):

@@ -20,9 +20,11 @@ import math
 import numpy as np
 from numba import njit
 
+from ragnnarok.numba_cache import configure
+from ragnnarok.pipeline.gnn_kernel import gnn_kernel
 from ragnnarok.selection import kth_smallest
 
-from ragnnarok.pipeline.gnn_kernel import gnn_kernel
+configure()  # numba's cache folder named by the compiled sources: an edited callee is never served stale
 
 
 @njit(cache=True)

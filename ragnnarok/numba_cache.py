@@ -1,0 +1,60 @@
+"""numba's on-disk cache in a folder named by the project's compiled sources.
+
+numba checks only the source file of a cached function when it loads the function from its cache,
+not the files of the compiled functions it calls. After an edit to a callee (say
+``ragnnarok/pipeline/gnn_kernel.py``), its callers (``kernels.frame_step``) would run the cached
+machine code of the old callee, while the runner's cell keys, which see the edit, label the results
+as the new code's. :func:`configure` points ``numba.config.CACHE_DIR`` at a folder named by a
+digest of every source file of the project that holds compiled code, so an edit to any of them
+starts from an empty cache (the first call compiles again, once). Each module with cached
+kernels calls it before its ``@njit(cache=True)`` definitions.
+
+The folder lies under ``$NUMBA_CACHE_DIR`` when that is set, else under the user's cache
+(``$XDG_CACHE_HOME`` or ``~/.cache``) in ``ragnnarok/numba``. Where it cannot be created,
+numba's own default stays in place.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import re
+from pathlib import Path
+
+#: The project's packages whose compiled modules name the cache folder.
+ROOTS = (Path(__file__).resolve().parent, Path(__file__).resolve().parent.parent / "localizers")
+_COMPILED = re.compile(rb"^\s*@(numba\.)?(njit|jit|vectorize|guvectorize|cfunc|stencil)\b", re.MULTILINE)
+
+
+def kernel_digest(roots: tuple[Path, ...] = ROOTS) -> str:
+    """A digest of every Python file under ``roots`` that defines compiled functions (a numba
+    decorator at the start of a line): path and content."""
+    h = hashlib.sha256()
+    for root in roots:
+        if not root.is_dir():
+            continue
+        for path in sorted(root.rglob("*.py")):
+            data = path.read_bytes()
+            if _COMPILED.search(data):
+                h.update(path.relative_to(root.parent).as_posix().encode() + b"\0" + data + b"\0")
+    return h.hexdigest()[:16]
+
+
+@functools.lru_cache(maxsize=None)
+def configure(roots: tuple[Path, ...] = ROOTS, base: str | None = None) -> Path | None:
+    """Set ``numba.config.CACHE_DIR`` to ``<base>/<digest of roots' compiled sources>`` and return it
+    (None, numba's default kept, where the folder cannot be made). ``base``: default as the module
+    docstring says. Idempotent per arguments."""
+    import numba
+
+    if base is None:
+        base = os.environ.get("NUMBA_CACHE_DIR") or str(
+            Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "ragnnarok" / "numba")
+    folder = Path(base) / f"kernels-{kernel_digest(roots)}"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    numba.config.CACHE_DIR = str(folder)
+    return folder

@@ -1,0 +1,65 @@
+"""numba's cache is named by the compiled sources, so an edited callee is never served stale from it.
+
+Each run is a fresh process (as a later run of the suite is): a package whose cached caller
+calls a cached callee in another file; after an edit to the callee alone, the caller's result
+is the new callee's."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+RUN = """
+import sys
+from pathlib import Path
+from ragnnarok.numba_cache import configure
+folder = configure((Path(sys.argv[1]) / "kpkg",), base=sys.argv[2])
+sys.path.insert(0, sys.argv[1])
+from kpkg.caller import g
+print(g(), folder.name)
+"""
+
+
+def _write(root: Path, value: int) -> None:
+    pkg = root / "kpkg"
+    pkg.mkdir(exist_ok=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "callee.py").write_text(f"from numba import njit\n\n\n@njit(cache=True)\ndef f():\n    return {value}\n")
+    (pkg / "caller.py").write_text(textwrap.dedent("""\
+        from numba import njit
+
+        from kpkg.callee import f
+
+
+        @njit(cache=True)
+        def g():
+            return f() + 1000
+        """))
+
+
+def _run(root: Path, base: Path) -> tuple[int, str]:
+    out = subprocess.run([sys.executable, "-c", RUN, str(root), str(base)], capture_output=True, text=True,
+                         check=True).stdout.split()
+    return int(out[0]), out[1]
+
+
+def test_an_edited_callee_is_not_served_from_the_cache(tmp_path):
+    base = tmp_path / "cache"
+    _write(tmp_path, 1)
+    assert _run(tmp_path, base)[0] == 1001
+    v1, folder1 = _run(tmp_path, base)  # from the cache
+    assert v1 == 1001 and any((base / folder1).rglob("*.nbi"))  # numba did cache there
+    _write(tmp_path, 22)  # the callee alone changes; the caller's file is untouched
+    v2, folder2 = _run(tmp_path, base)
+    assert v2 == 1022 and folder2 != folder1
+
+
+def test_the_project_kernels_cache_in_a_folder_named_by_their_sources():
+    import numba
+
+    import localizers.icp.nn_kernel  # noqa: F401  (a module with cached kernels configures the cache)
+    from ragnnarok.numba_cache import kernel_digest
+
+    assert Path(numba.config.CACHE_DIR).name == f"kernels-{kernel_digest()}"
