@@ -97,6 +97,30 @@ def test_bucket_search_is_the_kd_trees_answer_on_a_real_map(rng):
     assert 0.2 < np.isfinite(d0).mean() < 0.9  # both kinds of answers occur
 
 
+def test_compiled_point_to_point_align_is_the_numpy_align_to_the_last_bit(rng):
+    """The whole alignment with the bucket search (two compiled calls per iteration around numpy's
+    trimming) against the numpy steps with scipy's k-d tree: real Intel scans from starts up to
+    0.5 m and 0.2 rad off, under the tracking settings and the real logs' (20 iterations)."""
+    import dataclasses
+
+    seq, mp = _intel_map_and_scans()
+    for cfg in (ICPConfig(), ICPConfig(trim_ratio=0.8, min_pairs=20, max_iterations=20), ICPConfig(trim_ratio=1.0)):
+        fast = PointToPointICP(cfg, mp)
+        ref = PointToPointICP(cfg.model_copy(update={"nn_kernel": "numpy"}), mp)
+        improved = 0
+        for _ in range(150):
+            i = int(rng.integers(0, seq.n_frames))
+            T0 = seq.pose_gt[i] + rng.uniform(-1, 1, 3) * [0.5, 0.5, 0.2]
+            a, b = fast.align(seq.lidar[i], T0), ref.align(seq.lidar[i], T0)
+            for f in dataclasses.fields(a):
+                va, vb = getattr(a, f.name), getattr(b, f.name)
+                assert np.array_equal(va, vb) if isinstance(va, np.ndarray) else va == vb or (va != va and vb != vb), f.name
+            gt = seq.pose_gt[i, :2]
+            improved += np.hypot(*(a.T_world_base[:2] - gt)) < np.hypot(*(T0[:2] - gt))
+        assert improved > 75  # real alignments that move toward the truth, not early exits
+    assert fast.align(seq.lidar[0][:3], seq.pose_gt[0]).ok is False  # too few points: the same early exit
+
+
 def test_bucket_search_on_a_lattice_map_ties_only_between_equally_near_points():
     """Queries at the corners of a lattice map's cells are equally near four map points: the
     distance is the k-d tree's, the index one of the nearest (the lowest), the rest the same."""

@@ -77,6 +77,70 @@ def bucket_nearest(x, y, lo_x, lo_y, cell, nx, ny, start, px, py, index, max_cor
 
 
 @njit(cache=True)
+def place_and_match(px, py, x, y, c, s, lo_x, lo_y, cell, nx, ny, start, bpx, bpy, index, max_correspondence_m, pw):
+    """One iteration's first half of :meth:`localizers.icp.p2p.PointToPointICP.align` with the bucket
+    search: the scan ``(px, py)`` (base frame) placed at ``(x, y)`` with ``c, s`` = cos, sin of the
+    yaw into ``pw (N, 2)`` (world frame, numpy's operations in its order), each point's nearest map
+    point (:func:`bucket_nearest`) and the points that have one. Returns ``(d, idx, ok)``: as the
+    numpy steps' ``d, idx`` and ``np.flatnonzero(d < inf)``."""
+    n = px.shape[0]
+    wx = np.empty(n)
+    wy = np.empty(n)
+    for i in range(n):
+        wx[i] = c * px[i] - s * py[i] + x
+        wy[i] = s * px[i] + c * py[i] + y
+        pw[i, 0], pw[i, 1] = wx[i], wy[i]
+    d, idx = bucket_nearest(wx, wy, lo_x, lo_y, cell, nx, ny, start, bpx, bpy, index, max_correspondence_m)
+    m = 0
+    for i in range(n):
+        m += d[i] < np.inf
+    ok = np.empty(m, np.int64)
+    m = 0
+    for i in range(n):
+        if d[i] < np.inf:
+            ok[m] = i
+            m += 1
+    return d, idx, ok
+
+
+@njit(cache=True)
+def kabsch_sums(pw, map_pts, idx, ok, d):
+    """The second half of an iteration of :meth:`~localizers.icp.p2p.PointToPointICP.align` on the
+    pairs ``ok`` (in that order): ``(cs_x, cs_y, cd_x, cd_y, cross, dot, sq)``, the centroids of the
+    scan points and of their map points, ``sum(a x b)``, ``sum(a . b)`` of the centred pairs and the
+    squared distances' sum, each as numpy computes it (the column sums in sequence, the others
+    pairwise over numpy's temporaries), so to the last bit."""
+    n = ok.shape[0]
+    sx = np.empty(n)
+    sy = np.empty(n)
+    dx = np.empty(n)
+    dy = np.empty(n)
+    for t in range(n):
+        i = ok[t]
+        sx[t], sy[t] = pw[i, 0], pw[i, 1]
+        j = idx[i]
+        dx[t], dy[t] = map_pts[j, 0], map_pts[j, 1]
+    csx, csy, cdx, cdy = sx[0], sy[0], dx[0], dy[0]  # ndarray.sum(0): row by row
+    for t in range(1, n):
+        csx += sx[t]
+        csy += sy[t]
+        cdx += dx[t]
+        cdy += dy[t]
+    csx, csy, cdx, cdy = csx / n, csy / n, cdx / n, cdy / n
+    cross = np.empty(n)
+    dot = np.empty(2 * n)  # (a * b) of shape (n, 2), summed as one flat array
+    sq = np.empty(n)
+    for t in range(n):
+        ax, ay = sx[t] - csx, sy[t] - csy
+        bx, by = dx[t] - cdx, dy[t] - cdy
+        cross[t] = ax * by - ay * bx
+        dot[2 * t], dot[2 * t + 1] = ax * bx, ay * by
+        dk = d[ok[t]]
+        sq[t] = dk * dk
+    return csx, csy, cdx, cdy, _pairwise(cross, 0, n), _pairwise(dot, 0, 2 * n), _pairwise(sq, 0, n)
+
+
+@njit(cache=True)
 def trim_rows(d, valid, keep, trim):
     """Per row of ``d (K, N)``: the ``keep[k]`` smallest valid distances where ``trim[k]`` (ties to
     the lower index, as ranks from a stable sort), else every valid one."""

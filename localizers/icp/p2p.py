@@ -81,9 +81,9 @@ class PointToPointICP:
     """Point-to-point ICP (trimmed, closed-form 2D Kabsch) of a scan against a fixed map.
 
     Nearest neighbours (``cfg.nn``): ``'kdtree'``, the exact nearest map point, through
-    :class:`BucketIndex`'s compiled search (``nn_kernel='compiled'``) or scipy's k-d tree
-    (``'numpy'``, the reference; the same neighbours and distances); ``'grid'``, a precomputed
-    :class:`NearestField`."""
+    :class:`BucketIndex`'s compiled search (``nn_kernel='compiled'``, with the iterations compiled
+    too: :meth:`_align_compiled`) or scipy's k-d tree and the numpy steps (``'numpy'``, the
+    reference; the same results to the last bit); ``'grid'``, a precomputed :class:`NearestField`."""
 
     name = "p2p"
 
@@ -142,6 +142,8 @@ class PointToPointICP:
         px, py = p[:, 0].copy(), p[:, 1].copy()
         pw = np.empty_like(p)
         x, y, yaw = float(T[0]), float(T[1]), float(T[2])
+        if self.buckets is not None:
+            return self._align_compiled(px, py, pw, x, y, yaw)
         for it in range(1, cfg.max_iterations + 1):
             c, s = math.cos(yaw), math.sin(yaw)
             pw[:, 0] = c * px - s * py + x
@@ -171,3 +173,39 @@ class PointToPointICP:
                 break
         T = np.array([x, y, yaw])
         return ICPResult(T, True, n_pairs, n_pairs / len(p), rmse, it, converged)
+
+    def _align_compiled(self, px: NDArray[np.float64], py: NDArray[np.float64], pw: NDArray[np.float64],
+                        x: float, y: float, yaw: float) -> ICPResult:
+        """:meth:`align`'s iterations with the bucket search, each in two compiled calls around the
+        trimming (:func:`~localizers.icp.nn_kernel.place_and_match`,
+        :func:`~localizers.icp.nn_kernel.kabsch_sums`): numpy's operations in numpy's order, so
+        the same result as the numpy steps to the last bit (tested). The trimming stays numpy's
+        ``argpartition``, whose order the sums follow."""
+        from localizers.icp.nn_kernel import kabsch_sums, place_and_match
+
+        cfg, b = self.cfg, self.buckets
+        assert b is not None
+        lo_x, lo_y, corr = float(b.lo[0]), float(b.lo[1]), float(cfg.max_correspondence_m)
+        n_pairs, rmse, converged, it = 0, float("inf"), False, 0
+        for it in range(1, cfg.max_iterations + 1):
+            c, s = math.cos(yaw), math.sin(yaw)
+            d, idx, ok = place_and_match(px, py, x, y, c, s, lo_x, lo_y, b.cell, b.nx, b.ny, b.start, b.px, b.py,
+                                         b.index, corr, pw)
+            if cfg.trim_ratio < 1.0 and len(ok) > cfg.min_pairs:
+                keep = max(cfg.min_pairs, int(math.ceil(cfg.trim_ratio * len(ok))))
+                ok = ok[np.argpartition(d[ok], keep - 1)[:keep]]
+            n_pairs = len(ok)
+            if n_pairs < cfg.min_pairs:
+                return ICPResult(np.array([x, y, yaw]), False, n_pairs, n_pairs / len(px), rmse, it, False)
+            csx, csy, cdx, cdy, cross, dot, sq = kabsch_sums(pw, self.map, idx, ok, d)
+            th = math.atan2(cross, dot)
+            cth, sth = math.cos(th), math.sin(th)
+            tx = cdx - (cth * csx - sth * csy)
+            ty = cdy - (sth * csx + cth * csy)
+            x, y = cth * x - sth * y + tx, sth * x + cth * y + ty
+            yaw = math.atan2(math.sin(yaw + th), math.cos(yaw + th))
+            rmse = math.sqrt(sq / n_pairs)
+            if math.hypot(tx, ty) < cfg.convergence_m and abs(th) < cfg.convergence_rad:
+                converged = True
+                break
+        return ICPResult(np.array([x, y, yaw]), True, n_pairs, n_pairs / len(px), rmse, it, converged)
