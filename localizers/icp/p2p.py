@@ -131,6 +131,15 @@ class PointToPointICP:
         d[(idx < 0) | (d > self.cfg.max_correspondence_m)] = np.inf
         return d, np.maximum(idx, 0)
 
+    def _trimmed(self, d: NDArray[np.float64], ok: NDArray[np.int64]) -> NDArray[np.int64]:
+        """The pairs ``ok`` (indices into ``d``) cut to the nearest ``trim_ratio`` share, at least
+        ``min_pairs`` (in ``argpartition``'s order), or all of them."""
+        cfg = self.cfg
+        if cfg.trim_ratio < 1.0 and len(ok) > cfg.min_pairs:
+            keep = max(cfg.min_pairs, int(math.ceil(cfg.trim_ratio * len(ok))))
+            return ok[np.argpartition(d[ok], keep - 1)[:keep]]
+        return ok
+
     def align(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]) -> ICPResult:
         cfg = self.cfg
         p = np.asarray(points_base, float)
@@ -149,10 +158,7 @@ class PointToPointICP:
             pw[:, 0] = c * px - s * py + x
             pw[:, 1] = s * px + c * py + y
             d, idx = self._nn(pw)
-            ok = np.flatnonzero(d < np.inf)
-            if cfg.trim_ratio < 1.0 and len(ok) > cfg.min_pairs:
-                keep = max(cfg.min_pairs, int(math.ceil(cfg.trim_ratio * len(ok))))
-                ok = ok[np.argpartition(d[ok], keep - 1)[:keep]]
+            ok = self._trimmed(d, np.flatnonzero(d < np.inf))
             n_pairs = len(ok)
             if n_pairs < cfg.min_pairs:
                 return ICPResult(np.array([x, y, yaw]), False, n_pairs, n_pairs / len(p), rmse, it, False)
@@ -191,9 +197,7 @@ class PointToPointICP:
             c, s = math.cos(yaw), math.sin(yaw)
             d, idx, ok = place_and_match(px, py, x, y, c, s, lo_x, lo_y, b.cell, b.nx, b.ny, b.start, b.px, b.py,
                                          b.index, corr, pw)
-            if cfg.trim_ratio < 1.0 and len(ok) > cfg.min_pairs:
-                keep = max(cfg.min_pairs, int(math.ceil(cfg.trim_ratio * len(ok))))
-                ok = ok[np.argpartition(d[ok], keep - 1)[:keep]]
+            ok = self._trimmed(d, ok)
             n_pairs = len(ok)
             if n_pairs < cfg.min_pairs:
                 return ICPResult(np.array([x, y, yaw]), False, n_pairs, n_pairs / len(px), rmse, it, False)
