@@ -121,6 +121,29 @@ def test_compiled_point_to_point_align_is_the_numpy_align_to_the_last_bit(rng):
     assert fast.align(seq.lidar[0][:3], seq.pose_gt[0]).ok is False  # too few points: the same early exit
 
 
+def test_engines_score_with_the_bucket_search_as_with_the_kd_tree():
+    """KISS-ICP's and open3d's results are scored (pairs, fitness, RMSE) against the map through
+    the bucket search: the same scores as through scipy's k-d tree, on real Intel scans."""
+    from localizers.icp.base import score
+    from localizers.icp.buckets import BucketIndex, exact_index
+    from localizers.icp.kiss import KissICPMatcher
+    from scipy.spatial import cKDTree
+
+    seq, mp = _intel_map_and_scans()
+    assert isinstance(KissICPMatcher(ICPConfig(engine="kiss"), mp).tree, BucketIndex)
+    assert isinstance(exact_index(mp, "numpy", 0.5), cKDTree)
+    fast, ref = exact_index(mp, "compiled", 0.5), cKDTree(mp)
+    rng = np.random.default_rng(3)
+    for i in rng.integers(0, seq.n_frames, 200):
+        T = seq.pose_gt[i] + rng.normal(0, [0.2, 0.2, 0.05])
+        assert score(seq.lidar[i], T, fast, 0.5) == score(seq.lidar[i], T, ref, 0.5)
+    q = np.concatenate([mp[:50] + 0.1, mp[:50] + mp.max(0) - mp.min(0) + 10.0])  # near the map, and far outside
+    d1, i1 = fast.query(q, distance_upper_bound=0.5)
+    d0, i0 = ref.query(q, distance_upper_bound=0.5)
+    assert np.isfinite(d0).any() and np.isinf(d0).any()
+    assert np.array_equal(d1, d0) and np.array_equal(i1, i0)  # "none" is the index past the map, as the tree says
+
+
 def test_bucket_search_on_a_lattice_map_ties_only_between_equally_near_points():
     """Queries at the corners of a lattice map's cells are equally near four map points: the
     distance is the k-d tree's, the index one of the nearest (the lowest), the rest the same."""

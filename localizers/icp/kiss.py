@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial import cKDTree
 
 from localizers.icp.base import ICPConfig, ICPResult, _mat_to_se2, _se2_to_mat, score
+from localizers.icp.buckets import exact_index
 
 
 class KissICPMatcher:
@@ -24,7 +24,7 @@ class KissICPMatcher:
         self.voxel_map.add_points(np.column_stack([m, np.zeros(len(m))]))
         self.reg = Registration(max_num_iterations=max(cfg.max_iterations, 1), convergence_criterion=1e-4,
                                 max_num_threads=1)
-        self.tree = cKDTree(m)
+        self.tree = exact_index(m, cfg.nn_kernel, cfg.max_correspondence_m)  # scores the result
 
     def align(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]) -> ICPResult:
         cfg = self.cfg

@@ -5,7 +5,7 @@ as its numpy / scipy reference (tested equal), without their temporaries and per
   element with the numpy lookup's operations;
 - :func:`bucket_nearest`: the exact nearest map point within the correspondence distance, the
   k-d tree's answer (``cKDTree.query`` with ``distance_upper_bound``), from a bucket raster
-  (:class:`localizers.icp.p2p.BucketIndex`): the same distance to the last bit, and the same index
+  (:class:`localizers.icp.buckets.BucketIndex`): the same distance to the last bit, and the same index
   except where two map points are exactly equally near (then either is the nearest).
 """
 

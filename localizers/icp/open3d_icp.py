@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial import cKDTree
 
 from localizers.icp.base import ICPConfig, ICPResult, _mat_to_se2, _se2_to_mat, score
+from localizers.icp.buckets import exact_index
 
 
 class Open3DMatcher:
@@ -20,7 +20,7 @@ class Open3DMatcher:
         self.cfg = cfg
         m = np.asarray(map_points_world, float)
         self.target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.column_stack([m, np.zeros(len(m))])))
-        self.tree = cKDTree(m)
+        self.tree = exact_index(m, cfg.nn_kernel, cfg.max_correspondence_m)  # scores the result
 
     def align(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]) -> ICPResult:
         o3d, cfg = self.o3d, self.cfg

@@ -10,6 +10,7 @@ from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
 from localizers.icp.base import ICPConfig, ICPResult
+from localizers.icp.buckets import BucketIndex
 
 
 class NearestField:
@@ -47,34 +48,6 @@ class NearestField:
         out = np.full(len(q), -1, np.int64)
         out[inside] = self.nearest[r[inside], c[inside]]
         return out
-
-
-class BucketIndex:
-    """The map's points bucketed in square cells of ``cell`` m (at least the correspondence
-    distance), sorted by bucket, for :func:`localizers.icp.nn_kernel.bucket_nearest`: the exact
-    nearest neighbour within the distance searches the query's bucket and its eight neighbours."""
-
-    def __init__(self, points: NDArray[np.float64], cell: float) -> None:
-        self.cell = float(cell)
-        self.lo = points.min(0) - cell
-        self.nx, self.ny = (int(v) for v in np.floor((points.max(0) + cell - self.lo) / cell) + 1)
-        ij = np.floor((points - self.lo) / cell).astype(np.int64)
-        bucket = ij[:, 1] * self.nx + ij[:, 0]
-        order = np.argsort(bucket, kind="stable")
-        self.index = order.astype(np.int64)
-        self.start = np.zeros(self.nx * self.ny + 1, np.int64)
-        np.cumsum(np.bincount(bucket, minlength=self.nx * self.ny), out=self.start[1:])
-        self.px = np.ascontiguousarray(points[order, 0])
-        self.py = np.ascontiguousarray(points[order, 1])
-
-    def nearest(self, x: NDArray[np.float64], y: NDArray[np.float64], max_correspondence_m: float
-                ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-        """``(d, idx)`` of the queries ``(x, y)`` (flat, contiguous): as ``cKDTree.query`` with
-        ``distance_upper_bound`` (inf and index 0 where no point is that near)."""
-        from localizers.icp.nn_kernel import bucket_nearest
-
-        return bucket_nearest(x, y, float(self.lo[0]), float(self.lo[1]), self.cell, self.nx, self.ny, self.start,
-                              self.px, self.py, self.index, float(max_correspondence_m))
 
 
 class PointToPointICP:
