@@ -207,13 +207,14 @@ LAYERS = {
     "ragnnarok": set(),  # the package's own __init__ (its version)
     "ragnnarok.config": set(), "ragnnarok.geometry": set(), "ragnnarok.codehash": set(), "ragnnarok.stats": set(),
     "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(), "ragnnarok.hardware": set(),
-    "ragnnarok.selection": set(),
+    "ragnnarok.selection": {"ragnnarok.numba_cache"}, "ragnnarok.numba_cache": set(),
     "ragnnarok.data": {"ragnnarok.config", "ragnnarok.geometry", "ragnnarok.plugins"},
     "ragnnarok.metrics": {"ragnnarok.plugins", "ragnnarok.ego_velocity"},  # the registry and label-free metrics
     "ragnnarok.odometry": {"ragnnarok.data", "ragnnarok.geometry"},
     "ragnnarok.sim": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.codehash"},
     "ragnnarok.adc": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
-    "ragnnarok.pipeline": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.selection"},
+    "ragnnarok.pipeline": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.selection",
+                           "ragnnarok.numba_cache"},
     "ragnnarok.models": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
                          "ragnnarok.pipeline", "ragnnarok.adc", "ragnnarok.codehash", "ragnnarok.hardware"},
     "ragnnarok.frontends": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
@@ -223,7 +224,7 @@ LAYERS = {
                        "ragnnarok.stats"},
     "ragnnarok.plot": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
     "localizers": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.stats",
-                   "ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.selection"},
+                   "ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.selection", "ragnnarok.numba_cache"},
     "bench": {"ragnnarok", "localizers"},
 }
 
