@@ -6,10 +6,10 @@ description: 'The paper''s tables on the simulator''s `paper` preset (seed 0). S
   paper''s protocol), kidnapped restarts from seeded wrong poses (3 per trial, 5 initial-error
   levels x 4 directions, 29 s each) and perturbed starts (KISS-ICP, 2 levels x 4 directions).'
 seed: 0
-data_root: /tmp/paper/work/data
-cache_dir: /work/main/work/cache
-maps_dir: /tmp/paper/work/maps
-results_dir: /tmp/paper/results
+data_root: work/data
+cache_dir: work/cache
+maps_dir: work/maps
+results_dir: work/results
 datasets:
 - name: paper
   kind: preset
@@ -207,7 +207,7 @@ latency:
   radarhd_runs: 5
 figures: true
 map_tolerance_m: 0.2
-base_dir: /tmp/paper
+base_dir: .
 expanded:
   frontends:
   - label: naive
@@ -239,6 +239,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok_velocity
   - label: ragnnarok_grid
@@ -263,6 +264,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok_grid
   - label: ragnnarok
@@ -287,6 +289,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok
   - label: ragnnarok[authors_final]
@@ -311,6 +314,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: true
     family: ragnnarok[authors_final]
   - label: ragnnarok[authors_paper_era]
@@ -335,12 +339,14 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: true
     family: ragnnarok[authors_paper_era]
   - label: radcloud
     name: radcloud
     params:
       checkpoint: null
+      engine: onnx
       threshold: 0.5
       radar: front
       seed: 0
@@ -351,6 +357,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
+      engine: onnx
       infer_every: 20
       threshold: 2
       radar: front
@@ -389,6 +396,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -431,6 +439,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -493,6 +502,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: grid
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -548,6 +558,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -645,6 +656,7 @@ expanded:
           kiss_voxel_m: 0.1
           nn: kdtree
           nn_grid_m: 0.025
+          nn_kernel: compiled
         submap_keyframes: 10
         sigma:
         - 0.03
@@ -687,6 +699,7 @@ expanded:
           kiss_voxel_m: 0.1
           nn: kdtree
           nn_grid_m: 0.025
+          nn_kernel: compiled
         yaw_seeds: 1
         min_fitness: 0.6
         max_rmse_m: 0.05
