@@ -50,6 +50,17 @@ class NearestField:
         return out
 
 
+def _kabsch_step(x: float, y: float, yaw: float, th: float, csx: float, csy: float, cdx: float, cdy: float
+                 ) -> tuple[float, float, float, float, float]:
+    """``T <- dT * T`` for one Kabsch step (``dT`` acts in the world frame): the rotation ``th`` (rad)
+    and the translation that carries the scan pairs' centroid ``(csx, csy)`` onto the map pairs'
+    ``(cdx, cdy)``. Returns the new ``(x, y, yaw)`` and that translation ``(tx, ty)`` (m)."""
+    cth, sth = math.cos(th), math.sin(th)
+    tx = cdx - (cth * csx - sth * csy)
+    ty = cdy - (sth * csx + cth * csy)
+    return cth * x - sth * y + tx, sth * x + cth * y + ty, math.atan2(math.sin(yaw + th), math.cos(yaw + th)), tx, ty
+
+
 class PointToPointICP:
     """Point-to-point ICP (trimmed, closed-form 2D Kabsch) of a scan against a fixed map.
 
@@ -81,9 +92,6 @@ class PointToPointICP:
         if self.tree is not None:
             d, idx = self.tree.query(pw, distance_upper_bound=self.cfg.max_correspondence_m)
             return d, np.where(np.isfinite(d), idx, 0)
-        if self.buckets is not None:
-            return self.buckets.nearest(np.ascontiguousarray(pw[:, 0]), np.ascontiguousarray(pw[:, 1]),
-                                        self.cfg.max_correspondence_m)
         return self._nn_xy(np.ascontiguousarray(pw[:, 0]), np.ascontiguousarray(pw[:, 1]))
 
     def _nn_xy(self, x: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
@@ -139,12 +147,7 @@ class PointToPointICP:
             cs, cd = src.sum(0) / n_pairs, dst.sum(0) / n_pairs
             a, b = src - cs, dst - cd
             th = math.atan2(float((a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]).sum()), float((a * b).sum()))
-            cth, sth = math.cos(th), math.sin(th)
-            tx = cd[0] - (cth * cs[0] - sth * cs[1])
-            ty = cd[1] - (sth * cs[0] + cth * cs[1])
-            # T <- dT * T (dT acts in the world frame)
-            x, y = cth * x - sth * y + tx, sth * x + cth * y + ty
-            yaw = math.atan2(math.sin(yaw + th), math.cos(yaw + th))
+            x, y, yaw, tx, ty = _kabsch_step(x, y, yaw, th, cs[0], cs[1], cd[0], cd[1])
             dk = d[ok]
             rmse = math.sqrt(float((dk * dk).sum()) / n_pairs)
             if math.hypot(tx, ty) < cfg.convergence_m and abs(th) < cfg.convergence_rad:
@@ -176,11 +179,7 @@ class PointToPointICP:
                 return ICPResult(np.array([x, y, yaw]), False, n_pairs, n_pairs / len(px), rmse, it, False)
             csx, csy, cdx, cdy, cross, dot, sq = kabsch_sums(pw, self.map, idx, ok, d)
             th = math.atan2(cross, dot)
-            cth, sth = math.cos(th), math.sin(th)
-            tx = cdx - (cth * csx - sth * csy)
-            ty = cdy - (sth * csx + cth * csy)
-            x, y = cth * x - sth * y + tx, sth * x + cth * y + ty
-            yaw = math.atan2(math.sin(yaw + th), math.cos(yaw + th))
+            x, y, yaw, tx, ty = _kabsch_step(x, y, yaw, th, csx, csy, cdx, cdy)
             rmse = math.sqrt(sq / n_pairs)
             if math.hypot(tx, ty) < cfg.convergence_m and abs(th) < cfg.convergence_rad:
                 converged = True
