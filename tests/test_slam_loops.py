@@ -187,3 +187,85 @@ def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
     single = kept(SLAMConfig(scan={"start_yaw_offsets_rad": ()}))
     assert single > 0.1, f"one start keeps only {single:.1%} of the start error: no test"
     assert kept(SLAMConfig()) < 0.05
+
+
+def test_warm_started_nearest_search_is_the_brute_force_answer(intel, rng):
+    """p2l_kernel._nearest, from any start point (the last iteration's nearest, which lets it skip
+    buckets; a random point; none), returns the brute-force answer: the nearest map point within
+    the correspondence distance, ties to the lower index, and its squared distance to the bit. On a
+    real map with points doubled (exact ties), queries near the map, far from it and on bucket edges."""
+    from localizers.icp import p2l_kernel as K
+
+    m = np.concatenate([transform_points(intel.pose_gt[j], np.asarray(intel.lidar[j], float)) for j in range(200, 205)])
+    m = np.concatenate([m, m[::7]])  # duplicates: exact ties
+    cell = 0.5
+    ox, oy, nx, ny, starts, items = K.build_grid(m, cell)
+    q = np.concatenate([m[rng.integers(0, len(m), 3000)] + rng.normal(0, 0.05, (3000, 2)),
+                        m[rng.integers(0, len(m), 1000)] + rng.normal(0, 0.4, (1000, 2)),
+                        np.column_stack([ox + cell * rng.integers(0, nx, 500), oy + cell * rng.integers(0, ny, 500)])])
+    found = 0
+    for qx, qy in q:
+        d2 = (m[:, 0] - qx) ** 2 + (m[:, 1] - qy) ** 2
+        j = int(np.argmin(d2))  # the first of equal minima: the lower index
+        want = (j, d2[j]) if d2[j] < cell * cell else (-1, cell * cell)
+        found += want[0] >= 0
+        for j0 in (want[0], int(rng.integers(0, len(m))), -1):
+            assert K._nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, cell * cell, j0) == want
+    assert 0.5 * len(q) < found < len(q)  # queries with and without a map point in reach
+
+
+def test_slam_reading_only_the_submaps_poses_between_loop_searches_changes_nothing(intel):
+    """Between loop searches the graph reads iSAM2's estimate of the next submap's keyframes only
+    (PoseGraph.update(full=False)); every pose is the same, to the last bit, as reading all of them
+    at every keyframe (a prefix of the Intel log with its loop search, bias state and revisits)."""
+    from localizers.backends.slam import PoseGraphSLAM
+    from localizers.backends.slam import graph as G
+    from ragnnarok.odometry import drifted_odometry
+
+    seq = intel.frames(0, 1200)
+    odo = drifted_odometry(seq.odom_pose, np.random.default_rng(1), 0.02, 0.01)
+    cfg = SLAMConfig(loops={"min_gap": 20})
+    fast = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
+    update = G.PoseGraph.update
+    try:
+        G.PoseGraph.update = lambda self, k, full=True: update(self, k, True)
+        ref = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
+    finally:
+        G.PoseGraph.update = update
+    assert fast.metrics["loop_closures"] > 0
+    assert np.array_equal(fast.poses, ref.poses)
+
+
+def test_gnc_switches_off_a_wrong_scan_factor_only_where_scan_factors_are_unknowns(intel):
+    """``optimiser.gnc_unknowns: loops_and_scans``: a scan match made 1 m wrong (as a failed match in
+    a corridor would be) is switched off by the final GNC, so it does the map's shape less than half
+    the damage it does with the scan factors known inliers (``loops``), where it stays in at full
+    weight (the damage: the aligned ATE with the wrong match minus without it, each mode on its own)."""
+    import dataclasses
+
+    from localizers.backends.slam import PoseGraphSLAM
+    from localizers.core.metrics import aligned_ate
+
+    class OneWrongMatch(PoseGraphSLAM):
+        calls, wrong_at = 0, 150
+
+        def match_scan(self, *a, **kw):
+            r = super().match_scan(*a, **kw)
+            type(self).calls += 1
+            if r is not None and type(self).calls == self.wrong_at:
+                r = dataclasses.replace(r, T_world_base=r.T_world_base + np.array([1.0, 0.0, 0.0]))
+            return r
+
+    seq = intel.frames(0, 900)
+    ate, rejected = {}, {}
+    for mode in ("loops", "loops_and_scans"):
+        for wrong in (True, False):
+            OneWrongMatch.calls, OneWrongMatch.wrong_at = 0, 150 if wrong else -1
+            res = OneWrongMatch(SLAMConfig(optimiser={"gnc_unknowns": mode}, revisits={"enabled": False})).run_clouds(
+                seq, seq.lidar, seq.pose_gt[0])
+            ate[mode, wrong] = float(aligned_ate(res.poses, seq.pose_gt).mean())
+            rejected[mode, wrong] = res.diagnostics.get("scan_factors_rejected_by_gnc")
+    assert rejected["loops", True] is None and rejected["loops_and_scans", True] >= 1
+    damage = {mode: ate[mode, True] - ate[mode, False] for mode in ("loops", "loops_and_scans")}
+    assert damage["loops"] > 0.005  # the wrong match matters where it cannot be switched off
+    assert damage["loops_and_scans"] < 0.5 * damage["loops"]

@@ -17,7 +17,7 @@ keep the best 85 % of pairs, at least 7 pairs, 5 iterations.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal, Protocol
 
 import numpy as np
@@ -67,6 +67,10 @@ class ICPResult:
     # T_world_base, as GTSAM's Pose2 local coordinates), from the final Gauss-Newton system where
     # the engine has one (point-to-line): large along directions the scan does not constrain
     covariance: NDArray[np.float64] | None = None
+    # the final Gauss-Newton system (normal matrix A, centre of rotation) where the engine has one
+    # and was asked for no covariance: the engine's ``covariance(result)`` gives it when needed
+    normal_equations: tuple[NDArray[np.float64], NDArray[np.float64]] | None = field(default=None, repr=False,
+                                                                                     compare=False)
 
 
 class ScanMatcher(Protocol):

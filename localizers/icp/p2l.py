@@ -80,19 +80,28 @@ class PointToLineICP:
         self.map = np.asarray(map_points_world, float)
         if len(self.map) == 0:
             raise ValueError("ICP needs a non-empty map")
-        self.tree = cKDTree(self.map)
+        self._tree: cKDTree | None = None  # built on first use (the numpy loop, ``overlap``)
         self._lines: tuple[NDArray[np.float64], NDArray[np.bool_]] | None = None  # computed on first use
         self._grids: dict[float, tuple] = {}  # the compiled loop's bucket grids, by cell size (m)
         self.compiled = True  # False: always the numpy loop (what the simulator's reference maps were built with)
-        self.with_covariance = True  # False: results carry no covariance (not computed; a caller that does not use it)
+        # False: results carry no covariance (not computed; a caller that does not use it, or that asks
+        # ``covariance(result)`` for the one it keeps)
+        self.with_covariance = True
 
     def with_config(self, cfg: ICPConfig) -> "PointToLineICP":
         """The same map (its k-d tree and line normals, computed once) under other ICP settings."""
         other = object.__new__(PointToLineICP)
-        other.cfg, other.map, other.tree = cfg, self.map, self.tree
+        other.cfg, other.map, other._tree = cfg, self.map, self._tree
         other._lines = self._fit_lines()
         other._grids, other.compiled, other.with_covariance = self._grids, self.compiled, self.with_covariance
         return other
+
+    @property
+    def tree(self) -> cKDTree:
+        """A k-d tree of the map, built once when first asked for (the compiled loop has its own buckets)."""
+        if self._tree is None:
+            self._tree = cKDTree(self.map)
+        return self._tree
 
     def _fit_lines(self) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
         """The map's line normals and line test, computed once: compiled where the kernel is in use
@@ -146,9 +155,23 @@ class PointToLineICP:
         T = np.array([x, y, yaw])
         if not ok:
             return ICPResult(T, False, int(n_pairs), n_pairs / len(p), float(rmse), int(it), False)
-        return ICPResult(T, True, int(n_pairs), n_pairs / len(p), float(rmse), int(it), bool(converged),
-                         _body_covariance(A, np.array([cx, cy]), T, max(float(rmse), 0.01))
-                         if self.with_covariance else None)
+        return self._result(T, int(n_pairs), n_pairs / len(p), float(rmse), int(it), bool(converged), A,
+                            np.array([cx, cy]))
+
+    def _result(self, T, n_pairs, fitness, rmse, it, converged, A, centre) -> ICPResult:
+        """A usable result, with its covariance (``with_covariance``) or the system it comes from."""
+        if self.with_covariance:
+            return ICPResult(T, True, n_pairs, fitness, rmse, it, converged,
+                             _body_covariance(A, centre, T, max(rmse, 0.01)))
+        return ICPResult(T, True, n_pairs, fitness, rmse, it, converged, None, (A, centre))
+
+    def covariance(self, r: ICPResult) -> NDArray[np.float64] | None:
+        """``r``'s covariance (as ``with_covariance`` gives it), from its normal equations: for a result
+        of this matcher made without one (None where it has neither)."""
+        if r.covariance is not None or r.normal_equations is None:
+            return r.covariance
+        A, centre = r.normal_equations
+        return _body_covariance(A, centre, r.T_world_base, max(float(r.rmse), 0.01))
 
     def _start(self, points_base: NDArray[np.floating], T_init: NDArray[np.floating]
                ) -> tuple[NDArray[np.float64], float, float, float, ICPResult | None]:
@@ -230,7 +253,4 @@ class PointToLineICP:
             if math.hypot(dx, dy) < cfg.convergence_m and abs(dth) < cfg.convergence_rad:
                 converged = True
                 break
-        rmse = rmse_of(last)
-        return ICPResult(np.array([x, y, yaw]), True, n_pairs, n_pairs / len(p), rmse, it, converged,
-                         _body_covariance(A, ctr, np.array([x, y, yaw]), max(rmse, 0.01))
-                         if self.with_covariance else None)
+        return self._result(np.array([x, y, yaw]), n_pairs, n_pairs / len(p), rmse_of(last), it, converged, A, ctr)

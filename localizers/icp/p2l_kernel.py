@@ -55,14 +55,29 @@ def build_grid(m, cell):
 
 
 @njit(cache=True)
-def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max):
+def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
     """Index and squared distance of the map point nearest ``(qx, qy)`` within ``sqrt(d2max)``
-    (-1 where none; a tie goes to the lower index)."""
+    (-1 where none; a tie goes to the lower index). ``j0``: a map point to start from (the query's
+    nearest at the last iteration, or -1): only buckets that can hold a point as near are searched,
+    and the answer is the same as from none."""
     gx = int(math.floor((qx - ox) / cell))
     gy = int(math.floor((qy - oy) / cell))
     best, bj = d2max, -1
+    if j0 >= 0:
+        dx = m[j0, 0] - qx
+        dy = m[j0, 1] - qy
+        d2 = dx * dx + dy * dy
+        if d2 < best:
+            best, bj = d2, j0
     for ix in range(max(gx - 1, 0), min(gx + 2, nx)):
         for iy in range(max(gy - 1, 0), min(gy + 2, ny)):
+            # the bucket's nearest edge: skipped where even that is farther than the best so far
+            # (a margin far above the rounding of the bucketing, so no point as near is skipped)
+            x0, y0 = ox + ix * cell, oy + iy * cell
+            ex = max(x0 - qx, 0.0, qx - (x0 + cell))
+            ey = max(y0 - qy, 0.0, qy - (y0 + cell))
+            if ex * ex + ey * ey > best + 1e-9:
+                continue
             c = ix * ny + iy
             for t in range(starts[c], starts[c + 1]):
                 j = items[t]
@@ -122,6 +137,7 @@ def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, item
     d2max = max_corr * max_corr
     idx = np.empty(n, np.int64)
     nnj = np.empty(n, np.int64)
+    last_j = np.full(n, -1, np.int64)  # each scan point's nearest map point at the last iteration
     dist = np.empty(n)
     wx = np.empty(n)
     wy = np.empty(n)
@@ -136,7 +152,8 @@ def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, item
             qx = c * px[i] - s * py[i] + x
             qy = s * px[i] + c * py[i] + y
             wx[i], wy[i] = qx, qy
-            bj, best = _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max)
+            bj, best = _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, last_j[i])
+            last_j[i] = bj
             if bj >= 0 and best < d2max:
                 idx[cnt], nnj[cnt], dist[cnt] = i, bj, math.sqrt(best)
                 cnt += 1

@@ -89,7 +89,7 @@ class PoseGraphSLAM:
                 if r is not None:
                     prev_motion, n_scan = r.T_world_base, n_scan + 1
                     cov = r.covariance if (cfg.scan.covariance == "icp" and r.covariance is not None) else None
-                    g.between(k - 1, k, r.T_world_base, cfg.scan.sigma, cfg.optimiser.robust, cov)
+                    g.scan(k, r.T_world_base, cov)
                 g.keyframe(k, compose(g.est[-1], r.T_world_base if r is not None else d_odo))
             with clock("loop_search_s"):
                 if k % cfg.loops.every == 0 and k > cfg.loops.min_gap:
@@ -97,8 +97,8 @@ class PoseGraphSLAM:
                         g.loop(cl.c, cl.k, cl.T_c_k)
                         closures.append((int(kf[cl.c]), int(kf[cl.k]), *cl.T_c_k, cl.fitness, cl.rmse,
                                          cl.start_offset_rad))
-            with clock("optimisation_s"):
-                g.update(k)
+            with clock("optimisation_s"):  # all poses only where the next keyframe searches for loops
+                g.update(k, full=(k + 1) % cfg.loops.every == 0 and k + 1 > cfg.loops.min_gap)
         with clock("optimisation_s"):
             stage = final_stage(g, g.solve(), scans)
         clock["optimisation_s"] -= stage.revisit_s
@@ -119,6 +119,8 @@ class PoseGraphSLAM:
                              np.zeros(seq.n_frames, bool), metrics,
                              {"mode": cfg.optimiser.mode, "robust": cfg.optimiser.robust, "closures": closures,
                               "keyframe_frames": kf.tolist(),
+                              **({"scan_factors_rejected_by_gnc": stage.scans_rejected}
+                                 if cfg.optimiser.gnc_unknowns == "loops_and_scans" else {}),
                               **({"odometry_bias": stage.kf_bias.tolist()} if cfg.odometry.bias else {})})
 
 

@@ -117,11 +117,14 @@ class OptimiserConfig(StrictConfig):
     """``isam2``: an iSAM2 estimate at every keyframe (the loop search uses it); ``batch``: the
     chained estimate, Levenberg-Marquardt once at the end. ``robust``: the kernel of the scan and
     loop factors. ``final_gnc``: graduated non-convexity (truncated least squares) over the pose
-    graph afterwards, odometry and scan factors known inliers: it switches false closures off."""
+    graph afterwards, odometry factors known inliers: it switches false closures off.
+    ``gnc_unknowns``: the factors GNC may switch off, the closures (``loops``; the scan factors then
+    known inliers too) or the closures and the scan factors (``loops_and_scans``)."""
 
     mode: Literal["isam2", "batch"] = "isam2"
     robust: Literal["huber", "cauchy", "none"] = "huber"
     final_gnc: bool = True
+    gnc_unknowns: Literal["loops", "loops_and_scans"] = "loops"
 
 
 class SLAMConfig(BackEndConfig):

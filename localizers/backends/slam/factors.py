@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -71,11 +73,12 @@ def match_scan(cfg: ScanFactorConfig, icp_kernel: str, points_submap: NDArray[np
     ``points_submap`` (the previous keyframes' scans in the last keyframe's frame) from ``guess``
     (the odometry's relative pose) and from it turned by each of ``cfg.start_yaw_offsets_rad``,
     keeping the fit of lowest RMSE; below ``cfg.good_fitness`` also from ``prev_motion`` and
-    ``cfg.yaw_seeds_rad``. The :class:`ICPResult`, or None where there are too few points or no fit
-    reaches ``cfg.min_fitness``."""
+    ``cfg.yaw_seeds_rad``. The :class:`ICPResult` (with ``cfg.covariance: icp`` its covariance,
+    computed for the kept fit only), or None where there are too few points or no fit reaches
+    ``cfg.min_fitness``."""
     if len(points_submap) < cfg.icp.min_pairs or len(points_base) < cfg.icp.min_pairs:
         return None
-    matcher = make_matcher(cfg.icp, points_submap, icp_kernel)
+    matcher = make_matcher(cfg.icp, points_submap, icp_kernel, covariance=False)  # only the kept fit's, below
     r = matcher.align(points_base, guess)
     for o in cfg.start_yaw_offsets_rad:
         r2 = matcher.align(points_base, guess + np.array([0.0, 0.0, o]))
@@ -90,4 +93,12 @@ def match_scan(cfg: ScanFactorConfig, icp_kernel: str, points_submap: NDArray[np
             r2 = matcher.align(points_base, sd)
             if r2.ok and (not r.ok or (r2.fitness, -r2.rmse) > (r.fitness, -r.rmse)):
                 r = r2
-    return r if (r.ok and r.fitness >= cfg.min_fitness) else None
+    if not (r.ok and r.fitness >= cfg.min_fitness):
+        return None
+    return with_covariance(matcher, r) if cfg.covariance == "icp" else r
+
+
+def with_covariance(matcher, r):
+    """``r`` with its covariance, where ``matcher`` made it without one (engines that give none: as is)."""
+    cov = getattr(matcher, "covariance", None)
+    return dataclasses.replace(r, covariance=cov(r)) if callable(cov) and r.covariance is None else r

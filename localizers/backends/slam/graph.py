@@ -44,7 +44,8 @@ class PoseGraph:
     one LM solve (``batch``). ``gauss`` holds the pose-to-pose factors without robust kernels, in
     order (the final GNC's graph and the g2o export, which rejects robust models): a factor, or
     ``(i, j, raw increment, sigmas)`` for an odometry factor with the bias, whose measurement is
-    the increment corrected by the estimated bias; ``loop_ids``: the closures' indices in it."""
+    the increment corrected by the estimated bias; ``loop_ids`` and ``scan_ids``: the closures' and
+    the scan factors' indices in it."""
 
     def __init__(self, cfg: SLAMConfig, T_world_start: NDArray[np.floating]) -> None:
         import gtsam
@@ -54,6 +55,7 @@ class PoseGraph:
         self.all_graph = gtsam.NonlinearFactorGraph()  # every factor (batch mode)
         self.gauss: list = []
         self.loop_ids: list[int] = []
+        self.scan_ids: list[int] = []
         prior = gtsam.PriorFactorPose2(0, pose2(T_world_start), gtsam.noiseModel.Diagonal.Sigmas(np.full(3, 1e-4)))
         self._add(prior, prior)
         self.est = [np.asarray(T_world_start, float)]
@@ -111,22 +113,37 @@ class PoseGraph:
         self.est.append(guess)
         self.values.insert(k, pose2(guess))
 
+    def scan(self, k: int, T: NDArray[np.float64], cov: NDArray | None) -> None:
+        """Keyframe ``k``'s scan factor from ``k - 1`` (its match ``T``; ``cov``: its covariance or None)."""
+        self.between(k - 1, k, T, self.cfg.scan.sigma, self.cfg.optimiser.robust, cov)
+        self.scan_ids.append(len(self.gauss) - 1)
+
     def loop(self, c: int, k: int, T_c_k: NDArray[np.float64]) -> None:
         """A loop-closure factor (an unknown of the final GNC)."""
         self.between(c, k, T_c_k, self.cfg.loops.sigma, self.cfg.optimiser.robust)
         self.loop_ids.append(len(self.gauss) - 1)
 
-    def update(self, k: int) -> None:
-        """With iSAM2: add the new factors and take its estimate of keyframes 0..``k``."""
+    def update(self, k: int, full: bool = True) -> None:
+        """With iSAM2: add the new factors and take its estimate of keyframes 0..``k`` (``full``), or
+        only of the last ``scan.submap_keyframes`` of them, the next scan factor's submap (the older
+        entries of ``est`` then stay as of the last full update). iSAM2 computes the same update of
+        every variable either way; only the reading of the untaken ones is skipped."""
         import gtsam
 
         if self.isam is None:
             return
         self._flush()
-        current = self.isam.calculateEstimate()
-        self.est = list(gtsam.utilities.extractPose2(current))  # keys 0..k in order (the biases are not poses)
+        if full:
+            current = self.isam.calculateEstimate()
+            self.est = list(gtsam.utilities.extractPose2(current))  # keys 0..k in order (the biases are not poses)
+            if self.cfg.odometry.bias:
+                self.bias[-1] = np.asarray(current.atVector(bkey(k)), float)
+            return
+        for j in range(max(0, k + 1 - self.cfg.scan.submap_keyframes), k + 1):
+            p = self.isam.calculateEstimatePose2(j)
+            self.est[j] = np.array([p.x(), p.y(), p.theta()])
         if self.cfg.odometry.bias:
-            self.bias[-1] = np.asarray(current.atVector(bkey(k)), float)
+            self.bias[-1] = np.asarray(self.isam.calculateEstimateVector(bkey(k)), float)
 
     def solve(self):
         """The estimate of every keyframe (and bias): iSAM2's, or LM over every factor from the chained one."""
@@ -147,8 +164,9 @@ class PoseGraph:
 @dataclass
 class FinalStage:
     """What :func:`final_stage` returns: the final estimate (``gtsam.Values``, poses only), the pose
-    graph (the g2o export), each keyframe's odometry bias (N, 3; zeros without the bias state), and
-    the counts and time (s) of the revisit pass."""
+    graph (the g2o export), each keyframe's odometry bias (N, 3; zeros without the bias state), the
+    counts and time (s) of the revisit pass, and the scan factors GNC switched off (with
+    ``gnc_unknowns: loops_and_scans``; else 0)."""
 
     result: object
     pose_graph: object
@@ -157,6 +175,7 @@ class FinalStage:
     revisits: int
     revisits_rejected: int
     revisit_s: float
+    scans_rejected: int = 0
 
 
 def final_stage(g: PoseGraph, result, scans: list[NDArray[np.float64]]) -> FinalStage:
@@ -178,20 +197,26 @@ def final_stage(g: PoseGraph, result, scans: list[NDArray[np.float64]]) -> Final
         for j in range(n_kf):
             poses_only.insert(j, result.atPose2(j))
         result = poses_only
+    scans_unknown = cfg.optimiser.gnc_unknowns == "loops_and_scans"
+    unknown = set(g.loop_ids) | (set(g.scan_ids) if scans_unknown else set())
     loops_off: set[int] = set()  # indices in pose_graph of the closures GNC switched off
-    if cfg.optimiser.final_gnc and g.loop_ids:
-        result, w = gnc(pose_graph, result, set(g.loop_ids))
+    scans_off: set[int] = set()  # and of the scan factors (where they are unknowns)
+    if cfg.optimiser.final_gnc and unknown:
+        result, w = gnc(pose_graph, result, unknown)
         loops_off = {i for i in g.loop_ids if w[i] < 0.5}
-    stage = FinalStage(result, pose_graph, kf_bias, len(loops_off), 0, 0, 0.0)
+        scans_off = {i for i in g.scan_ids if w[i] < 0.5} if scans_unknown else set()
+    stage = FinalStage(result, pose_graph, kf_bias, len(loops_off), 0, 0, 0.0, len(scans_off))
     if cfg.revisits.enabled:
-        _revisit_pass(g, stage, scans, loops_off)
+        _revisit_pass(g, stage, scans, loops_off, scans_off)
     return stage
 
 
-def _revisit_pass(g: PoseGraph, stage: FinalStage, scans: list[NDArray[np.float64]], loops_off: set[int]) -> None:
+def _revisit_pass(g: PoseGraph, stage: FinalStage, scans: list[NDArray[np.float64]], loops_off: set[int],
+                  scans_off: set[int]) -> None:
     """On the optimised map, every keyframe against the places it came back to; GNC again without
-    the closures it switched off (decided; their large residuals would only lengthen its schedule),
-    the kept closures and the revisit factors its unknowns. Updates ``stage``."""
+    the closures (and scan factors) it switched off (decided; their large residuals would only
+    lengthen its schedule), the kept closures (and scan factors, where they are unknowns) and the
+    revisit factors its unknowns. Updates ``stage``."""
     import gtsam
 
     cfg, lc, result = g.cfg, g.cfg.loops, stage.result
@@ -208,12 +233,16 @@ def _revisit_pass(g: PoseGraph, stage: FinalStage, scans: list[NDArray[np.float6
         return
     second = gtsam.NonlinearFactorGraph()
     unknown: list[int] = []
+    scan_unknown: list[int] = []
     loops = set(g.loop_ids)
+    scan_factors = set(g.scan_ids) if cfg.optimiser.gnc_unknowns == "loops_and_scans" else set()
     for i in range(stage.pose_graph.size()):
-        if i in loops_off:
+        if i in loops_off or i in scans_off:
             continue
         if i in loops:
             unknown.append(second.size())
+        elif i in scan_factors:
+            scan_unknown.append(second.size())
         second.add(stage.pose_graph.at(i))
     n_loops_kept = len(unknown)
     for m in matches:
@@ -221,6 +250,7 @@ def _revisit_pass(g: PoseGraph, stage: FinalStage, scans: list[NDArray[np.float6
         stage.pose_graph.add(f)  # the g2o export holds them too
         unknown.append(second.size())
         second.add(f)
-    stage.result, w = gnc(second, result, set(unknown))
+    stage.result, w = gnc(second, result, set(unknown) | set(scan_unknown))
     stage.loops_rejected += int(np.sum(w[unknown[:n_loops_kept]] < 0.5))
+    stage.scans_rejected += int(np.sum(w[scan_unknown] < 0.5))
     stage.revisits_rejected = int(np.sum(w[unknown[n_loops_kept:]] < 0.5))

@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from scipy.stats import chi2
 
 from localizers.backends.slam.config import LoopConfig
-from localizers.backends.slam.factors import make_matcher, submap
+from localizers.backends.slam.factors import make_matcher, submap, with_covariance
 from localizers.backends.slam.revisits import Closure, nearest_spread
 from localizers.icp.correlative import CorrelativeGrid
 from ragnnarok.geometry import relative, wrap_angle
@@ -123,7 +123,8 @@ class _Verifier:
 
     def __post_init__(self) -> None:
         self.cfg = self.search.cfg
-        self.matcher = make_matcher(self.cfg.icp, self.sub_pts, self.search.icp_kernel)
+        # no covariance per fit: the aliasing test computes the one of the fit it tests
+        self.matcher = make_matcher(self.cfg.icp, self.sub_pts, self.search.icp_kernel, covariance=False)
         self.probe = None  # the cheaper matcher of the aliasing test, built once per candidate
 
     def starts(self) -> list[NDArray[np.float64]]:
@@ -157,7 +158,7 @@ class _Verifier:
                     share = getattr(self.matcher, "with_config", None)  # same map: reuse its tree and normals
                     self.probe = (share(probe_cfg) if callable(share)
                                   else make_matcher(probe_cfg, self.sub_pts, self.search.icp_kernel))
-                if ambiguous(self.probe, scan, r, cfg):
+                if ambiguous(self.probe, scan, with_covariance(self.matcher, r), cfg):
                     self.search.ambiguous += 1
                     return None
             return Closure(self.c, self.k, r.T_world_base, r.fitness, r.rmse, float(start[2] - self.pred[2]))
