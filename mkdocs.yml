@@ -75,6 +75,7 @@ nav:
       - decisions/0016-slam-defaults.md
       - decisions/0017-compiled-paths-prove-themselves.md
       - decisions/0018-baselines-on-onnx-runtime.md
+      - decisions/0019-slam-scan-factors-gnc-unknowns.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

@@ -6,10 +6,10 @@ description: 'Real laser logs (Radish, corrected poses as reference): GTSAM pose
   front ends and its ablations (motion from Doppler + gyro) and radar-inertial odometry,
   scored with the label-free metrics.'
 seed: 0
-data_root: /work/main/work/data
-cache_dir: /work/main/work/cache
-maps_dir: /work/main/work/maps
-results_dir: /work/main/results
+data_root: work/data
+cache_dir: work/cache
+maps_dir: work/maps
+results_dir: work/results
 datasets:
 - name: intel_s0
   kind: carmen
@@ -1092,7 +1092,7 @@ backends:
   protocol:
     kind: tracking
 - params:
-    folder: /work/main/results/real_peer/none
+    folder: results/real_peer/none
     pattern: '{sequence}.tum'
     format: tum
     name: kiss_slam
@@ -1104,7 +1104,7 @@ backends:
   protocol:
     kind: tracking
 - params:
-    folder: /work/main/results/real_peer/odometry
+    folder: results/real_peer/odometry
     pattern: '{dataset}.tum'
     format: tum
     name: kiss_slam_odom
@@ -1122,7 +1122,7 @@ latency:
   radarhd_runs: 5
 figures: true
 map_tolerance_m: 0.2
-base_dir: /work/main
+base_dir: .
 expanded:
   frontends:
   - label: lidar
@@ -1159,6 +1159,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: radar_doppler_imu
+      kernels: compiled
     optional: false
     family: ragnnarok[radar_doppler_imu]
   - label: ragnnarok_velocity[radar_doppler_imu]
@@ -1183,6 +1184,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: radar_doppler_imu
+      kernels: compiled
     optional: false
     family: ragnnarok_velocity[radar_doppler_imu]
   - label: ragnnarok_grid[radar_doppler_imu]
@@ -1207,6 +1209,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: radar_doppler_imu
+      kernels: compiled
     optional: false
     family: ragnnarok_grid[radar_doppler_imu]
   backends:
@@ -1259,6 +1262,7 @@ expanded:
           kiss_voxel_m: 0.1
           nn: kdtree
           nn_grid_m: 0.025
+          nn_kernel: compiled
         submap_keyframes: 5
         sigma:
         - 0.03
@@ -1301,6 +1305,7 @@ expanded:
           kiss_voxel_m: 0.1
           nn: kdtree
           nn_grid_m: 0.025
+          nn_kernel: compiled
         yaw_seeds: 1
         min_fitness: 0.6
         max_rmse_m: 0.05
@@ -1325,6 +1330,7 @@ expanded:
         mode: isam2
         robust: huber
         final_gnc: true
+        gnc_unknowns: loops_and_scans
       icp_kernel: compiled
       map:
         resolution: 0.1
@@ -1351,6 +1357,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -1447,6 +1454,7 @@ expanded:
           kiss_voxel_m: 0.1
           nn: kdtree
           nn_grid_m: 0.025
+          nn_kernel: compiled
         submap_keyframes: 5
         sigma:
         - 0.03
@@ -1489,6 +1497,7 @@ expanded:
           kiss_voxel_m: 0.1
           nn: kdtree
           nn_grid_m: 0.025
+          nn_kernel: compiled
         yaw_seeds: 1
         min_fitness: 0.6
         max_rmse_m: 0.05
@@ -1513,6 +1522,7 @@ expanded:
         mode: isam2
         robust: huber
         final_gnc: true
+        gnc_unknowns: loops_and_scans
       icp_kernel: compiled
       map:
         resolution: 0.1
@@ -1528,7 +1538,7 @@ expanded:
     protocol:
       kind: tracking
     config:
-      folder: /work/main/results/real_peer/none
+      folder: results/real_peer/none
       pattern: '{sequence}.tum'
       format: tum
       name: kiss_slam
@@ -1540,7 +1550,7 @@ expanded:
     protocol:
       kind: tracking
     config:
-      folder: /work/main/results/real_peer/odometry
+      folder: results/real_peer/odometry
       pattern: '{dataset}.tum'
       format: tum
       name: kiss_slam_odom

@@ -124,7 +124,7 @@ class OptimiserConfig(StrictConfig):
     mode: Literal["isam2", "batch"] = "isam2"
     robust: Literal["huber", "cauchy", "none"] = "huber"
     final_gnc: bool = True
-    gnc_unknowns: Literal["loops", "loops_and_scans"] = "loops"
+    gnc_unknowns: Literal["loops", "loops_and_scans"] = "loops_and_scans"
 
 
 class SLAMConfig(BackEndConfig):
