@@ -191,15 +191,17 @@ def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
 
 def test_warm_started_nearest_search_is_the_brute_force_answer(intel, rng):
     """p2l_kernel._nearest, from any start point (the last iteration's nearest, which lets it skip
-    buckets; a random point; none), returns the brute-force answer: the nearest map point within
-    the correspondence distance, ties to the lower index, and its squared distance to the bit. On a
-    real map with points doubled (exact ties), queries near the map, far from it and on bucket edges."""
+    buckets; a random point; none), and _nearest_from on finer buckets from a start, return the
+    brute-force answer: the nearest map point within the correspondence distance, ties to the lower
+    index, and its squared distance to the bit. On a real map with points doubled (exact ties),
+    queries near the map, far from it and on bucket edges."""
     from localizers.icp import p2l_kernel as K
 
     m = np.concatenate([transform_points(intel.pose_gt[j], np.asarray(intel.lidar[j], float)) for j in range(200, 205)])
     m = np.concatenate([m, m[::7]])  # duplicates: exact ties
     cell = 0.5
     ox, oy, nx, ny, starts, items = K.build_grid(m, cell)
+    fine = K.build_grid(m, cell / 2)
     q = np.concatenate([m[rng.integers(0, len(m), 3000)] + rng.normal(0, 0.05, (3000, 2)),
                         m[rng.integers(0, len(m), 1000)] + rng.normal(0, 0.4, (1000, 2)),
                         np.column_stack([ox + cell * rng.integers(0, nx, 500), oy + cell * rng.integers(0, ny, 500)])])
@@ -211,6 +213,9 @@ def test_warm_started_nearest_search_is_the_brute_force_answer(intel, rng):
         found += want[0] >= 0
         for j0 in (want[0], int(rng.integers(0, len(m))), -1):
             assert K._nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, cell * cell, j0) == want
+            if j0 >= 0:  # from a start on the finer buckets: the answer, or -1 where the start is out of reach
+                got = K._nearest_from(qx, qy, m, *fine[:4], cell / 2, *fine[4:], cell * cell, j0)
+                assert got == (want if d2[j0] < cell * cell else (-1, cell * cell))
     assert 0.5 * len(q) < found < len(q)  # queries with and without a map point in reach
 
 

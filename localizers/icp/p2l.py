@@ -142,14 +142,17 @@ class PointToLineICP:
             return self._align_numpy(p, x, y, yaw)
         cfg = self.cfg
         cell = float(cfg.max_correspondence_m)
-        if cell not in self._grids:
-            self._grids[cell] = _kernel.build_grid(self.map, cell)
+        fine = cell / 2  # the searches from a point's last nearest (fastest of 1/5-1/2 on Intel's maps)
+        for c in (cell, fine):
+            if c not in self._grids:
+                self._grids[c] = _kernel.build_grid(self.map, c)
         ox, oy, nx, ny, starts, items = self._grids[cell]
         try:
             x, y, yaw, ok, n_pairs, it, converged, A, cx, cy, rmse = _kernel.align(
                 np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]), x, y, yaw, self.map, self.normals,
                 self.linear, ox, oy, nx, ny, cell, starts, items, cell, float(cfg.trim_ratio), int(cfg.min_pairs),
-                int(cfg.max_iterations), float(cfg.convergence_m), float(cfg.convergence_rad))
+                int(cfg.max_iterations), float(cfg.convergence_m), float(cfg.convergence_rad),
+                *self._grids[fine][:4], fine, *self._grids[fine][4:])
         except np.linalg.LinAlgError:  # a singular step: the numpy loop reports it as not usable
             return self._align_numpy(p, x, y, yaw)
         T = np.array([x, y, yaw])

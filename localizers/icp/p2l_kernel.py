@@ -90,6 +90,36 @@ def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
 
 
 @njit(cache=True)
+def _nearest_from(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
+    """:func:`_nearest` from the map point ``j0`` (the query's nearest at the last iteration):
+    only the buckets (of ``cell`` m, finer than the correspondence distance) within ``j0``'s
+    distance of the query are searched, which hold every point as near. The same answer as the
+    full search; ``(-1, d2max)`` where ``j0`` is not within ``sqrt(d2max)`` (search in full then)."""
+    dx = m[j0, 0] - qx
+    dy = m[j0, 1] - qy
+    best = dx * dx + dy * dy
+    if not best < d2max:
+        return -1, d2max
+    bj = j0
+    r = math.sqrt(best) + 1e-9  # a margin far above the rounding of the bucketing
+    x0 = max(int(math.floor((qx - r - ox) / cell)), 0)
+    x1 = min(int(math.floor((qx + r - ox) / cell)), nx - 1)
+    y0 = max(int(math.floor((qy - r - oy) / cell)), 0)
+    y1 = min(int(math.floor((qy + r - oy) / cell)), ny - 1)
+    for ix in range(x0, x1 + 1):
+        for iy in range(y0, y1 + 1):
+            c = ix * ny + iy
+            for t in range(starts[c], starts[c + 1]):
+                j = items[t]
+                ex = m[j, 0] - qx
+                ey = m[j, 1] - qy
+                d2 = ex * ex + ey * ey
+                if d2 < best or (d2 == best and j < bj):
+                    best, bj = d2, j
+    return bj, best
+
+
+@njit(cache=True)
 def _normal_equations(sel_i, mj, wx, wy, m, nrm, lin_map, ctrx, ctry):
     """The Gauss-Newton system (upper triangle of ``A``, ``b``) and the squared residuals of the
     pairs ``(sel_i, mj)`` (scan points in the world ``wx, wy``; map points ``m`` with normals
@@ -131,8 +161,10 @@ def _normal_equations(sel_i, mj, wx, wy, m, nrm, lin_map, ctrx, ctry):
 
 @njit(cache=True)
 def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, items,
-          max_corr, trim_ratio, min_pairs, max_iter, conv_m, conv_rad):
-    """One point-to-line alignment of the scan ``(px, py)`` (base frame) from ``(x, y, yaw)``."""
+          max_corr, trim_ratio, min_pairs, max_iter, conv_m, conv_rad, fox, foy, fnx, fny, fcell, fstarts, fitems):
+    """One point-to-line alignment of the scan ``(px, py)`` (base frame) from ``(x, y, yaw)``: the
+    map's buckets of ``cell`` (the correspondence distance) for a point's first search, its finer
+    buckets (``f*``) for the searches from its last nearest (:func:`_nearest_from`)."""
     n = px.shape[0]
     d2max = max_corr * max_corr
     idx = np.empty(n, np.int64)
@@ -152,7 +184,11 @@ def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, item
             qx = c * px[i] - s * py[i] + x
             qy = s * px[i] + c * py[i] + y
             wx[i], wy[i] = qx, qy
-            bj, best = _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, last_j[i])
+            bj, best = -1, d2max
+            if last_j[i] >= 0:
+                bj, best = _nearest_from(qx, qy, m, fox, foy, fnx, fny, fcell, fstarts, fitems, d2max, last_j[i])
+            if bj < 0:
+                bj, best = _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, -1)
             last_j[i] = bj
             if bj >= 0 and best < d2max:
                 idx[cnt], nnj[cnt], dist[cnt] = i, bj, math.sqrt(best)
