@@ -54,6 +54,32 @@ def build_grid(m, cell):
     return ox, oy, nx, ny, starts, items
 
 
+@njit(cache=True, inline="always")
+def _in_bucket(c, qx, qy, m, starts, items, best, bj):
+    """``(best, bj)`` updated by the map points of bucket ``c``: a point replaces the best where it
+    is nearer, or as near with a lower index (``bj`` -1: none yet)."""
+    for t in range(starts[c], starts[c + 1]):
+        j = items[t]
+        dx = m[j, 0] - qx
+        dy = m[j, 1] - qy
+        d2 = dx * dx + dy * dy
+        if d2 < best or (d2 == best and bj >= 0 and j < bj):
+            best, bj = d2, j
+    return best, bj
+
+
+@njit(cache=True, inline="always")
+def _from(qx, qy, m, d2max, j0):
+    """``(best, bj)`` starting at map point ``j0`` where it is within ``sqrt(d2max)``, else ``(d2max, -1)``."""
+    if j0 >= 0:
+        dx = m[j0, 0] - qx
+        dy = m[j0, 1] - qy
+        d2 = dx * dx + dy * dy
+        if d2 < d2max:
+            return d2, j0
+    return d2max, -1
+
+
 @njit(cache=True)
 def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
     """Index and squared distance of the map point nearest ``(qx, qy)`` within ``sqrt(d2max)``
@@ -62,13 +88,7 @@ def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
     and the answer is the same as from none."""
     gx = int(math.floor((qx - ox) / cell))
     gy = int(math.floor((qy - oy) / cell))
-    best, bj = d2max, -1
-    if j0 >= 0:
-        dx = m[j0, 0] - qx
-        dy = m[j0, 1] - qy
-        d2 = dx * dx + dy * dy
-        if d2 < best:
-            best, bj = d2, j0
+    best, bj = _from(qx, qy, m, d2max, j0)
     for ix in range(max(gx - 1, 0), min(gx + 2, nx)):
         for iy in range(max(gy - 1, 0), min(gy + 2, ny)):
             # the bucket's nearest edge: skipped where even that is farther than the best so far
@@ -76,16 +96,8 @@ def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
             x0, y0 = ox + ix * cell, oy + iy * cell
             ex = max(x0 - qx, 0.0, qx - (x0 + cell))
             ey = max(y0 - qy, 0.0, qy - (y0 + cell))
-            if ex * ex + ey * ey > best + 1e-9:
-                continue
-            c = ix * ny + iy
-            for t in range(starts[c], starts[c + 1]):
-                j = items[t]
-                dx = m[j, 0] - qx
-                dy = m[j, 1] - qy
-                d2 = dx * dx + dy * dy
-                if d2 < best or (d2 == best and bj >= 0 and j < bj):
-                    best, bj = d2, j
+            if ex * ex + ey * ey <= best + 1e-9:
+                best, bj = _in_bucket(ix * ny + iy, qx, qy, m, starts, items, best, bj)
     return bj, best
 
 
@@ -95,12 +107,9 @@ def _nearest_from(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
     only the buckets (of ``cell`` m, finer than the correspondence distance) within ``j0``'s
     distance of the query are searched, which hold every point as near. The same answer as the
     full search; ``(-1, d2max)`` where ``j0`` is not within ``sqrt(d2max)`` (search in full then)."""
-    dx = m[j0, 0] - qx
-    dy = m[j0, 1] - qy
-    best = dx * dx + dy * dy
-    if not best < d2max:
+    best, bj = _from(qx, qy, m, d2max, j0)
+    if bj < 0:
         return -1, d2max
-    bj = j0
     r = math.sqrt(best) + 1e-9  # a margin far above the rounding of the bucketing
     x0 = max(int(math.floor((qx - r - ox) / cell)), 0)
     x1 = min(int(math.floor((qx + r - ox) / cell)), nx - 1)
@@ -108,14 +117,7 @@ def _nearest_from(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
     y1 = min(int(math.floor((qy + r - oy) / cell)), ny - 1)
     for ix in range(x0, x1 + 1):
         for iy in range(y0, y1 + 1):
-            c = ix * ny + iy
-            for t in range(starts[c], starts[c + 1]):
-                j = items[t]
-                ex = m[j, 0] - qx
-                ey = m[j, 1] - qy
-                d2 = ex * ex + ey * ey
-                if d2 < best or (d2 == best and j < bj):
-                    best, bj = d2, j
+            best, bj = _in_bucket(ix * ny + iy, qx, qy, m, starts, items, best, bj)
     return bj, best
 
 
