@@ -55,6 +55,8 @@ def main() -> None:
                                 ("p2l", "kdtree", "compiled"), ("kiss", "kdtree", "compiled"),
                                 ("open3d", "kdtree", "compiled")):
             loc = EKFLocalizer(EKFConfig(icp=ICPConfig(engine=eng, nn=nn, nn_kernel=kernel)))
+            # the first 50 frames first: numba compiles (or loads) its kernels outside the timing
+            loc.run_clouds(seq.frames(0, 50), run.clouds.slice(0, 50), m, seq.pose_gt[0])
             t0 = time.perf_counter()
             res = loc.run_clouds(seq, run.clouds, m, seq.pose_gt[0])
             el = time.perf_counter() - t0

@@ -1,7 +1,8 @@
 """Pose-graph SLAM speed on a real laser log, this checkout against another commit, in one run.
 
     .venv/bin/python scripts/bench_slam.py [--against HEAD~1] [--log intel] [--seed 1] [--repeats 3]
-                                           [--set loops.every=3 ...]
+                                           [--set loops.every=3 ...] [--set-this KEY=VALUE ...]
+                                           [--out results/slam_benchmark.md]
 
 Each repeat runs SLAM once per version, alternately (this checkout, the other, this, ...), each in
 a fresh one-thread process, so both versions see the same machine load; the table gives the
@@ -9,7 +10,9 @@ median wall time and time split per version, their ratio, and whether the two ve
 identical. The other version is a temporary ``git worktree`` of ``--against`` (removed afterwards).
 Without ``--against`` only this checkout runs. The log's drifted odometry is the real matrix's
 (``bench/real.yaml``: scale 2 %, 0.01 rad/m, the given seed; ``--drift 0.04,0.02`` for another). ``--set key=value`` overrides a
-``SLAMConfig`` field (the value read as YAML) in every version's run; the table also gives the
+``SLAMConfig`` field (the value read as YAML) in every version's run, ``--set-this`` in this
+checkout's only (a field the other version lacks, e.g. to run both with the same settings); ``--out``
+writes the table with the command and the load average; the table also gives the
 mean ATE against the log's corrected poses (no alignment, as ``ragnnarok bench real``), and after
 an SE(2) alignment (``localizers.core.metrics.aligned_ate``: the map's shape, blind to a rigid offset)
 with the alignment's turn (deg): how far the whole map is turned against the corrected poses, the
@@ -83,25 +86,25 @@ def main() -> None:
     ap.add_argument("--logs-dir", type=Path, default=LOGS, help="folder of the CARMEN logs")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a SLAMConfig field for every version's run, dotted, e.g. loops.every=3 (value read as YAML)")
+    ap.add_argument("--set-this", action="append", default=[], metavar="KEY=VALUE",
+                    help="a SLAMConfig field for this checkout's runs only")
+    ap.add_argument("--out", type=Path, help="write the table here (markdown)")
     ap.add_argument("--drift", default="0.02,0.01", metavar="SCALE,YAW",
                     help="odometry drift: scale error and heading drift in rad/m (default: the real matrix's base)")
     a = ap.parse_args()
-    import yaml
-
     try:
         scale, yaw = (float(v) for v in a.drift.split(","))
     except ValueError:
         sys.exit(f"error: --drift {a.drift!r}: expected SCALE,YAW, e.g. 0.04,0.02")
 
-    overrides = {}
-    for item in a.set:
-        key, eq, value = item.partition("=")
-        if not eq or not key:
-            sys.exit(f"error: --set {item!r}: expected KEY=VALUE")
-        overrides[key] = yaml.safe_load(value)
-    from ragnnarok.config import from_dotted
+    from ragnnarok.config import deep_merge
+    from settings import settings_from_pairs  # this folder's helper
 
-    overrides = from_dotted(overrides)  # nested, as SLAMConfig takes them
+    try:
+        overrides = settings_from_pairs(a.set)  # nested, as SLAMConfig takes them
+        this_only = settings_from_pairs(a.set_this)
+    except ValueError as e:
+        sys.exit(f"error: --set: {e}")
     log = a.logs_dir / f"{a.log}-corrected.log.gz"
     if not log.exists():
         sys.exit(f"error: {log}: no such log")
@@ -114,7 +117,8 @@ def main() -> None:
         poses = {name: Path(tmp) / f"poses-{i}.npy" for i, name in enumerate(trees)}  # each version's last run
         for rep in range(a.repeats):
             for name, tree in trees.items():
-                r = _run(tree, log, a.seed, poses[name], overrides, f"{scale},{yaw}")
+                ov = deep_merge(overrides, this_only) if name == "this checkout" else overrides
+                r = _run(tree, log, a.seed, poses[name], ov, f"{scale},{yaw}")
                 runs[name].append(r)
                 print(f"repeat {rep + 1}/{a.repeats} {name}: {r['wall_s']:.1f} s", file=sys.stderr, flush=True)
         same = None
@@ -122,20 +126,32 @@ def main() -> None:
             P, Q = np.load(poses["this checkout"]), np.load(poses[a.against])
             same = (float(np.hypot(*(P[:, :2] - Q[:, :2]).T).max()),  # position, and heading wrapped
                     float(np.degrees(np.abs(np.angle(np.exp(1j * (P[:, 2] - Q[:, 2]))))).max()))
-    given = "".join(f", {k}={v}" for k, v in overrides.items())
-    print(f"SLAM on {a.log} (seed {a.seed}, drift {scale:g} / {yaw:g} rad/m{given}), median of {a.repeats} alternating runs, one thread each:\n")
-    print("| version | " + " | ".join(SPLIT) + " | loop closures | ATE m | aligned ATE m | alignment turn deg | RRE m |")
-    print("|---" * (len(SPLIT) + 6) + "|")
+    lines: list[str] = []
+
+    def say(text: str = "") -> None:
+        print(text)
+        lines.append(text)
+
+    given = "".join(f", {k}={v}" for k, v in overrides.items()) + "".join(
+        f", this checkout {k}={v}" for k, v in this_only.items())
+    say(f"SLAM on {a.log} (seed {a.seed}, drift {scale:g} / {yaw:g} rad/m{given}), median of {a.repeats} alternating runs, one thread each:\n")
+    say("| version | " + " | ".join(SPLIT) + " | loop closures | ATE m | aligned ATE m | alignment turn deg | RRE m |")
+    say("|---" * (len(SPLIT) + 6) + "|")
     med = {name: {k: statistics.median(r.get(k, 0.0) for r in rs) for k in SPLIT} for name, rs in runs.items()}
     for name, rs in runs.items():
-        print(f"| {name} | " + " | ".join(f"{med[name][k]:.1f}" for k in SPLIT) + f" | {rs[0]['loop_closures']:.0f} | {rs[0]['ate_m']:.3f} |"
+        say(f"| {name} | " + " | ".join(f"{med[name][k]:.1f}" for k in SPLIT) + f" | {rs[0]['loop_closures']:.0f} | {rs[0]['ate_m']:.3f} |"
               f" {rs[0].get('ate_aligned_m', float('nan')):.3f} | {rs[0].get('align_turn_deg', float('nan')):+.3f} |"
               f" {rs[0].get('rre_m', float('nan')):.4f} |")
     if a.against:
         ratio = med[a.against]["wall_s"] / med["this checkout"]["wall_s"]
-        print(f"\nspeed-up of this checkout over {a.against}: {ratio:.2f}x; largest pose difference "
+        say(f"\nspeed-up of this checkout over {a.against}: {ratio:.2f}x; largest pose difference "
               f"{same[0]:.3g} m, {same[1]:.3g} deg")
 
+    if a.out:
+        load = ", ".join(f"{v:.2f}" for v in os.getloadavg())
+        command = "scripts/bench_slam.py " + " ".join(sys.argv[1:])
+        a.out.write_text(f"# Pose-graph SLAM speed\n\nCommand: `.venv/bin/python {command}`; load average {load} "
+                         "(1 / 5 / 15 min) when it finished.\n\n" + "\n".join(lines) + "\n")
 
 if __name__ == "__main__":
     main()

@@ -91,17 +91,12 @@ def main() -> None:
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a SLAMConfig field for the second row, dotted (scan.good_fitness=0.5; value read as YAML)")
     a = ap.parse_args()
-    import yaml
+    from settings import settings_from_pairs  # this folder's helper
 
-    overrides = {}
-    for item in a.set:
-        key, sep, value = item.partition("=")
-        if not sep:
-            sys.exit(f"error: --set {item!r}: expected KEY=VALUE")
-        overrides[key] = yaml.safe_load(value)
-    from ragnnarok.config import from_dotted
-
-    overrides = from_dotted(overrides)
+    try:
+        overrides = settings_from_pairs(a.set)
+    except ValueError as e:
+        sys.exit(f"error: --set: {e}")
     seeds = [int(s) for s in a.seeds.split(",")]
     rows = [("defaults", {})] + ([("--set " + " ".join(a.set), overrides)] if overrides else [])
     print(f"{a.log}: start bias kept (share of a {START_ERROR_RAD} rad start error); loop-free 50 m relations "

@@ -1,12 +1,13 @@
 """A paired trial of two SLAM settings on a real laser log over seeded odometry drifts.
 
     .venv/bin/python scripts/slam_trial.py --set optimiser.gnc_unknowns=loops_and_scans
-        [--log intel] [--seeds 0-8] [--drifts 0.02,0.01 0.04,0.02 0.06,0.03 0.08,0.04]
+        [--base optimiser.gnc_unknowns=loops] [--log intel] [--seeds 0-8]
+        [--drifts 0.02,0.01 0.04,0.02 0.06,0.03 0.08,0.04]
         [--workers 2] [--csv results/slam_trials/NAME.csv] [--out results/slam_trials/NAME.md]
 
 Each seed-drift pair is one draw of the drifted odometry (``ragnnarok.odometry.drifted_odometry``,
-as the real matrix draws it); both settings run SLAM on it (the defaults, and the defaults with
-``--set`` applied). The unit of replication is the draw: every figure is paired over draws, with an
+as the real matrix draws it); both settings run SLAM on it: the base (the defaults with ``--base``
+applied; without it, the defaults of the checkout) and the trial (the defaults with ``--set``). The unit of replication is the draw: every figure is paired over draws, with an
 exact sign test and a bootstrap CI of the mean difference (``ragnnarok.stats.paired_comparison``).
 Measures: the mean ATE against the log's corrected poses (unaligned, as ``ragnnarok bench real``),
 after an SE(2) alignment (the map's shape), and the relative-relations error (1 m relations). All
@@ -62,24 +63,24 @@ def _seeds(text: str) -> list[int]:
     return list(range(int(lo), int(hi or lo) + 1))
 
 
-def report(rows: list[dict], label: str, command: str) -> str:
+def report(rows: list[dict], label: str, command: str, base_label: str = "defaults") -> str:
     """The paired comparison of the two variants in ``rows`` (markdown)."""
     from ragnnarok.stats import paired_comparison
 
     key = lambda r: (r["seed"], r["drift_scale"], r["drift_yaw"])  # noqa: E731
-    base = {key(r): r for r in rows if r["variant"] == "defaults"}
+    base = {key(r): r for r in rows if r["variant"] == base_label}
     trial = {key(r): r for r in rows if r["variant"] == label}
     pairs = sorted(set(base) & set(trial))
     log = rows[0]["log"] if rows else "?"
-    out = [f"# SLAM trial on {log}: `{label}` against the defaults", "", f"Command: `{command}`", "",
+    out = [f"# SLAM trial on {log}: `{label}` against `{base_label}`", "", f"Command: `{command}`", "",
            f"{len(pairs)} seed-drift draws of the odometry, each run with both settings (one thread each).", "",
-           "| measure | defaults (mean) | trial (mean) | verdict |", "|---|---|---|---|"]
+           "| measure | base (mean) | trial (mean) | verdict |", "|---|---|---|---|"]
     for m in MEASURES + ("wall_s",):
         a = np.array([trial[p][m] for p in pairs])
         b = np.array([base[p][m] for p in pairs])
         c = paired_comparison(a, b, unit="draws")
-        out.append(f"| {m} | {b.mean():.4f} | {a.mean():.4f} | {c.verdict('trial', 'defaults')} |")
-    out += ["", "| drift (scale, rad/m) | " + " | ".join(f"{m} defaults / trial" for m in MEASURES) + " |",
+        out.append(f"| {m} | {b.mean():.4f} | {a.mean():.4f} | {c.verdict('trial', 'base')} |")
+    out += ["", "| drift (scale, rad/m) | " + " | ".join(f"{m} base / trial" for m in MEASURES) + " |",
             "|---" * (len(MEASURES) + 1) + "|"]
     for d in sorted({(p[1], p[2]) for p in pairs}):
         ps = [p for p in pairs if (p[1], p[2]) == d]
@@ -95,6 +96,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--set", action="append", required=True, metavar="KEY=VALUE",
                     help="a SLAMConfig field of the trial, dotted (value read as YAML)")
+    ap.add_argument("--base", action="append", default=[], metavar="KEY=VALUE",
+                    help="a SLAMConfig field of the base (default: the checkout's defaults)")
     ap.add_argument("--log", default="intel")
     ap.add_argument("--seeds", default="0-8", help="a range, e.g. 0-8")
     ap.add_argument("--drifts", nargs="+", default=["0.02,0.01", "0.04,0.02", "0.06,0.03", "0.08,0.04"],
@@ -104,17 +107,15 @@ def main() -> None:
     ap.add_argument("--csv", type=Path, help="write every run's figures here (and resume from it)")
     ap.add_argument("--out", type=Path, help="write the report here")
     a = ap.parse_args()
-    import yaml
+    from settings import settings_from_pairs  # this folder's helper
 
-    from ragnnarok.config import from_dotted
-
-    flat = {}
-    for item in a.set:
-        k, eq, v = item.partition("=")
-        if not eq or not k:
-            sys.exit(f"error: --set {item!r}: expected KEY=VALUE")
-        flat[k] = yaml.safe_load(v)
-    label = ", ".join(f"{k}={v}" for k, v in flat.items())
+    try:
+        trial_ov, base_ov = settings_from_pairs(a.set), settings_from_pairs(a.base)
+    except ValueError as e:
+        sys.exit(f"error: --set/--base: {e}")
+    label, base_label = ", ".join(a.set), ", ".join(a.base) or "defaults"
+    if label == base_label:
+        sys.exit("error: the trial and the base are the same settings")
     log = a.logs_dir / f"{a.log}-corrected.log.gz"
     if not log.exists():
         sys.exit(f"error: {log}: no such log")
@@ -127,7 +128,8 @@ def main() -> None:
             r["seed"] = int(r["seed"])
     have = {(r["seed"], r["drift_scale"], r["drift_yaw"], r["variant"]) for r in done}
     jobs = [(str(log), s, sc, yw, name, ov) for s in _seeds(a.seeds) for sc, yw in drifts
-            for name, ov in (("defaults", {}), (label, from_dotted(flat))) if (s, sc, yw, name) not in have]
+            for name, ov in ((base_label, base_ov), (label, trial_ov))
+            if (s, sc, yw, name) not in have]
     rows = list(done)
     with ProcessPoolExecutor(a.workers) as ex:
         for i, r in enumerate(ex.map(_run, jobs), 1):
@@ -142,8 +144,9 @@ def main() -> None:
                     w.writeheader()
                     w.writerows(rows)
                 tmp.replace(a.csv)
-    command = "scripts/slam_trial.py " + " ".join(f"--set {s}" for s in a.set) + f" --log {a.log} --seeds {a.seeds}"
-    text = report(rows, label, command)
+    command = ("scripts/slam_trial.py " + " ".join(f"--set {s}" for s in a.set)
+               + "".join(f" --base {s}" for s in a.base) + f" --log {a.log} --seeds {a.seeds}")
+    text = report(rows, label, command, base_label)
     print(text)
     if a.out:
         a.out.parent.mkdir(parents=True, exist_ok=True)
