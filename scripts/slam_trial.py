@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -34,17 +35,24 @@ LOGS = ROOT.parent / "shared" / "fixtures" / "real_lidar"
 MEASURES = ("ate_m", "ate_aligned_m", "rre_m")
 
 
+@functools.lru_cache(maxsize=1)
+def _read(log: str):
+    """The log, read once per worker process (every job of a trial reads the same one)."""
+    from ragnnarok.data import carmen
+
+    return carmen.read(log)
+
+
 def _run(job: tuple[str, int, float, float, str, dict]) -> dict:
     """One SLAM run: (log file, seed, drift scale, drift yaw rad/m, variant name, overrides)."""
     import time
 
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
     from localizers.core.metrics import aligned_ate, relative_relations_error
-    from ragnnarok.data import carmen
     from ragnnarok.odometry import drifted_odometry
 
     log, seed, scale, yaw, variant, overrides = job
-    seq = carmen.read(log)
+    seq = _read(log)
     odo = drifted_odometry(seq.odom_pose, np.random.default_rng(seed), scale, yaw)
     t = time.perf_counter()
     res = PoseGraphSLAM(SLAMConfig(**overrides)).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)

@@ -190,11 +190,11 @@ def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
 
 
 def test_warm_started_nearest_search_is_the_brute_force_answer(intel, rng):
-    """p2l_kernel._nearest, from any start point (the last iteration's nearest, which lets it skip
-    buckets; a random point; none), and _nearest_from on finer buckets from a start, return the
-    brute-force answer: the nearest map point within the correspondence distance, ties to the lower
-    index, and its squared distance to the bit. On a real map with points doubled (exact ties),
-    queries near the map, far from it and on bucket edges."""
+    """p2l_kernel._nearest (the first search) and _nearest_from on finer buckets from a start point
+    (the last iteration's nearest, a random point, none) return the brute-force answer: the nearest
+    map point within the correspondence distance, ties to the lower index, and its squared distance
+    to the bit. On a real map with points doubled (exact ties), queries near the map, far from it
+    and on bucket edges."""
     from localizers.icp import p2l_kernel as K
 
     m = np.concatenate([transform_points(intel.pose_gt[j], np.asarray(intel.lidar[j], float)) for j in range(200, 205)])
@@ -211,11 +211,11 @@ def test_warm_started_nearest_search_is_the_brute_force_answer(intel, rng):
         j = int(np.argmin(d2))  # the first of equal minima: the lower index
         want = (j, d2[j]) if d2[j] < cell * cell else (-1, cell * cell)
         found += want[0] >= 0
+        assert K._nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, cell * cell) == want
         for j0 in (want[0], int(rng.integers(0, len(m))), -1):
-            assert K._nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, cell * cell, j0) == want
-            if j0 >= 0:  # from a start on the finer buckets: the answer, or -1 where the start is out of reach
-                got = K._nearest_from(qx, qy, m, *fine[:4], cell / 2, *fine[4:], cell * cell, j0)
-                assert got == (want if d2[j0] < cell * cell else (-1, cell * cell))
+            # from a start on the finer buckets: the answer, or -1 where there is no start or it is out of reach
+            got = K._nearest_from(qx, qy, m, *fine[:4], cell / 2, *fine[4:], cell * cell, j0)
+            assert got == (want if j0 >= 0 and d2[j0] < cell * cell else (-1, cell * cell))
     assert 0.5 * len(q) < found < len(q)  # queries with and without a map point in reach
 
 

@@ -163,14 +163,12 @@ class PointToLineICP:
 
     def _result(self, T, n_pairs, fitness, rmse, it, converged, A, centre) -> ICPResult:
         """A usable result, with its covariance (``with_covariance``) or the system it comes from."""
-        if self.with_covariance:
-            return ICPResult(T, True, n_pairs, fitness, rmse, it, converged,
-                             _body_covariance(A, centre, T, max(rmse, 0.01)))
-        return ICPResult(T, True, n_pairs, fitness, rmse, it, converged, None, (A, centre))
+        r = ICPResult(T, True, n_pairs, fitness, rmse, it, converged, None, (A, centre))
+        return ICPResult(T, True, n_pairs, fitness, rmse, it, converged, self.covariance(r)) if self.with_covariance else r
 
     def covariance(self, r: ICPResult) -> NDArray[np.float64] | None:
-        """``r``'s covariance (as ``with_covariance`` gives it), from its normal equations: for a result
-        of this matcher made without one (None where it has neither)."""
+        """``r``'s covariance (the rmse, at least 1 cm, as sigma), from its normal equations: for a
+        result of this matcher made without one (None where it has neither)."""
         if r.covariance is not None or r.normal_equations is None:
             return r.covariance
         A, centre = r.normal_equations

@@ -68,27 +68,13 @@ def _in_bucket(c, qx, qy, m, starts, items, best, bj):
     return best, bj
 
 
-@njit(cache=True, inline="always")
-def _from(qx, qy, m, d2max, j0):
-    """``(best, bj)`` starting at map point ``j0`` where it is within ``sqrt(d2max)``, else ``(d2max, -1)``."""
-    if j0 >= 0:
-        dx = m[j0, 0] - qx
-        dy = m[j0, 1] - qy
-        d2 = dx * dx + dy * dy
-        if d2 < d2max:
-            return d2, j0
-    return d2max, -1
-
-
 @njit(cache=True)
-def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
+def _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max):
     """Index and squared distance of the map point nearest ``(qx, qy)`` within ``sqrt(d2max)``
-    (-1 where none; a tie goes to the lower index). ``j0``: a map point to start from (the query's
-    nearest at the last iteration, or -1): only buckets that can hold a point as near are searched,
-    and the answer is the same as from none."""
+    (-1 where none; a tie goes to the lower index), from the 3 x 3 buckets around the query's."""
     gx = int(math.floor((qx - ox) / cell))
     gy = int(math.floor((qy - oy) / cell))
-    best, bj = _from(qx, qy, m, d2max, j0)
+    best, bj = d2max, -1
     for ix in range(max(gx - 1, 0), min(gx + 2, nx)):
         for iy in range(max(gy - 1, 0), min(gy + 2, ny)):
             # the bucket's nearest edge: skipped where even that is farther than the best so far
@@ -106,9 +92,13 @@ def _nearest_from(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, j0):
     """:func:`_nearest` from the map point ``j0`` (the query's nearest at the last iteration):
     only the buckets (of ``cell`` m, finer than the correspondence distance) within ``j0``'s
     distance of the query are searched, which hold every point as near. The same answer as the
-    full search; ``(-1, d2max)`` where ``j0`` is not within ``sqrt(d2max)`` (search in full then)."""
-    best, bj = _from(qx, qy, m, d2max, j0)
-    if bj < 0:
+    full search; ``(-1, d2max)`` where ``j0`` is -1 or not within ``sqrt(d2max)`` (search in full then)."""
+    if j0 < 0:
+        return -1, d2max
+    dx = m[j0, 0] - qx
+    dy = m[j0, 1] - qy
+    best, bj = dx * dx + dy * dy, j0
+    if not best < d2max:
         return -1, d2max
     r = math.sqrt(best) + 1e-9  # a margin far above the rounding of the bucketing
     x0 = max(int(math.floor((qx - r - ox) / cell)), 0)
@@ -186,11 +176,9 @@ def align(px, py, x, y, yaw, m, nrm, lin_map, ox, oy, nx, ny, cell, starts, item
             qx = c * px[i] - s * py[i] + x
             qy = s * px[i] + c * py[i] + y
             wx[i], wy[i] = qx, qy
-            bj, best = -1, d2max
-            if last_j[i] >= 0:
-                bj, best = _nearest_from(qx, qy, m, fox, foy, fnx, fny, fcell, fstarts, fitems, d2max, last_j[i])
+            bj, best = _nearest_from(qx, qy, m, fox, foy, fnx, fny, fcell, fstarts, fitems, d2max, last_j[i])
             if bj < 0:
-                bj, best = _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max, -1)
+                bj, best = _nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, d2max)
             last_j[i] = bj
             if bj >= 0 and best < d2max:
                 idx[cnt], nnj[cnt], dist[cnt] = i, bj, math.sqrt(best)

@@ -79,6 +79,10 @@ class PoseGraphSLAM:
         g = PoseGraph(cfg, T_world_start)
         loops = LoopSearch(cfg.loops, scans, cfg.icp_kernel)
         path_len, prev_motion, n_scan, closures = np.zeros(len(kf)), np.zeros(3), 0, []
+
+        def searches_loops(j: int) -> bool:  # keyframe j runs the loop search
+            return j % cfg.loops.every == 0 and j > cfg.loops.min_gap
+
         for k in range(1, len(kf)):
             raw = relative(odo[kf[k - 1]], odo[kf[k]])
             path_len[k] = path_len[k - 1] + float(np.hypot(raw[0], raw[1]))
@@ -92,13 +96,13 @@ class PoseGraphSLAM:
                     g.scan(k, r.T_world_base, cov)
                 g.keyframe(k, compose(g.est[-1], r.T_world_base if r is not None else d_odo))
             with clock("loop_search_s"):
-                if k % cfg.loops.every == 0 and k > cfg.loops.min_gap:
+                if searches_loops(k):
                     for cl in loops.close(k, np.array(g.est), path_len):
                         g.loop(cl.c, cl.k, cl.T_c_k)
                         closures.append((int(kf[cl.c]), int(kf[cl.k]), *cl.T_c_k, cl.fitness, cl.rmse,
                                          cl.start_offset_rad))
             with clock("optimisation_s"):  # all poses only where the next keyframe searches for loops
-                g.update(k, full=(k + 1) % cfg.loops.every == 0 and k + 1 > cfg.loops.min_gap)
+                g.update(k, full=searches_loops(k + 1))
         with clock("optimisation_s"):
             stage = final_stage(g, g.solve(), scans)
         clock["optimisation_s"] -= stage.revisit_s
