@@ -241,6 +241,44 @@ def test_slam_reading_only_the_submaps_poses_between_loop_searches_changes_nothi
     assert np.array_equal(fast.poses, ref.poses)
 
 
+def test_isam2_every_few_keyframes_updates_less_and_still_solves_every_keyframe(intel):
+    """``optimiser.isam2_every: 3``: the factors go to iSAM2 at every third keyframe and before each
+    loop search (which reads every pose), not at every keyframe; the factors of the keyframes after
+    the last update go in at the final solve, so every keyframe has its optimised pose (the prefix
+    ends on a keyframe that is not an update's), and the map stays the one of updates at every
+    keyframe to centimetres (an Intel prefix with its loop closures)."""
+    from localizers.backends.slam import PoseGraphSLAM
+    from localizers.backends.slam import graph as G
+    from localizers.core.metrics import aligned_ate
+    from ragnnarok.odometry import drifted_odometry
+
+    seq = intel.frames(0, 1200)
+    odo = drifted_odometry(seq.odom_pose, np.random.default_rng(1), 0.02, 0.01)
+    flush, updates = G.PoseGraph._flush, []
+
+    def counted(self):
+        updates.append(self.graph.size())
+        flush(self)
+
+    res = {}
+    try:
+        G.PoseGraph._flush = counted
+        for every in (1, 3):
+            updates.clear()
+            cfg = SLAMConfig(loops={"min_gap": 20, "every": 6}, revisits={"enabled": False},
+                             optimiser={"isam2_every": every})
+            res[every] = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo), len(updates)
+    finally:
+        G.PoseGraph._flush = flush
+    n_kf = res[1][0].metrics["keyframes"]
+    assert n_kf % 3 != 0, "the prefix's last keyframe is an update's: no test of the final flush"
+    assert res[1][1] == n_kf  # the prior, then one update per keyframe after the first
+    assert res[3][1] <= n_kf / 3 + 2
+    assert res[3][0].metrics["loop_closures"] > 0
+    ate = {e: float(aligned_ate(r.poses, seq.pose_gt).mean()) for e, (r, _) in res.items()}
+    assert np.isfinite(res[3][0].poses).all() and abs(ate[3] - ate[1]) < 0.01, ate
+
+
 def test_gnc_switches_off_a_wrong_scan_factor_only_where_scan_factors_are_unknowns(intel):
     """``optimiser.gnc_unknowns: loops_and_scans``: a scan match made 1 m wrong (as a failed match in
     a corridor would be) is switched off by the final GNC, so it does the map's shape less than half

@@ -114,14 +114,17 @@ class RevisitConfig(StrictConfig):
 
 
 class OptimiserConfig(StrictConfig):
-    """``isam2``: an iSAM2 estimate at every keyframe (the loop search uses it); ``batch``: the
-    chained estimate, Levenberg-Marquardt once at the end. ``robust``: the kernel of the scan and
-    loop factors. ``final_gnc``: graduated non-convexity (truncated least squares) over the pose
+    """``isam2``: an iSAM2 estimate at every ``isam2_every``-th keyframe and before each loop search
+    (which uses it); ``batch``: the chained estimate, Levenberg-Marquardt once at the end.
+    ``robust``: the kernel of the scan and loop factors. ``final_gnc``: graduated non-convexity (truncated least squares) over the pose
     graph afterwards, odometry factors known inliers: it switches false closures off.
     ``gnc_unknowns``: the factors GNC may switch off, the closures (``loops``; the scan factors then
     known inliers too) or the closures and the scan factors (``loops_and_scans``)."""
 
     mode: Literal["isam2", "batch"] = "isam2"
+    # with isam2: give the new factors to iSAM2 every this many keyframes, and before every keyframe
+    # that searches for loops (in between, the submaps use the poses of the last update and the chain)
+    isam2_every: int = Field(1, ge=1)
     robust: Literal["huber", "cauchy", "none"] = "huber"
     final_gnc: bool = True
     gnc_unknowns: Literal["loops", "loops_and_scans"] = "loops_and_scans"

@@ -62,8 +62,10 @@ def keyframes(odom_pose: NDArray[np.floating], cfg: KeyframeConfig) -> NDArray[n
 def submap(T_world_kf, scans: list[NDArray[np.float64]], frame: int, keyframes: range) -> NDArray[np.float64]:
     """The scans of ``keyframes`` (base frame each) in keyframe ``frame``'s frame, from the poses
     ``T_world_kf`` (indexable by keyframe; world frame); (0, 2) for none."""
-    sub = [transform_points(relative(T_world_kf[frame], T_world_kf[j]), scans[j]) for j in keyframes]
-    return np.concatenate(sub) if sub else np.zeros((0, 2))
+    if not len(keyframes):
+        return np.zeros((0, 2))
+    T = relative(T_world_kf[frame], np.array([T_world_kf[j] for j in keyframes]))  # (len, 3): one call
+    return np.concatenate([transform_points(T[i], scans[j]) for i, j in enumerate(keyframes)])
 
 
 def match_scan(cfg: ScanFactorConfig, icp_kernel: str, points_submap: NDArray[np.floating],

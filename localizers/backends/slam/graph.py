@@ -150,6 +150,8 @@ class PoseGraph:
         import gtsam
 
         if self.isam is not None:
+            if self.graph.size():  # factors of keyframes since the last update (isam2_every > 1)
+                self._flush()
             return self.isam.calculateEstimate()
         init = gtsam.Values()
         for j, T in enumerate(self.est):

@@ -79,8 +79,9 @@ def revisit_matches(poses_kf: NDArray[np.floating], scans: Sequence[NDArray[np.f
     for k in range(len(P)):
         for c in candidates(P, k, radius_m, min_gap, n_candidates):
             if c not in matchers:
-                sub = np.concatenate([transform_points(relative(P[c], P[j]), np.asarray(scans[j], float))
-                                      for j in range(max(0, c - 2), min(len(P), c + 3))])
+                near = range(max(0, c - 2), min(len(P), c + 3))
+                T = relative(P[c], P[near.start:near.stop])  # (len, 3): one call
+                sub = np.concatenate([transform_points(T[i], np.asarray(scans[j], float)) for i, j in enumerate(near)])
                 matchers[c] = make_matcher(sub) if len(sub) >= min_points else None
             m = matchers[c]
             if m is None or len(scans[k]) < min_points:
