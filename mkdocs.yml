@@ -76,6 +76,7 @@ nav:
       - decisions/0017-compiled-paths-prove-themselves.md
       - decisions/0018-baselines-on-onnx-runtime.md
       - decisions/0019-slam-scan-factors-gnc-unknowns.md
+      - decisions/0020-slam-one-scan-factor-start.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

@@ -172,10 +172,11 @@ def test_compiled_line_normals_equal_numpy_on_real_maps(intel):
 
 def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
     """A scan factor's match started 0.015 rad off (one keyframe step of the matrix's twice-the-base
-    heading drift) ends where the match from the true relative pose ends: with the default five
-    starts it keeps under 5 % of that error on average over 150 real Intel keyframes, while a single
-    start keeps a large share (it stops in a local minimum near its start), which is how the
-    odometry's heading drift leaked into the scan factors before."""
+    heading drift) ends where the match from the true relative pose ends: with five
+    starts (the simulator presets' and reference maps') it keeps under 5 % of that error on average
+    over 150 real Intel keyframes, while a single start (the real logs' default, where the odometry
+    bias state absorbs the heading drift: decision 0020) keeps a large share: it stops in a local
+    minimum near its start, which is how the odometry's heading drift leaked into the scan factors."""
     from localizers.backends.slam import PoseGraphSLAM
     from localizers.backends.slam.diagnostics import start_error_kept
 
@@ -184,9 +185,9 @@ def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
         assert missing == 0, f"{missing} keyframes: no scan factor at the true pose"
         return share
 
-    single = kept(SLAMConfig(scan={"start_yaw_offsets_rad": ()}))
+    single = kept(SLAMConfig())
     assert single > 0.1, f"one start keeps only {single:.1%} of the start error: no test"
-    assert kept(SLAMConfig()) < 0.05
+    assert kept(SLAMConfig(scan={"start_yaw_offsets_rad": (-0.035, -0.0175, 0.0175, 0.035)})) < 0.05
 
 
 def test_warm_started_nearest_search_is_the_brute_force_answer(intel, rng):

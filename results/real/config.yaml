@@ -1270,11 +1270,7 @@ expanded:
         - 0.01
         covariance: icp
         min_fitness: 0.5
-        start_yaw_offsets_rad:
-        - -0.035
-        - -0.0175
-        - 0.0175
-        - 0.035
+        start_yaw_offsets_rad: []
         good_fitness: 0.0
         yaw_seeds_rad:
         - -0.35
@@ -1328,6 +1324,7 @@ expanded:
         max_turn_rad: 0.05
       optimiser:
         mode: isam2
+        isam2_every: 1
         robust: huber
         final_gnc: true
         gnc_unknowns: loops_and_scans
@@ -1462,11 +1459,7 @@ expanded:
         - 0.01
         covariance: icp
         min_fitness: 0.5
-        start_yaw_offsets_rad:
-        - -0.035
-        - -0.0175
-        - 0.0175
-        - 0.035
+        start_yaw_offsets_rad: []
         good_fitness: 0.0
         yaw_seeds_rad:
         - -0.35
@@ -1520,6 +1513,7 @@ expanded:
         max_turn_rad: 0.05
       optimiser:
         mode: isam2
+        isam2_every: 1
         robust: huber
         final_gnc: true
         gnc_unknowns: loops_and_scans

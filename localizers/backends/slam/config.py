@@ -53,7 +53,8 @@ class ScanFactorConfig(StrictConfig):
     covariance: Literal["icp", "fixed"] = "icp"  # 'icp': the matcher's own covariance; 'fixed': sigma only
     min_fitness: float = Field(0.5, ge=0, le=1)  # a match below this fitness makes no factor
     # every match also starts at these heading offsets from the odometry guess; the lowest RMSE is kept
-    start_yaw_offsets_rad: tuple_of(float) = (-0.035, -0.0175, 0.0175, 0.035)
+    # (the simulator presets and reference maps: +/- 1 and 2 deg; decision 0020)
+    start_yaw_offsets_rad: tuple_of(float) = ()
     # below this fitness, also start from the last matched motion and these heading offsets (0 = off)
     good_fitness: float = Field(0.0, ge=0, le=1)
     yaw_seeds_rad: tuple_of(float) = (-0.35, -0.17, 0.17, 0.35)

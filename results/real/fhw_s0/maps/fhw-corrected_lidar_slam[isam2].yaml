@@ -1,8 +1,8 @@
 image: fhw-corrected_lidar_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -5.956187148525843
-- -31.17283936728456
+- -5.98880118197286
+- -31.174387044539415
 - 0.0
 negate: 0
 occupied_thresh: 0.65
