@@ -6,7 +6,7 @@ import pytest
 
 from conftest import fixture_path
 from ragnnarok.adc.dsp import DSPConfig, check_cube, detect, range_doppler, to_physical
-from ragnnarok.adc.render import IWR1843, RADARHD, RADCLOUD, render_cube
+from ragnnarok.adc.render import IWR1843, RADARHD, RADCLOUD, clean_cube, render_cube
 
 
 @pytest.mark.parametrize("cfg", [RADCLOUD, RADARHD, IWR1843], ids=lambda c: c.name)
@@ -52,6 +52,22 @@ def test_rendered_cubes_agree_with_detection_level(small_sequence):
         n_det.append(int(rs.detections.counts()[i]))
     ratio = np.mean(n_dsp) / np.mean(n_det)
     assert 0.4 <= ratio <= 1.6, (np.mean(n_dsp), np.mean(n_det))
+
+
+def test_rendered_noise_equals_the_complex_formula(small_sequence):
+    """``render_cube`` adds its noise part by part into the complex64 output; the cube equals, to
+    the bit, ``(clean + (re + 1j im) / sqrt(2)).astype(complex64)`` with the same two draws (real
+    parts first), frame after frame from one generator, for the three radars' capture settings."""
+    rs = small_sequence.radars["front"]
+    for cfg in (IWR1843, RADCLOUD, RADARHD):
+        r_fast, r_ref = np.random.default_rng(3), np.random.default_rng(3)
+        for i in range(0, small_sequence.n_frames, 6):
+            got = render_cube(rs.paths[i], cfg, r_fast)
+            ref_clean = clean_cube(rs.paths[i], cfg)
+            ref = (ref_clean + (r_ref.normal(size=ref_clean.shape) + 1j * r_ref.normal(size=ref_clean.shape))
+                   / np.sqrt(2)).astype(np.complex64)
+            assert got.dtype == np.complex64 and np.array_equal(got.view(np.float32), ref.view(np.float32)), (cfg, i)
+            assert np.abs(got - ref_clean).std() > 0.3  # the noise is there (unit power)
 
 
 def test_tdm_doppler_compensation_matters():

@@ -34,6 +34,29 @@ def test_encoder_puts_a_reflector_in_its_cell():
         encode_cube(np.zeros((8, 64, 64), complex))
 
 
+def test_encoder_equals_the_padded_fft_on_simulated_frames(small_sequence):
+    """The encoder transforms only the four channels and scales only the kept angle bins; its
+    heatmaps equal, to the bit, those of the straightforward form (pad to 64 channels, range and
+    angle FFT of everything, fftshift, dB of every bin, then the kept bins), on cubes rendered from
+    simulated frames' propagation paths."""
+
+    def reference(cube, db_offset=38.0):
+        pad = np.zeros((64, 64, 40), complex)
+        pad[:4] = cube[:, :, :40]
+        ang = np.fft.fftshift(np.fft.fft(np.fft.fft(pad, axis=1), axis=0), axes=0)
+        db = (20 * np.log10(np.abs(ang) + 1e-12) + db_offset)[angle_bins()[0]]
+        return np.ascontiguousarray(((np.clip(db, 60.0, 105.0) - 60.0) / 45.0).transpose(1, 0, 2)).astype(np.float32)
+
+    rng = np.random.default_rng(0)
+    paths = small_sequence.radars["front"].paths
+    cubes = [render_cube(paths[i], RADCLOUD, rng) for i in range(0, small_sequence.n_frames, 2)]
+    assert len(cubes) >= 20
+    for cube in cubes:
+        got = encode_cube(cube)
+        assert np.array_equal(got, reference(cube))
+        assert np.ptp(got) > 0.5 and got.std() > 0.02  # real heatmaps, not a constant both forms would give
+
+
 def test_lidar_label_and_decode_roundtrip():
     _, ths = angle_bins()
     assert len(ths) == N_ANGLE and np.isclose(np.rad2deg(ths.max()), 48.2, atol=0.1)

@@ -70,7 +70,26 @@ RADARHD = CaptureConfig("radarhd", 2, 4, 512, 9.121e6, 63.343e12, 64, 65e-6)
 def render_cube(paths: NDArray[np.floating], cfg: CaptureConfig, rng: np.random.Generator | None = None,
                 noise: bool = True) -> NDArray[np.complex64]:
     """``paths``: ``(P, 8)`` rows ``[range, v, aod, aoa, amp_re, amp_im, source, bounces]``
-    (see :data:`ragnnarok.data.sequence.PATH_COLUMNS`). Returns ``(n_virtual, n_samples, n_chirps)``."""
+    (see :data:`ragnnarok.data.sequence.PATH_COLUMNS`). Returns ``(n_virtual, n_samples, n_chirps)``:
+    :func:`clean_cube` plus complex white noise of unit power (with ``noise``), as complex64."""
+    cube = clean_cube(paths, cfg)
+    if not noise:
+        return cube.astype(np.complex64)
+    # the real parts' draws, then the imaginary parts', each scaled by 1 / sqrt(2); written part by
+    # part into the output: the values of (cube + (re + 1j im) / sqrt(2)).astype(complex64) without
+    # its complex temporaries (tests/test_adc.py holds them equal)
+    rng = rng or np.random.default_rng()
+    g = rng.normal(size=(2, *cube.shape))
+    g *= 1.0 / np.sqrt(2)  # numpy divides a complex by a real as a product with the reciprocal
+    g[0] += cube.real
+    g[1] += cube.imag
+    out = np.empty(cube.shape, np.complex64)
+    out.real, out.imag = g[0], g[1]
+    return out
+
+
+def clean_cube(paths: NDArray[np.floating], cfg: CaptureConfig) -> NDArray[np.complex128]:
+    """The noiseless ``(n_virtual, n_samples, n_chirps)`` cube of ``paths`` (see :func:`render_cube`)."""
     p = np.asarray(paths, float).reshape(-1, 8)
     N, L, M = cfg.n_samples, cfg.n_chirps, cfg.n_virtual
     p = p[p[:, 0] < cfg.max_range_m]
@@ -84,11 +103,7 @@ def render_cube(paths: NDArray[np.floating], cfg: CaptureConfig, rng: np.random.
     t = (np.arange(L)[None, :] * cfg.n_tx + tx[:, None]) * cfg.chirp_period_s  # (M, L) chirp start times
     D = np.exp(4j * np.pi / cfg.wavelength * t[:, :, None] * p[:, 1][None, None, :])  # (M, L, P)
     Y = (V[:, None, :] * D).reshape(M * L, -1)  # (M L, P)
-    cube = (R @ Y.T).reshape(N, M, L).transpose(1, 0, 2)
-    if noise:
-        rng = rng or np.random.default_rng()
-        cube = cube + (rng.normal(size=cube.shape) + 1j * rng.normal(size=cube.shape)) / np.sqrt(2)
-    return cube.astype(np.complex64)
+    return (R @ Y.T).reshape(N, M, L).transpose(1, 0, 2)
 
 
 #: The detection-level simulator's radar (reference.md s.3): 42.8 MHz/us, 2540 ksps, 128 samples

@@ -43,15 +43,15 @@ def encode_cube(cube: NDArray[np.complexfloating], db_offset: float = 38.0) -> N
     if a.ndim != 3 or a.shape[0] != 4 or a.shape[1] != 64 or a.shape[2] < N_CHIRPS or not np.iscomplexobj(a):
         raise ValueError(f"RadCloud cube must be complex [rx=4, sample=64, chirp>={N_CHIRPS}], got "
                          f"{a.shape} {a.dtype}")
-    x = a[:, :, :N_CHIRPS]
+    # the four channels zero-padded to 64, a range FFT and an angle FFT; the padded rows' range
+    # transform is zero, so only the four are transformed, and only the 48 kept angle bins are scaled
+    # (the same values as transforming and scaling all of them: tests/test_radcloud.py)
     pad = np.zeros((64, 64, N_CHIRPS), complex)
-    pad[:4] = x
-    r = np.fft.fft(pad, axis=1)  # range
-    ang = np.fft.fftshift(np.fft.fft(r, axis=0), axes=0)  # angle (fftshifted)
-    db = 20 * np.log10(np.abs(ang) + 1e-12) + db_offset
+    pad[:4] = np.fft.fft(a[:, :, :N_CHIRPS].astype(complex), axis=1)  # range
     idx, _ = angle_bins()
-    hm = db[idx]  # (48, 64 range, 40)
-    hm = (np.clip(hm, DB_MIN, DB_MAX) - DB_MIN) / (DB_MAX - DB_MIN)
+    ang = np.fft.fft(pad, axis=0)[(idx + 32) % 64]  # the kept bins of the fftshifted angle FFT (48, 64, 40)
+    db = 20 * np.log10(np.abs(ang) + 1e-12) + db_offset
+    hm = (np.clip(db, DB_MIN, DB_MAX) - DB_MIN) / (DB_MAX - DB_MIN)
     return np.ascontiguousarray(hm.transpose(1, 0, 2)).astype(np.float32)  # (64, 48, 40)
 
 
