@@ -117,8 +117,9 @@ class RevisitConfig(StrictConfig):
 class OptimiserConfig(StrictConfig):
     """``isam2``: an iSAM2 estimate at every ``isam2_every``-th keyframe and before each loop search
     (which uses it); ``batch``: the chained estimate, Levenberg-Marquardt once at the end.
-    ``robust``: the kernel of the scan and loop factors. ``final_gnc``: graduated non-convexity (truncated least squares) over the pose
-    graph afterwards, odometry factors known inliers: it switches false closures off.
+    ``robust``: the kernel of the scan and loop factors. ``final_gnc``: graduated non-convexity
+    (truncated least squares) over the pose graph afterwards, odometry factors known inliers: it
+    switches false closures off.
     ``gnc_unknowns``: the factors GNC may switch off, the closures (``loops``; the scan factors then
     known inliers too) or the closures and the scan factors (``loops_and_scans``)."""
 
