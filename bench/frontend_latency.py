@@ -1,7 +1,11 @@
 """Per-frame latency of the whole RaGNNarok front end on one core: the compiled frame step, the
-numpy reference steps and the torch / torch_geometric GNN engines, interleaved frame by frame in
-one process (each front end keeps its own state; the order rotates every frame), with the compiled
+numpy reference steps and the torch / torch_geometric GNN engines in one process, with the compiled
 step's split by stage and an arithmetic floor.
+
+Two schedules, each front end keeping its own state: interleaved frame by frame (the order rotates
+every frame; every engine sees the same load, and also the others' traffic through the caches
+between two of its frames) and in blocks of ``BLOCK`` consecutive frames per engine (the order
+rotates every block), as a front end runs over a sequence in a matrix.
 
 The split replays each frame's inputs through the stage kernels one by one
 (:mod:`ragnnarok.pipeline.kernels`); "Python" is the rest of ``process`` (dead reckoning, the yaw
@@ -26,6 +30,7 @@ ENGINES = {
     "pyg": {"kernels": "numpy", "engine": "pyg"},
 }
 STAGES = ("preprocess", "grid", "graph", "gnn", "kept + history")
+BLOCK = 100  # frames per engine in a row, the block schedule
 
 
 @dataclass
@@ -40,6 +45,7 @@ class LatencyResult:
     floor_kflop: float = float("nan")
     floor_us: float = float("nan")
     load: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    block_ms: dict[str, np.ndarray] = field(default_factory=dict)  # engine -> per frame, block schedule
 
 
 def _stage_times(args: tuple) -> list[float]:
@@ -123,6 +129,17 @@ def measure(seq, checkpoint: str, frames: int = 1500, graph_mode: str = "knn", w
                     lat[name][i] = time.perf_counter() - t0
                     if name == "numpy":
                         nodes[i] = out.extra["n_nodes"]
+            block = {name: np.zeros(n) for name in fes}
+            for fe in fes.values():
+                fe.reset(seq.meta)
+            for b, lo in enumerate(range(0, n, BLOCK)):
+                for j in range(len(names)):
+                    name = names[(b + j) % len(names)]
+                    fe, t = fes[name], block[name]
+                    for i in range(lo, min(lo + BLOCK, n)):
+                        t0 = time.perf_counter()
+                        fe.process(fr[i])
+                        t[i] = time.perf_counter() - t0
             # the compiled step's split: capture each frame's kernel inputs, then replay them by stage
             captured: list[tuple] = []
             step = compiled_mod.frame_step
@@ -148,7 +165,7 @@ def measure(seq, checkpoint: str, frames: int = 1500, graph_mode: str = "knn", w
     flops = _floor_flops(int(np.median(nodes)), fes["compiled"].cfg.max_neighbors)
     return LatencyResult(seq.meta.name, graph_mode, n, {k: v * 1e3 for k, v in lat.items()}, nodes,
                          {s: split[:, i] for i, s in enumerate(STAGES)}, gflops, flops / 1e3,
-                         flops / (gflops * 1e9) * 1e6, os.getloadavg())
+                         flops / (gflops * 1e9) * 1e6, os.getloadavg(), {k: v * 1e3 for k, v in block.items()})
 
 
 def report(r: LatencyResult, command: str) -> str:
@@ -157,16 +174,22 @@ def report(r: LatencyResult, command: str) -> str:
     largest = nodes >= np.percentile(nodes, 95)
     base = np.median(r.latency_ms["numpy"])
     lines = [f"# RaGNNarok front-end latency (one thread, {r.sequence}, {r.frames} frames, graph '{r.graph_mode}')", "",
-             f"Command: `{command}`. The engines run interleaved frame by frame in one process; load average "
+             f"Command: `{command}`. The engines run in one process, interleaved frame by frame (the columns "
+             f"without a note), then in blocks of {BLOCK} consecutive frames each (the order rotating every "
+             "block), as a front end runs over a sequence in a matrix: between two frames of one engine the "
+             "others pass through the caches only in the first schedule. Load average "
              f"while measuring {r.load[0]:.2f} / {r.load[1]:.2f} / {r.load[2]:.2f} (1 / 5 / 15 min).", "",
              f"Nodes per frame: median {np.median(nodes):.0f}, typical (25-75 %) {nodes[typical].min()}-"
              f"{nodes[typical].max()}, largest 5 % >= {nodes[largest].min()} (max {nodes.max()}).", "",
-             "| engine | median ms | p90 ms | typical median ms | largest median ms | largest p90 ms | "
-             "numpy / engine (median) |", "|---|---|---|---|---|---|---|"]
+             f"| engine | median ms | p90 ms | typical median ms | largest median ms | largest p90 ms | "
+             f"numpy / engine (median) | median ms, blocks of {BLOCK} | p90 ms, blocks of {BLOCK} |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for name, lat in r.latency_ms.items():
+        blk = r.block_ms.get(name)
+        warm = f"{np.median(blk):.3f} | {np.percentile(blk, 90):.3f}" if blk is not None else "- | -"
         lines.append(f"| {name} | {np.median(lat):.3f} | {np.percentile(lat, 90):.3f} | "
                      f"{np.median(lat[typical]):.3f} | {np.median(lat[largest]):.3f} | "
-                     f"{np.percentile(lat[largest], 90):.3f} | {base / np.median(lat):.2f}x |")
+                     f"{np.percentile(lat[largest], 90):.3f} | {base / np.median(lat):.2f}x | {warm} |")
     comp = np.median(r.latency_ms["compiled"])
     kernel = sum(np.median(v) for v in r.split_ms.values())
     lines += ["", "'compiled' is the default (`kernels: compiled`): the frame step as one numba call, the same "
