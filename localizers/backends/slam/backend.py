@@ -102,8 +102,9 @@ class PoseGraphSLAM:
                         closures.append((int(kf[cl.c]), int(kf[cl.k]), *cl.T_c_k, cl.fitness, cl.rmse,
                                          cl.start_offset_rad))
             with clock("optimisation_s"):  # all poses only where the next keyframe searches for loops
-                if searches_loops(k + 1) or (k + 1) % cfg.optimiser.isam2_every == 0:
-                    g.update(k, full=searches_loops(k + 1))
+                full = searches_loops(k + 1)
+                if full or (k + 1) % cfg.optimiser.isam2_every == 0:
+                    g.update(k, full=full)
         with clock("optimisation_s"):
             stage = final_stage(g, g.solve(), scans)
         clock["optimisation_s"] -= stage.revisit_s

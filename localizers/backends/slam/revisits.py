@@ -20,7 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ragnnarok.geometry import relative, transform_points, wrap_angle
+from localizers.backends.slam.factors import submap
+from ragnnarok.geometry import relative, wrap_angle
 
 
 @dataclass(frozen=True)
@@ -79,9 +80,7 @@ def revisit_matches(poses_kf: NDArray[np.floating], scans: Sequence[NDArray[np.f
     for k in range(len(P)):
         for c in candidates(P, k, radius_m, min_gap, n_candidates):
             if c not in matchers:
-                near = range(max(0, c - 2), min(len(P), c + 3))
-                T = relative(P[c], P[near.start:near.stop])  # (len, 3): one call
-                sub = np.concatenate([transform_points(T[i], np.asarray(scans[j], float)) for i, j in enumerate(near)])
+                sub = submap(P, scans, c, range(max(0, c - 2), min(len(P), c + 3)))
                 matchers[c] = make_matcher(sub) if len(sub) >= min_points else None
             m = matchers[c]
             if m is None or len(scans[k]) < min_points:
