@@ -722,8 +722,10 @@ expanded:
         max_turn_rad: 0.05
       optimiser:
         mode: isam2
+        isam2_every: 1
         robust: huber
         final_gnc: true
+        gnc_unknowns: loops
       icp_kernel: compiled
       map:
         resolution: 0.1
