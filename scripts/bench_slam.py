@@ -4,10 +4,13 @@
                                            [--set loops.every=3 ...] [--set-this KEY=VALUE ...]
                                            [--out results/slam_benchmark.md]
 
-Each repeat runs SLAM once per version, alternately (this checkout, the other, this, ...), each in
-a fresh one-thread process, so both versions see the same machine load; the table gives the
-median wall time and time split per version, their ratio, and whether the two versions' poses are
-identical. The other version is a temporary ``git worktree`` of ``--against`` (removed afterwards).
+Each repeat runs SLAM per version, alternately (this checkout, the other, this, ...), each in a
+fresh one-thread process, so both versions see the same machine load. The process runs SLAM twice
+on the same input: ``first_run_s`` is the first run, which also loads the compiled kernels from
+numba's cache and imports GTSAM (once per process; a matrix worker pays it once for all its cells);
+``wall_s`` and the split are the second run's, SLAM's own cost, and the two runs must give the same
+poses. The table gives the medians per version, the ratio of ``wall_s``, and whether the two
+versions' poses are identical. The other version is a temporary ``git worktree`` of ``--against`` (removed afterwards).
 Without ``--against`` only this checkout runs. The log's drifted odometry is the real matrix's
 (``bench/real.yaml``: scale 2 %, 0.01 rad/m, the given seed; ``--drift 0.04,0.02`` for another). ``--set key=value`` overrides a
 ``SLAMConfig`` field (the value read as YAML) in every version's run, ``--set-this`` in this
@@ -47,9 +50,15 @@ from ragnnarok.data import carmen
 seq = carmen.read(sys.argv[2])
 scale, yaw = (float(v) for v in sys.argv[6].split(","))
 odo = drifted_odometry(seq.odom_pose, np.random.default_rng(int(sys.argv[3])), scale, yaw)
+cfg = SLAMConfig(**json.loads(sys.argv[5]))
 t = time.perf_counter()
-res = PoseGraphSLAM(SLAMConfig(**json.loads(sys.argv[5]))).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
+first = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
+first_s = time.perf_counter() - t
+t = time.perf_counter()
+res = PoseGraphSLAM(cfg).run_clouds(seq, seq.lidar, seq.pose_gt[0], odom_pose=odo)
 wall = time.perf_counter() - t
+if not np.array_equal(np.asarray(first.poses), np.asarray(res.poses)):
+    sys.exit("error: the second SLAM run in one process gave other poses than the first")
 np.save(sys.argv[4], np.asarray(res.poses, float))
 ate = float(np.hypot(*(np.asarray(res.poses)[:, :2] - seq.pose_gt[:, :2]).T).mean())
 from localizers.core.metrics import align_se2, aligned_ate, relative_relations_error
@@ -57,11 +66,11 @@ aligned = float(aligned_ate(res.poses, seq.pose_gt).mean())
 turn = float(np.degrees(align_se2(res.poses, seq.pose_gt)[2]))
 rre = relative_relations_error(res.poses, seq.pose_gt, 1.0)["rre_tr_mean"]
 import localizers
-print(json.dumps({"code": localizers.__file__, "wall_s": wall, "ate_m": ate, "ate_aligned_m": aligned, "align_turn_deg": turn, "rre_m": rre,
-                  **{k: float(v) for k, v in res.metrics.items()}}))
+print(json.dumps({"code": localizers.__file__, "first_run_s": first_s, "wall_s": wall, "ate_m": ate, "ate_aligned_m": aligned, "align_turn_deg": turn, "rre_m": rre,
+                  **{k: float(v) for k, v in res.metrics.items() if k != "slam_wall_s"}}))
 """
 
-SPLIT = ("wall_s", "scan_matching_s", "loop_search_s", "revisit_s", "optimisation_s")
+SPLIT = ("first_run_s", "wall_s", "scan_matching_s", "loop_search_s", "revisit_s", "optimisation_s")
 
 
 def _run(tree: Path, log: Path, seed: int, poses: Path, overrides: dict, drift: str) -> dict:
@@ -120,7 +129,8 @@ def main() -> None:
                 ov = deep_merge(overrides, this_only) if name == "this checkout" else overrides
                 r = _run(tree, log, a.seed, poses[name], ov, f"{scale},{yaw}")
                 runs[name].append(r)
-                print(f"repeat {rep + 1}/{a.repeats} {name}: {r['wall_s']:.1f} s", file=sys.stderr, flush=True)
+                print(f"repeat {rep + 1}/{a.repeats} {name}: {r['first_run_s']:.1f} s, then {r['wall_s']:.1f} s",
+                      file=sys.stderr, flush=True)
         same = None
         if a.against:
             P, Q = np.load(poses["this checkout"]), np.load(poses[a.against])

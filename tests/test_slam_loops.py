@@ -170,6 +170,31 @@ def test_compiled_line_normals_equal_numpy_on_real_maps(intel):
     assert identical >= 0.9 * len(maps)
 
 
+def test_k_nearest_search_equals_brute_force_with_index_ties():
+    """p2l_kernel._k_nearest (the normals' search: square rings of buckets, stopped by the query's
+    distance to the searched square's nearest open side) must return the k nearest by (squared
+    distance, index), as a full sort does: on clustered maps with lone far points (rings many
+    buckets wide, stopped at the grid's edges), on a lattice (exact ties) and for every cell size
+    from finer than the spacing to coarser than the map."""
+    from localizers.icp import p2l_kernel
+
+    rng = np.random.default_rng(7)
+    clusters = np.concatenate([c + rng.normal(0, 0.05, (40, 2)) for c in rng.uniform(-5, 5, (6, 2))])
+    lone = rng.uniform(-12, 12, (15, 2))
+    lattice = np.stack(np.meshgrid(np.arange(12) * 0.1, np.arange(9) * 0.1), -1).reshape(-1, 2)
+    for m in (np.concatenate([clusters, lone]), lattice, lone[:9]):
+        for cell in (0.03, 0.1, 0.25, 1.0, 30.0):
+            ox, oy, nx, ny, starts, items = p2l_kernel.build_grid(m, cell)
+            k = min(8, len(m))
+            bd, bj = np.empty(k), np.empty(k, np.int64)
+            for i in range(len(m)):
+                p2l_kernel._k_nearest(m[i, 0], m[i, 1], m, ox, oy, nx, ny, cell, starts, items, k, bd, bj)
+                d2 = (m[:, 0] - m[i, 0]) ** 2 + (m[:, 1] - m[i, 1]) ** 2
+                want = np.lexsort((np.arange(len(m)), d2))[:k]
+                assert np.array_equal(bj, want), (cell, i)
+                assert np.array_equal(bd, d2[want])
+
+
 def test_scan_factors_do_not_keep_the_odometry_heading_error(intel):
     """A scan factor's match started 0.015 rad off (one keyframe step of the matrix's twice-the-base
     heading drift) ends where the match from the true relative pose ends: with five

@@ -227,41 +227,72 @@ def _reduce(v, k):
     return s
 
 
+@njit(cache=True, inline="always")
+def _nearest_in_cell(c, qx, qy, m, starts, items, k, bd, bj, have):
+    """Offer cell ``c``'s points to the ``k`` best so far (``bd``/``bj``, ``have`` of them, ordered by
+    squared distance, then index); returns the new count."""
+    for t in range(starts[c], starts[c + 1]):
+        j = items[t]
+        dx = m[j, 0] - qx
+        dy = m[j, 1] - qy
+        d2 = dx * dx + dy * dy
+        if have == k and (d2 > bd[k - 1] or (d2 == bd[k - 1] and j > bj[k - 1])):
+            continue
+        p = have if have < k else k - 1  # insertion by (distance, index)
+        while p > 0 and (bd[p - 1] > d2 or (bd[p - 1] == d2 and bj[p - 1] > j)):
+            bd[p] = bd[p - 1]
+            bj[p] = bj[p - 1]
+            p -= 1
+        bd[p] = d2
+        bj[p] = j
+        if have < k:
+            have += 1
+    return have
+
+
 @njit(cache=True)
 def _k_nearest(qx, qy, m, ox, oy, nx, ny, cell, starts, items, k, bd, bj):
     """The ``k`` map points nearest ``(qx, qy)`` into ``bj`` (indices) and ``bd`` (squared
-    distances), nearest first, ties to the lower index: rings of buckets around the query's are
-    searched until no unseen bucket can hold a nearer point (exact)."""
+    distances), nearest first, ties to the lower index: square rings of buckets around the query's
+    (each ring's own cells only) until the k-th is nearer than any point outside the searched
+    square can be, the query's distance to its nearest open side (exact)."""
     gx = int(math.floor((qx - ox) / cell))
     gy = int(math.floor((qy - oy) / cell))
     have = 0
     r = 0
     while True:
-        for ix in range(max(gx - r, 0), min(gx + r + 1, nx)):
-            for iy in range(max(gy - r, 0), min(gy + r + 1, ny)):
-                if abs(ix - gx) != r and abs(iy - gy) != r:
-                    continue  # in a ring already searched
-                c = ix * ny + iy
-                for t in range(starts[c], starts[c + 1]):
-                    j = items[t]
-                    dx = m[j, 0] - qx
-                    dy = m[j, 1] - qy
-                    d2 = dx * dx + dy * dy
-                    if have == k and (d2 > bd[k - 1] or (d2 == bd[k - 1] and j > bj[k - 1])):
-                        continue
-                    p = have if have < k else k - 1  # insertion by (distance, index)
-                    while p > 0 and (bd[p - 1] > d2 or (bd[p - 1] == d2 and bj[p - 1] > j)):
-                        bd[p] = bd[p - 1]
-                        bj[p] = bj[p - 1]
-                        p -= 1
-                    bd[p] = d2
-                    bj[p] = j
-                    if have < k:
-                        have += 1
-        # every point in a ring beyond r is at least r * cell from the query
-        if (have == k and bd[k - 1] <= (r * cell) ** 2) or (gx - r <= 0 and gy - r <= 0
-                                                              and gx + r >= nx - 1 and gy + r >= ny - 1):
-            return
+        x0, x1, y0, y1 = gx - r, gx + r, gy - r, gy + r
+        if r == 0:
+            if 0 <= gx < nx and 0 <= gy < ny:
+                have = _nearest_in_cell(gx * ny + gy, qx, qy, m, starts, items, k, bd, bj, have)
+        else:  # the ring: rows y0 and y1 in full, columns x0 and x1 between them
+            for ix in range(max(x0, 0), min(x1 + 1, nx)):
+                if y0 >= 0:
+                    have = _nearest_in_cell(ix * ny + y0, qx, qy, m, starts, items, k, bd, bj, have)
+                if y1 < ny:
+                    have = _nearest_in_cell(ix * ny + y1, qx, qy, m, starts, items, k, bd, bj, have)
+            for iy in range(max(y0 + 1, 0), min(y1, ny)):
+                if x0 >= 0:
+                    have = _nearest_in_cell(x0 * ny + iy, qx, qy, m, starts, items, k, bd, bj, have)
+                if x1 < nx:
+                    have = _nearest_in_cell(x1 * ny + iy, qx, qy, m, starts, items, k, bd, bj, have)
+        if x0 <= 0 and y0 <= 0 and x1 >= nx - 1 and y1 >= ny - 1:
+            return  # every bucket searched
+        if have == k:
+            # an unseen point lies beyond a side of the square with buckets behind it; the bound is
+            # shrunk by a relative 1e-9 so that rounding in the bucket index can only search more
+            b = math.inf
+            if x0 > 0:
+                b = min(b, qx - (ox + x0 * cell))
+            if x1 < nx - 1:
+                b = min(b, ox + (x1 + 1) * cell - qx)
+            if y0 > 0:
+                b = min(b, qy - (oy + y0 * cell))
+            if y1 < ny - 1:
+                b = min(b, oy + (y1 + 1) * cell - qy)
+            b = b * (1.0 - 1e-9) - 1e-12
+            if b > 0.0 and bd[k - 1] < b * b:
+                return
         r += 1
 
 
