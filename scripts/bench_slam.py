@@ -10,7 +10,8 @@ on the same input: ``first_run_s`` is the first run, which also loads the compil
 numba's cache and imports GTSAM (once per process; a matrix worker pays it once for all its cells);
 ``wall_s`` and the split are the second run's, SLAM's own cost, and the two runs must give the same
 poses. The table gives the medians per version, the ratio of ``wall_s``, and whether the two
-versions' poses are identical. The other version is a temporary ``git worktree`` of ``--against`` (removed afterwards).
+versions' poses are identical. The other version is a temporary ``git worktree`` of ``--against``
+(removed afterwards).
 Without ``--against`` only this checkout runs. The log's drifted odometry is the real matrix's
 (``bench/real.yaml``: scale 2 %, 0.01 rad/m, the given seed; ``--drift 0.04,0.02`` for another). ``--set key=value`` overrides a
 ``SLAMConfig`` field (the value read as YAML) in every version's run, ``--set-this`` in this
