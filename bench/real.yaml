@@ -107,7 +107,8 @@ datasets:
   - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
      calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
      frontends: [naive, "ragnnarok[radar_doppler_imu]", "ragnnarok_velocity[radar_doppler_imu]",
-                 "ragnnarok_grid[radar_doppler_imu]"], backends: ["rio[radar_imu]", "slam[rio]"], optional: true}
+                 "ragnnarok_grid[radar_doppler_imu]"], backends: ["rio[3d]", "rio[planar]", "slam[rio]", "mapping[rio]"],
+     optional: true}
 frontends:
   - name: lidar
   - name: naive
@@ -130,11 +131,22 @@ backends:
   - kind: dead_reckoning
     label: drifted_odometry
     params: {source: odom_pose}
-  - kind: rio           # radar-inertial odometry: Doppler speed + gyro, for the radar bag
-    params: {source: radar_imu}
+  # The radar bag is a handheld rig (it moves sideways as much as forwards): radar-inertial odometry
+  # with REVE's 3D Doppler ego-velocity, a gravity-aided tilt, zero-velocity and gyro-bias updates
+  # (decision 0021) ...
+  - kind: rio
+    label: rio[3d]
+    params: {source: radar_imu, motion_model: body_3d}
+  # ... beside the planar model of a wheeled robot (forward speed only), for comparison
+  - kind: rio
+    label: rio[planar]
+    params: {source: radar_imu, motion_model: planar}
   - kind: slam          # radar SLAM on the radar bag, radar-inertial odometry as its odometry
     label: slam[rio]
-    params: {odometry: {source: rio}}
+    params: {odometry: {source: rio, rio: {source: radar_imu, motion_model: body_3d}}}
+  - kind: mapping       # every front end's map at the same poses (rio[3d]) over the same frames
+    label: mapping[rio]
+    params: {poses: rio}
   # The peer: PRBonn's kiss-slam on the same scans, scored from its trajectory files
   # (scripts/peer_kiss_slam.py writes them, in its own environment: kiss-slam pins numpy < 2.3).
   # As it ships (no odometry: one run per log, scored under the base drift's seed-0 dataset) ...

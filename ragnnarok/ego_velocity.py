@@ -9,7 +9,14 @@ so the fit runs inside RANSAC over the scan's detections.
 - :func:`base_motion`: the robot's forward speed and yaw rate ``(v, omega)`` from every radar of a
   frame at once, for a non-holonomic base (no sideways motion). Each radar's mounting
   ``T_base_radar`` makes its Doppler depend on both: ``v_s = R^T (v e_x + omega x r)``. With
-  ``omega`` given (a gyro), only ``v`` is fitted.
+  ``omega`` given (a gyro), only ``v`` is fitted. The planar model, for wheeled robots.
+- :func:`ego_velocity_3d` / :func:`frame_ego_velocity`: REVE's estimator (Doer & Trommer) for
+  platforms that move in any direction (handheld rigs, drones, legged robots): the base's full
+  3D velocity ``v_b`` from every radar of a frame, by least squares inside RANSAC over 3-point
+  minimal sets, an inlier threshold on the Doppler residual (m/s), a refit on the inliers and
+  its covariance; zero velocity declared when the scan's Doppler velocities are all near 0.
+  With a gyro, each radar's lever arm ``omega x r`` is removed. Falls back to the planar
+  ``(v_x, v_y)`` fit (``v_z = 0``) where the detections span no elevation.
 
 Sign convention as the simulator and TI: ``v_r > 0`` when the range grows. Units: m, m/s, rad/s.
 """
@@ -148,3 +155,103 @@ def frame_base_motion(frame, use_gyro: bool = True, threshold: float = 0.15) -> 
         return fit
     cov = np.array([[fit.cov[0, 0], 0.0], [0.0, np.nan]])
     return MotionFit(np.array([fit.params[0], omega]), cov, fit.inliers, fit.residual_rms)
+
+
+@dataclass(frozen=True)
+class EgoVelocity:
+    """A frame's base velocity from its Doppler (:func:`frame_ego_velocity`): ``v_base (3,)`` m/s in
+    the base frame, its ``cov (3, 3)``, the ``inliers`` over the frame's merged detections (the
+    order of ``Frame.radar_points_base``), ``zero_velocity`` (the scan says the platform is at
+    rest), ``dims`` (3, or 2 for the planar fallback) and the inliers' ``residual_rms`` (m/s)."""
+
+    v_base: NDArray[np.float64]
+    cov: NDArray[np.float64]
+    inliers: NDArray[np.bool_]
+    zero_velocity: bool
+    dims: int
+    residual_rms: float
+
+    @property
+    def ok(self) -> bool:
+        return bool(np.all(np.isfinite(self.v_base)))
+
+
+def _unit_rows(points_base_rel: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    r = np.linalg.norm(points_base_rel, axis=1)
+    ok = np.isfinite(points_base_rel).all(1) & (r > 0.1)
+    u = np.zeros_like(points_base_rel)
+    u[ok] = points_base_rel[ok] / r[ok, None]
+    return u, ok
+
+
+def ego_velocity_3d(u: NDArray[np.floating], v_radial: NDArray[np.floating], threshold: float = 0.1,
+                    iterations: int = 100, zero_velocity_mps: float = 0.05, min_inliers: int = 5,
+                    min_elevation_spread: float = 0.05, rng: np.random.Generator | None = None) -> EgoVelocity:
+    """REVE's 3D ego-velocity of a sensor from unit directions ``u (N, 3)`` (any frame; the result
+    is in that frame) and radial velocities ``v_radial`` (``v_r = -u . v``).
+
+    Zero velocity when the median ``|v_r|`` is below ``zero_velocity_mps`` (then ``v = 0`` with the
+    inliers those within the threshold of 0). Otherwise RANSAC with minimal sets of 3 (2 in the
+    planar fallback, taken when the ``z`` components' standard deviation is below
+    ``min_elevation_spread``), the largest consensus within ``threshold`` m/s, a least-squares
+    refit on it and its covariance (residual variance times ``(A^T A)^-1``; ``v_z`` fixed at 0
+    with zero variance in the fallback)."""
+    u = np.asarray(u, float).reshape(-1, 3)
+    vr = np.asarray(v_radial, float).reshape(-1)
+    n = len(u)
+    nan = EgoVelocity(np.full(3, np.nan), np.full((3, 3), np.nan), np.zeros(n, bool), False, 3, float("nan"))
+    ok = np.isfinite(vr) & np.isfinite(u).all(1)
+    if ok.sum() < min_inliers:
+        return nan
+    if float(np.median(np.abs(vr[ok]))) < zero_velocity_mps:
+        inl = ok & (np.abs(vr) <= threshold)
+        var = float(np.mean(vr[inl] ** 2)) if inl.any() else threshold ** 2
+        A = -u[inl]
+        try:
+            cov = np.linalg.pinv(A.T @ A) * max(var, 1e-6)
+        except np.linalg.LinAlgError:
+            cov = np.eye(3) * threshold ** 2
+        return EgoVelocity(np.zeros(3), cov, inl, True, 3, float(np.sqrt(var)))
+    dims = 3 if float(np.std(u[ok, 2])) >= min_elevation_spread else 2
+    fit = ransac_lsq(-u[ok][:, :dims], vr[ok], threshold, iterations, rng, min_inliers)
+    inl = np.zeros(n, bool)
+    inl[np.flatnonzero(ok)] = fit.inliers
+    if not fit.ok:
+        return EgoVelocity(np.full(3, np.nan), np.full((3, 3), np.nan), inl, False, dims, float("nan"))
+    v = np.zeros(3)
+    v[:dims] = fit.params
+    cov = np.zeros((3, 3))
+    cov[:dims, :dims] = fit.cov
+    return EgoVelocity(v, cov, inl, False, dims, fit.residual_rms)
+
+
+def frame_ego_velocity(frame, threshold: float = 0.1, zero_velocity_mps: float = 0.05,
+                       use_gyro: bool = True) -> EgoVelocity:
+    """:func:`ego_velocity_3d` over every radar of a :class:`ragnnarok.data.Frame` at once, in the
+    base frame: each detection's direction rotated by its radar's mounting yaw (the detections are
+    in each radar's levelled frame, see :mod:`ragnnarok.data.rosbag`), and, with ``use_gyro`` and IMU
+    samples, each radar's lever-arm velocity ``omega x r`` (the frame's mean 3D gyro) removed so
+    that ``v_base`` is the velocity of the base origin. Seeded by the frame index."""
+    us, vrs = [], []
+    omega = np.mean(frame.imu[:, 1:4], axis=0) if use_gyro and len(frame.imu) else np.zeros(3)
+    for r in frame.radars.values():
+        p = np.asarray(r.points_radar, float)
+        if not len(p):
+            us.append(np.zeros((0, 3)))
+            vrs.append(np.zeros(0))
+            continue
+        mx, my, yaw = (float(x) for x in r.T_base_radar)
+        c, s = np.cos(yaw), np.sin(yaw)
+        Rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        xyz = p[:, :3] if p.shape[1] >= 5 else np.column_stack([p[:, :2], np.zeros(len(p))])
+        u, good = _unit_rows(xyz @ Rz.T)
+        lever = np.cross(omega, np.array([mx, my, float(getattr(r, "z_m", 0.0))]))
+        # v_r = -u . (v_base + omega x r)  ->  -u . v_base = v_r + u . lever
+        vr = p[:, 3] + u @ lever
+        vr[~good] = np.nan
+        us.append(u)
+        vrs.append(vr)
+    u = np.concatenate(us) if us else np.zeros((0, 3))
+    vr = np.concatenate(vrs) if vrs else np.zeros(0)
+    return ego_velocity_3d(u, vr, threshold, zero_velocity_mps=zero_velocity_mps,
+                           rng=np.random.default_rng(int(frame.index)))

@@ -3,8 +3,8 @@
     .venv/bin/python scripts/doppler_by_label.py [--dataset work/data/quick] [--split test]
 
 The evidence of docs/decisions/0014-label-free-metrics.md: the share of each label's detections
-that :func:`ragnnarok.metrics.label_free.doppler_inliers` finds consistent with one rigid motion of
-the platform, over every frame of the split's trials.
+that a trivial Doppler gate (:func:`ragnnarok.metrics.label_free.trivial_gate`: within 0.15 m/s of
+the frame's own RANSAC ego-velocity) keeps, over every frame of the split's trials.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ragnnarok.data import DetectionLabel
-from ragnnarok.metrics.label_free import doppler_inliers
+from ragnnarok.metrics.label_free import trivial_gate
 from ragnnarok.sim.dataset import load_dataset
 
 
@@ -26,7 +26,7 @@ def main() -> None:
     a = ap.parse_args()
     inl, lab = [], []
     for seq in load_dataset(a.dataset, split=a.split):
-        i, _ = doppler_inliers(seq)
+        i = trivial_gate(seq)
         inl.append(i)
         lab.append(np.concatenate([seq.frame(k).radar_labels() for k in range(seq.n_frames)]))
     inl, lab = np.concatenate(inl), np.concatenate(lab)

@@ -109,27 +109,29 @@ def test_the_real_radar_bag_gives_label_free_numbers_through_the_runner(tmp_path
     m = pd.read_csv(tmp_path / "results" / "t" / "metrics.csv").pivot_table(index="frontend", columns="metric",
                                                                             values="value")
     naive, rg = m.loc["naive"], m.loc["rg"]
-    assert naive["cloud.points_per_detection"] == 1.0 and naive["doppler.inconsistent_removed"] == 0.0
-    # RaGNNarok with Doppler motion keeps detections that fit one rigid motion and drops the others
-    assert rg["doppler.consistent_share_kept"] > naive["doppler.consistent_share_in"] + 0.1
-    assert rg["doppler.inconsistent_removed"] > rg["doppler.consistent_removed"] + 0.2
+    assert naive["cloud.points_per_detection"] == 1.0 and naive["doppler.kept_share_moving"] == 1.0
+    # the IMU criterion: at rest nearly everything is consistent, moving it is not; the trivial gate's
+    # row sits beside every front end, and RaGNNarok keeps fewer moving detections than it was given
+    assert naive["doppler.consistent_share_in_rest"] > 0.9
+    assert naive["doppler.consistent_share_in_moving"] < naive["doppler.trivial_gate_consistent_share_kept_moving"]
+    assert rg["doppler.kept_share_moving"] < 1.0 and 0.0 <= rg["doppler.empty_moving_frames_share"] <= 1.0
     rio = m.loc["odometry"]
     assert rio["motion.path_length_m"] > 1.0 and "ate_tr_mean" not in m.columns
     assert (tmp_path / "results" / "t" / "bag" / "label_free_trajectories.png").stat().st_size > 5000
     assert "Registered metrics" in (tmp_path / "results" / "t" / "report.md").read_text()
 
 
-def test_doppler_consistency_separates_moving_from_static_detections(tiny_dataset):
-    """On the simulator, where truth labels exist: static reflectors fit the frame's ego-motion,
+def test_the_trivial_doppler_gate_separates_moving_from_static_detections(tiny_dataset):
+    """On the simulator, where truth labels exist: static reflectors fit the frame's own ego-motion,
     walking people mostly do not (docs/decisions/0014-label-free-metrics.md)."""
     from ragnnarok.data import DetectionLabel, store
-    from ragnnarok.metrics.label_free import doppler_inliers
+    from ragnnarok.metrics.label_free import trivial_gate
 
     seq = store.load(tiny_dataset / "env3_hall_t00.rseq")  # people walk through it
-    inl, fitted = doppler_inliers(seq)
+    inl = trivial_gate(seq)
     lab = np.concatenate([seq.frame(i).radar_labels() for i in range(seq.n_frames)])
     moving = lab == DetectionLabel.VALID_DYNAMIC
-    assert fitted.mean() > 0.9 and moving.sum() >= 20
+    assert moving.sum() >= 20
     assert inl[lab == DetectionLabel.VALID_STATIC].mean() > 0.95
     assert inl[moving].mean() < 0.5
 
@@ -161,6 +163,16 @@ def test_motion_counts_the_jumps_of_a_trajectory():
     out = motion(TrajectoryInputs(p, None, np.arange(50) * 0.05, None))
     assert out["jumps"] == 1 and out["max_step_m"] == pytest.approx(np.hypot(0.05, 2 * JUMP_M))
     assert out["path_length_m"] == pytest.approx(49 * 0.05 + np.hypot(0.05, 2 * JUMP_M) - 0.05)
+    assert out["end_to_start_m"] == pytest.approx(np.hypot(49 * 0.05, 2 * JUMP_M))
+    assert out["end_to_start_pct"] == pytest.approx(100 * out["end_to_start_m"] / out["path_length_m"])
+    loop = np.zeros((40, 3))  # a closed square walked back to the start, heading 10 deg off
+    loop[:10, 0] = np.arange(10)
+    loop[10:20] = [9, 0, 0] + np.c_[np.zeros(10), np.arange(10), np.zeros(10)]
+    loop[20:30] = [9, 9, 0] - np.c_[np.arange(10), np.zeros(10), np.zeros(10)]
+    loop[30:] = [0, 9, 0] - np.c_[np.zeros(10), np.arange(10), np.zeros(10)]
+    loop[-1] = [0.0, 0.0, np.deg2rad(-10)]
+    out = motion(TrajectoryInputs(loop, None, np.arange(40) * 0.1, None))
+    assert out["end_to_start_m"] == pytest.approx(0.0) and out["end_to_start_deg"] == pytest.approx(10.0)
 
 
 def test_stats_on_a_recording_without_labels_says_what_it_cannot_tell():

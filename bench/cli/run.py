@@ -205,6 +205,23 @@ def eval_pointclouds(
     typer.echo(res.markdown.read_text())
 
 
+@app.command("eval-radarhd-real")
+def eval_radarhd_real(
+    fixtures: Path = typer.Option(DEFAULT_AUTHORS_FOLDER.parent / "real_radarhd",
+                                  help="Folder with the RadarHD archives (test_<traj>.tar.gz)."),
+    out: Path = typer.Option(wd("results/real/radarhd"), help="Output folder: table2.{md,csv}, realism.{md,csv,png}."),
+    stride: int = typer.Option(5, min=1, help="Score every n-th frame that has an output of the authors' model."),
+    engine: str = typer.Option("onnx", help="How our RadarHD runs: onnx, torch, torch_bf16 or auto."),
+    sim_frames: int = typer.Option(200, min=1, help="Simulated frames for the realism comparison."),
+) -> None:
+    """Table II on real radar (the RadarHD authors' image pairs with lidar): lidar, Naive, our RadarHD
+    and the authors' own model, seen and unseen buildings; and the realism of simulated radar images."""
+    from bench.real_radarhd import evaluate
+
+    md = evaluate(fixtures, out, stride, engine, sim_frames, progress=typer.echo)
+    typer.echo(md.read_text())
+
+
 @app.command("eval-trajectories")
 def eval_trajectories(
     dataset: Path = typer.Option(wd("data/quick"), help="Dataset folder ('val' = seen, 'test' = unseen)."),

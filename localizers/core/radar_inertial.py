@@ -7,6 +7,19 @@ and omega measured). The Doppler speed of :func:`ragnnarok.ego_velocity.frame_ba
 updates ``v`` with its own variance (floored at ``doppler_sigma_mps``), after a chi-square gate.
 The filter is filterpy's EKF. The ``rio`` back end runs it; the pose-graph SLAM takes it as its
 odometry (``odometry.source: rio``).
+
+``motion_model``: ``'planar'`` (above: a wheeled, non-holonomic base that moves along its x axis)
+or ``'body_3d'``, for platforms that move in any direction (handheld rigs, drones, legged robots):
+the state ``[x, y, yaw, v_x, v_y, b]`` with ``(v_x, v_y)`` the horizontal velocity in the level
+frame that turns with the heading and ``b`` the gyro's bias about the vertical (rad/s). Each
+frame, REVE's 3D Doppler ego-velocity (:func:`ragnnarok.ego_velocity.frame_ego_velocity`) is
+levelled by a gravity-aided tilt (:func:`ragnnarok.inertial.tilt_tracker`) and updates
+``(v_x, v_y)``; the vertical gyro rate, less ``b``, turns the heading. A frame the radar calls
+zero-velocity updates ``(v_x, v_y) = 0``; a frame the IMU also calls stationary
+(:func:`ragnnarok.inertial.stationary_frames`: a rig turned in place shows no Doppler but turns)
+updates ``b`` = the measured vertical rate (a zero-rate update): the bias is estimated at every
+rest and carried through the motion.
+Requires ``source: radar_imu``.
 """
 
 from __future__ import annotations
@@ -36,6 +49,12 @@ class RIOSettings(StrictConfig):
     # after this many consecutive gated Doppler measurements the speed (and yaw rate) state restarts
     # from the measurement, its correlation with the pose dropped; 0 = never
     restart_after_rejected: int = Field(3, ge=0)
+    motion_model: Literal["planar", "body_3d"] = "planar"
+    doppler_threshold_mps: float = Field(0.1, gt=0)  # body_3d: REVE's RANSAC inlier threshold
+    zero_velocity_mps: float = Field(0.05, gt=0)  # body_3d: median |v_r| below this is a rest
+    zero_velocity_sigma_mps: float = Field(0.01, gt=0)  # body_3d: the zero-velocity update's sigma
+    bias_sigma_radps: float = Field(0.02, gt=0)  # body_3d: the gyro bias' initial sigma
+    bias_walk_radps2: float = Field(1e-4, gt=0)  # body_3d: the bias' random walk
 
 
 def radar_inertial_odometry(seq: Sequence, start: NDArray[np.floating], cfg: RIOSettings = RIOSettings()
@@ -52,6 +71,10 @@ def radar_inertial_odometry(seq: Sequence, start: NDArray[np.floating], cfg: RIO
     gyro = cfg.source == "radar_imu"
     if gyro and not len(seq.imu.values):
         raise MissingInput(f"{seq.meta.name}: source 'radar_imu' needs IMU samples (or use source 'radar')")
+    if cfg.motion_model == "body_3d":
+        if not gyro:
+            raise ValueError("motion_model 'body_3d' needs source 'radar_imu' (the gyro turns the heading)")
+        return _body_3d(seq, np.asarray(start, float), cfg)
     n = 4 if gyro else 5
     kf = ExtendedKalmanFilter(dim_x=n, dim_z=1 if gyro else 2)
     kf.x = np.r_[start, np.zeros(n - 3)]
@@ -107,6 +130,83 @@ def radar_inertial_odometry(seq: Sequence, start: NDArray[np.floating], cfg: RIO
     metrics = {"doppler_rejected_share": rejected / max(seq.n_frames, 1), "motion_restarts": float(restarts)}
     if seq.pose_gt is not None:
         metrics.update(doppler_speed_error(doppler_speed, np.asarray(seq.t, float), np.asarray(seq.pose_gt, float)))
+    return poses, metrics
+
+
+def _body_3d(seq: Sequence, start: NDArray[np.float64], cfg: RIOSettings) -> tuple[NDArray[np.float64], dict[str, float]]:
+    """The ``body_3d`` motion model (module docstring)."""
+    from scipy.stats import chi2
+
+    from ragnnarok.ego_velocity import frame_ego_velocity
+    from ragnnarok.inertial import level, stationary_frames, tilt_tracker
+
+    fits = [frame_ego_velocity(seq.frame(k), cfg.doppler_threshold_mps, cfg.zero_velocity_mps)
+            for k in range(seq.n_frames)]
+    zero = np.array([f.zero_velocity for f in fits])
+    still = zero & stationary_frames(seq)
+    imu = seq.imu.values[np.argsort(seq.imu.values[:, 0], kind="stable")]
+    ti = imu[:, 0]
+    t = np.asarray(seq.t, float)
+    frame_of = np.clip(np.searchsorted(t, ti, side="left"), 0, seq.n_frames - 1)  # samples in (t_prev, t]
+    R_wb = tilt_tracker(ti, imu[:, 1:4], imu[:, 4:7], still[frame_of])
+    tilt = level(R_wb)
+    w_lvl = np.einsum("nij,nj->ni", tilt, imu[:, 1:4])[:, 2]  # the vertical rate in the level frame
+    kf = ExtendedKalmanFilter(dim_x=6, dim_z=2)
+    kf.x = np.r_[start, 0.0, 0.0, 0.0]
+    kf.P = np.diag([1e-6, 1e-6, 1e-6, 1.0, 1.0, cfg.bias_sigma_radps ** 2])
+    gate = chi2.ppf(cfg.gate_probability, 2)
+    poses = np.zeros((seq.n_frames, 3))
+    rejected = run = restarts = moving = 0
+    for k in range(seq.n_frames):
+        in_frame = frame_of == k
+        wk = float(np.mean(w_lvl[in_frame])) if in_frame.any() else 0.0
+        j = int(np.flatnonzero(in_frame)[-1]) if in_frame.any() else int(np.clip(np.searchsorted(ti, t[k]) - 1, 0, len(ti) - 1))
+        Tk = tilt[j] if len(ti) else np.eye(3)
+        if k:
+            dt = float(t[k] - t[k - 1])
+            x, y, th, vx, vy, b = kf.x
+            c, s_ = np.cos(th), np.sin(th)
+            kf.x[:3] = [x + (c * vx - s_ * vy) * dt, y + (s_ * vx + c * vy) * dt, th + (wk - b) * dt]
+            F = np.eye(6)
+            F[0, 2], F[0, 3], F[0, 4] = (-s_ * vx - c * vy) * dt, c * dt, -s_ * dt
+            F[1, 2], F[1, 3], F[1, 4] = (c * vx - s_ * vy) * dt, s_ * dt, c * dt
+            F[2, 5] = -dt
+            Q = np.diag([0.0, 0.0, (cfg.gyro_sigma_radps * dt) ** 2, (cfg.accel_sigma_mps2 * dt) ** 2,
+                         (cfg.accel_sigma_mps2 * dt) ** 2, (cfg.bias_walk_radps2 * dt) ** 2])
+            kf.P = F @ kf.P @ F.T + Q
+        f = fits[k]
+        if f.zero_velocity:
+            rows = [3, 4, 5] if still[k] else [3, 4]
+            H = np.zeros((len(rows), 6))
+            H[np.arange(len(rows)), rows] = 1.0
+            n_s = max(int(in_frame.sum()), 1)
+            Rm = np.diag(([cfg.zero_velocity_sigma_mps ** 2] * 2 + [cfg.gyro_sigma_radps ** 2 / n_s])[:len(rows)])
+            z = np.array([0.0, 0.0, wk])[:len(rows)]
+            kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=Rm)
+            run = 0
+        elif f.ok:
+            moving += 1
+            v_lvl = Tk @ f.v_base
+            C = (Tk @ f.cov @ Tk.T)[:2, :2] if np.isfinite(f.cov).all() else np.zeros((2, 2))
+            Rm = C + np.eye(2) * cfg.doppler_sigma_mps ** 2
+            z = v_lvl[:2]
+            H = np.zeros((2, 6))
+            H[0, 3] = H[1, 4] = 1.0
+            innov = z - H @ kf.x
+            S = H @ kf.P @ H.T + Rm
+            if float(innov @ np.linalg.solve(S, innov)) <= gate:
+                kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=Rm)
+                run = 0
+            else:
+                rejected, run = rejected + 1, run + 1
+                if cfg.restart_after_rejected and run >= cfg.restart_after_rejected:
+                    _restart_motion(kf, z, Rm)
+                    run, restarts = 0, restarts + 1
+        kf.x[2] = (kf.x[2] + np.pi) % (2 * np.pi) - np.pi
+        poses[k] = kf.x[:3]
+    metrics = {"doppler_rejected_share": rejected / max(moving, 1), "motion_restarts": float(restarts),
+               "zero_velocity_share": float(zero.mean()), "zero_rate_share": float(still.mean()),
+               "gyro_bias_radps": float(kf.x[5])}
     return poses, metrics
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ragnnarok.data import carmen, cpsl, rosbag, store
+from ragnnarok.data import carmen, cpsl, radarhd_archive, rosbag, store
 from ragnnarok.data.errors import DataError
 from ragnnarok.data.readers import ReadOptions, available_readers, detect_reader, get_reader, register_reader
 from ragnnarok.data.sequence import Sequence
@@ -54,6 +54,14 @@ def read_rosbag(path: Path, options: ReadOptions) -> Sequence:
                  description="a CARMEN laser log (.log, .log.gz): scans, corrected poses, raw odometry")
 def read_carmen(path: Path, options: ReadOptions) -> Sequence:
     return carmen.read(path, repair=True if options.repair is None else options.repair)
+
+
+@register_reader("radarhd_archive", detect=lambda p: p.is_file() and p.name.endswith((".tar.gz", ".tgz", ".tar"))
+                 and p.name.startswith(("test_", "train_")), options=(),
+                 no_repair="a RadarHD archive's images are read as they are; an unreadable one is an error naming it",
+                 description="the RadarHD authors' radar/lidar image pairs (test_<traj>.tar.gz, train_<traj>.tar.gz)")
+def read_radarhd_archive(path: Path, options: ReadOptions) -> Sequence:
+    return radarhd_archive.to_sequence(radarhd_archive.read_archive(path, predictions=False))
 
 
 def load_any(path: str | Path, calibration: str | Path | None = None, repair: bool | None = None,

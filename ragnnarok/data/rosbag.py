@@ -21,9 +21,18 @@ latest scan at or before each frame, into the base frame by ``lidar_T_base_lidar
 times; frames outside its time span are dropped and counted in ``meta.extra``).
 
 Extrinsics: a calibration YAML in the ``rio`` style (``l_b_r_{x,y,z}`` translation,
-``q_b_r_{x,y,z,w}`` radar-to-body rotation) gives ``T_base_radar``; the planar
-pose keeps the yaw of the radar's boresight projected onto the body x-y plane, and
-the full 3D extrinsic is kept in ``meta.sensor_config``.
+``q_b_r_{x,y,z,w}`` radar-to-body rotation ``R_b_r``) places the radar. That rotation is defined
+in the radar frame of the calibration's authors, which need not be the axes the driver publishes:
+``point_axes`` says how a message's ``(x, y, z)`` map into it (:data:`POINT_AXES`).
+``'ti_mmwave_rospkg'`` is REVE's reading of TI's ROS driver, ``x = -y_msg, y = x_msg, z = z_msg``
+(the driver's boresight, ``x_msg``, is the calibration frame's ``y``); ``'as_is'`` takes the message
+axes as the calibration's; ``'auto'`` (default) picks ``'ti_mmwave_rospkg'`` for a topic under
+``/ti_mmwave`` and ``'as_is'`` otherwise. With a calibration, each detection is rotated by the full
+3D extrinsic into the radar's **levelled frame**: centred on the radar, ``z`` along the body's ``z``,
+``x`` along the driver's boresight projected onto the body x-y plane. ``T_base_radar`` is
+``(t_x, t_y, yaw of that boresight)`` and ``z_m`` is ``t_z``, so ``RadarFrame.points_base`` puts
+the points where the full 3D extrinsic does (a radar mounted upside down or pitched stays
+unmirrored). The raw 3D extrinsic is kept in ``meta.sensor_config``.
 """
 
 from __future__ import annotations
@@ -92,8 +101,41 @@ def _stamp(msg: Any) -> float:
     return float(msg.header.stamp.sec) + 1e-9 * float(msg.header.stamp.nanosec)
 
 
-def read_calibration(path: str | Path) -> dict[str, Any]:
-    """Parse a rio-style calibration YAML into topics and the body-to-radar extrinsic."""
+#: How a driver's point axes map into a calibration's radar frame: ``p_calib = M @ p_msg``.
+POINT_AXES: dict[str, np.ndarray] = {
+    "as_is": np.eye(3),
+    "ti_mmwave_rospkg": np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+}
+
+
+def resolve_point_axes(point_axes: str, topic: str | None) -> str:
+    """``'auto'``: ``'ti_mmwave_rospkg'`` for a topic under ``/ti_mmwave`` (TI's ROS driver), else
+    ``'as_is'``; any other value is checked against :data:`POINT_AXES`."""
+    if point_axes == "auto":
+        return "ti_mmwave_rospkg" if topic and topic.lstrip("/").startswith("ti_mmwave") else "as_is"
+    if point_axes not in POINT_AXES:
+        raise ValueError(f"point_axes must be 'auto' or one of {sorted(POINT_AXES)}, not {point_axes!r}")
+    return point_axes
+
+
+def levelled_rotation(R_b_msg: np.ndarray) -> tuple[np.ndarray, float]:
+    """``(R_lvl_msg, yaw)``: the rotation from a radar's message axes into its levelled frame (z
+    along the body's z, x along the boresight ``R_b_msg[:, 0]`` projected onto the body x-y plane),
+    and that boresight's yaw in the base frame (rad). ``R_b_msg = Rz(yaw) @ R_lvl_msg``."""
+    bore = R_b_msg[:, 0]
+    yaw = float(np.arctan2(bore[1], bore[0]))
+    c, s = np.cos(yaw), np.sin(yaw)
+    Rz_inv = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+    return Rz_inv @ R_b_msg, yaw
+
+
+def read_calibration(path: str | Path, point_axes: str = "auto") -> dict[str, Any]:
+    """Parse a rio-style calibration YAML into topics and the body-to-radar extrinsic.
+
+    ``point_axes`` (see :data:`POINT_AXES`; ``'auto'`` decides by the calibration's radar topic):
+    how the driver's point axes map into the calibration's radar frame. The result's ``R_b_msg``
+    rotates a message's points into the body frame, ``R_lvl_msg`` into the radar's levelled frame,
+    and ``T_base_radar`` is the levelled frame's planar pose ``(x, y, yaw)``."""
     path = Path(path)
     try:
         c = yaml.safe_load(path.read_text())
@@ -108,23 +150,33 @@ def read_calibration(path: str | Path) -> dict[str, Any]:
     R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
                   [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                   [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-    bore = R[:, 0]
+    axes = resolve_point_axes(point_axes, c.get("topic_radar_scan"))
+    R_b_msg = R @ POINT_AXES[axes]
+    R_lvl_msg, yaw = levelled_rotation(R_b_msg)
     return {"topic_radar": c.get("topic_radar_scan"), "topic_imu": c.get("topic_imu"),
-            "translation_b_r": t.tolist(), "R_b_r": R.tolist(),
-            "T_base_radar": [float(t[0]), float(t[1]), float(np.arctan2(bore[1], bore[0]))],
+            "translation_b_r": t.tolist(), "R_b_r": R.tolist(), "point_axes": axes,
+            "R_b_msg": R_b_msg.tolist(), "R_lvl_msg": R_lvl_msg.tolist(),
+            "T_base_radar": [float(t[0]), float(t[1]), yaw],
             "z_m": float(t[2]), "rate_hz": c.get("radar_rate")}
 
 
 def read(bag: str | Path, radar_topic: str | None = None, imu_topic: str | None = None,
          calibration: str | Path | None = None, radar_name: str = "radar",
-         time_source: str = "auto") -> Sequence:
-    """Read radar scans (and IMU) from a ROS 1 ``.bag`` or ROS 2 bag folder."""
+         time_source: str = "auto", point_axes: str = "auto") -> Sequence:
+    """Read radar scans (and IMU) from a ROS 1 ``.bag`` or ROS 2 bag folder. With a
+    ``calibration``, detections are stored in the radar's levelled frame (module docstring);
+    ``point_axes`` as :func:`read_calibration` (``'auto'``: by the radar topic's name)."""
     from rosbags.highlevel import AnyReader
 
     bag = Path(bag)
     if not bag.exists():
         raise DataError("bag not found", source=bag)
-    calib = read_calibration(calibration) if calibration is not None else None
+    if calibration is not None:
+        calib_topic = read_calibration(calibration, "as_is").get("topic_radar")
+        axes = resolve_point_axes(point_axes, radar_topic or calib_topic)
+        calib = read_calibration(calibration, axes)
+    else:
+        calib = None
     radar_topic = radar_topic or (calib or {}).get("topic_radar")
     imu_topic = imu_topic or (calib or {}).get("topic_imu")
     if time_source not in ("auto", "header", "bag"):
@@ -175,8 +227,12 @@ def read(bag: str | Path, radar_topic: str | None = None, imu_topic: str | None 
     starts = np.concatenate([[0], edges[:-1]])
     imu_rows = [imu_arr[s:e] for s, e in zip(starts, edges)]
     T_base_radar = np.asarray(calib["T_base_radar"], float) if calib else np.zeros(3)
+    rows = [s[2] for s in scans]
+    if calib:  # into the levelled frame: the full 3D extrinsic's rotation (Doppler is a scalar)
+        R_lvl = np.asarray(calib["R_lvl_msg"], float)
+        rows = [np.column_stack([p[:, :3] @ R_lvl.T, p[:, 3:]]) for p in rows]
     radar = RadarStream(name=radar_name, T_base_radar=T_base_radar,
-                        detections=Ragged.from_list([s[2] for s in scans], 5, np.float32),
+                        detections=Ragged.from_list(rows, 5, np.float32),
                         z_m=float(calib["z_m"]) if calib else 0.0)
     meta = SequenceMeta(name=bag.stem, source=f"rosbag:{bag}",
                         sensor_config={"radar_topic": radar_topic, "imu_topic": imu_topic,

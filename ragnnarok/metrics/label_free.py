@@ -5,19 +5,25 @@ simulated or real:
 
 - ``cloud`` (point clouds): points per frame, the share of empty frames, and the output points
   per radar detection;
-- ``doppler`` (point clouds, filtering front ends): how well the kept detections agree with one
-  rigid motion of the platform. Each frame's radar ego-motion is fitted by RANSAC over all its
-  detections (:func:`ragnnarok.ego_velocity.frame_base_motion`, with the gyro where there is one);
-  static reflectors fit it, moving people and clutter mostly do not. A remover of such detections
-  keeps a higher share of Doppler-consistent detections than it was given, and removes more of
-  the inconsistent ones than of the consistent ones: a signal that needs no labels. It is blind to
-  specular multipath: the mirror image of a static reflector is static too, so its Doppler fits
-  (docs/decisions/0014-label-free-metrics.md). Computed where the
-  detections carry no truth labels;
+- ``doppler`` (point clouds, filtering front ends): how well the kept detections agree with the
+  platform's motion as the **IMU** measures it, a criterion no front end uses: the IMU-integrated
+  velocity between the recording's two rests (:func:`ragnnarok.inertial.imu_velocity_reference`)
+  predicts every static reflector's radial velocity; a detection within :data:`IMU_CONSISTENT_MPS`
+  of it is consistent. Reported for the rest frames and the moving frames apart (at rest every
+  static return reads 0 and any front end scores near 1), and beside the score of a trivial
+  Doppler gate (keep what is within :data:`DOPPLER_THRESHOLD` of the frame's own RANSAC fit) on
+  the same frames, so that a front end that only gates on Doppler is seen as such. Also: the share
+  of detections kept at rest and while moving, and the moving frames with no output. It is blind
+  to specular multipath (the mirror image of a static reflector is static too) and not computed
+  where the recording has no IMU reference (no IMU, or no rest at both ends) or where detections
+  carry truth labels (docs/decisions/0014-label-free-metrics.md);
 - ``occupancy`` (maps): occupied and known cells, and the mean binary entropy of the known cells
   (bits; a sharp map is near 0, a smeared or contradictory one higher);
 - ``motion`` (trajectories): path length, the largest step between frames and the steps longer
-  than :data:`JUMP_M` (a localizer that jumps has lost and re-found itself).
+  than :data:`JUMP_M` (a localizer that jumps has lost and re-found itself), and the end pose's
+  distance and heading from the start pose (for a recording that starts and ends at the same
+  place: the loop-closure error, also as % of the path length, as radar-inertial odometry papers
+  report it).
 
 Units: m, m/s, bits.
 """
@@ -30,8 +36,11 @@ from ragnnarok.metrics import MapInputs, MetricKind, PointCloudInputs, Trajector
 
 #: A step between consecutive frames longer than this (m) is a jump (a robot at 1 m/s moves 5 cm a frame).
 JUMP_M = 0.5
-#: A detection fits the frame's ego-motion when its Doppler residual is below this (m/s): the RANSAC threshold.
+#: The trivial Doppler gate's threshold (m/s) around the frame's own RANSAC ego-velocity.
 DOPPLER_THRESHOLD = 0.15
+#: A detection is consistent with the IMU's velocity when its Doppler is within this (m/s) of the
+#: prediction: about twice the IMU reference's own median velocity error on the TI bag (decision 0014).
+IMU_CONSISTENT_MPS = 0.25
 
 
 @register_metric("cloud", MetricKind.POINTCLOUD, needs_truth=False,
@@ -51,74 +60,126 @@ def cloud(inputs: PointCloudInputs) -> dict[str, float]:
             "points_per_detection": float(n[ev].sum() / det[ev].sum()) if det[ev].sum() > 0 else float("nan")}
 
 
-def doppler_inliers(seq) -> tuple[np.ndarray, np.ndarray]:
-    """Per merged detection of every frame (the order of ``Frame.radar_points_base``): whether it
-    fits its frame's ego-motion, and whether the fit exists (enough detections agreed)."""
-    from ragnnarok.ego_velocity import frame_base_motion
+def imu_predicted_radial(seq, ref) -> tuple[np.ndarray, np.ndarray]:
+    """Per merged detection of every frame (the order of ``Frame.radar_points_base``): the radial
+    velocity a static reflector would show under the IMU reference's motion (m/s), and the frame
+    index. The reference velocity is the base's (the IMU's body frame is the base frame); each
+    radar's lever arm turns with the frame's mean gyro."""
+    v_body = ref.v_body()
+    pred, frames = [], []
+    for k, fr in enumerate(seq):
+        omega = np.mean(fr.imu[:, 1:4], axis=0) if len(fr.imu) else np.zeros(3)
+        for r in fr.radars.values():
+            p = np.asarray(r.points_radar, float)
+            if not len(p):
+                continue
+            mx, my, yaw = (float(x) for x in r.T_base_radar)
+            c, s_ = np.cos(yaw), np.sin(yaw)
+            xyz = p[:, :3] @ np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]).T
+            u = xyz / np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-9)
+            v_s = v_body[k] + np.cross(omega, [mx, my, 0.0])
+            pred.append(-u @ v_s)
+            frames.append(np.full(len(p), k))
+    cat = (lambda xs, d: np.concatenate(xs) if xs else np.zeros(0, d))
+    return cat(pred, float), cat(frames, int)
 
-    inl, fitted = [], []
+
+def trivial_gate(seq, threshold: float = DOPPLER_THRESHOLD) -> np.ndarray:
+    """Per merged detection: kept by a trivial Doppler gate, within ``threshold`` of the frame's own
+    3D RANSAC ego-velocity (:func:`ragnnarok.ego_velocity.frame_ego_velocity`)."""
+    from ragnnarok.ego_velocity import frame_ego_velocity
+
+    out = []
     for fr in seq:
         n = sum(len(r.points_radar) for r in fr.radars.values())
-        fit = frame_base_motion(fr, use_gyro=True, threshold=DOPPLER_THRESHOLD) if n else None
-        ok = fit is not None and fit.ok and len(fit.inliers) == n
-        inl.append(fit.inliers if ok else np.zeros(n, bool))
-        fitted.append(np.full(n, ok))
-    cat = (lambda xs: np.concatenate(xs) if xs else np.zeros(0, bool))
-    return cat(inl), cat(fitted)
+        fit = frame_ego_velocity(fr, threshold) if n else None
+        out.append(fit.inliers if fit is not None and len(fit.inliers) == n else np.zeros(n, bool))
+    return np.concatenate(out) if out else np.zeros(0, bool)
 
 
 def _labelled(seq) -> bool:
     """Whether the detections carry truth labels (simulated data): there the labelled metrics (ghosts
-    removed, detection precision) measure removal directly, and this proxy (about 3 ms a frame) is
-    not computed."""
+    removed, detection precision) measure removal directly, and this proxy is not computed."""
     return any(r.labels is not None and bool((np.asarray(r.labels) >= 0).any()) for r in seq.radars.values())
 
 
+def _imu_reference(seq):
+    from ragnnarok.inertial import imu_velocity_reference
+
+    if not len(seq.imu.values):
+        return None
+    try:
+        return imu_velocity_reference(seq, rest="zero_doppler")
+    except ValueError:
+        return None
+
+
 @register_metric("doppler", MetricKind.POINTCLOUD, needs_truth=False,
-                 description="kept detections' agreement with one rigid ego-motion (blind to specular ghosts)")
+                 description="kept detections' agreement with the IMU's motion, rest and moving apart, beside a trivial gate")
 def doppler(inputs: PointCloudInputs) -> dict[str, float]:
-    """For front ends that keep or drop detections: the Doppler-consistent share of all detections
-    and of the kept ones, and the share of inconsistent and of consistent detections removed.
-    Nothing for front ends that synthesise points (no per-detection decisions)."""
+    """For front ends that keep or drop detections, on a recording with an IMU reference (module
+    docstring): per phase (``rest``, ``moving``) the IMU-consistent share of all detections and of
+    the kept ones, the share of detections kept, and the trivial gate's consistent share of its kept
+    ones; the moving frames with no output. Nothing for front ends that synthesise points."""
     run, seq = inputs.run, inputs.seq
     if run.keep is None or not seq.radars or _labelled(seq):
         return {}
-    inl, fitted = doppler_inliers(seq)
+    ref = _imu_reference(seq)
+    if ref is None:
+        return {}
     keep = np.asarray(run.keep, bool)
-    if len(keep) != len(inl):
+    vr = np.concatenate([np.asarray(r.detections.values, float)[:, 3] for r in seq.radars.values()]) \
+        if len(seq.radars) == 1 else np.concatenate([fr.radar_points_base()[:, 3] for fr in seq])
+    pred, frames = imu_predicted_radial(seq, ref)
+    if len(keep) != len(pred):
         return {}
-    per_frame = sum(r.detections.counts() for r in seq.radars.values())
-    frames = np.repeat(np.arange(seq.n_frames), per_frame)
-    m = fitted & run.evaluated_mask()[frames]
-    if not m.any():
-        return {}
-    i, k = inl[m], keep[m]
+    consistent = np.abs(vr - pred) <= IMU_CONSISTENT_MPS
+    gate = trivial_gate(seq)
+    ev = run.evaluated_mask()[frames]
     share = (lambda x: float(x.mean()) if len(x) else float("nan"))
-    return {"fitted_share": float(fitted.mean()) if len(fitted) else float("nan"),
-            "consistent_share_in": share(i), "consistent_share_kept": share(i[k]),
-            "inconsistent_removed": share(~k[~i]), "consistent_removed": share(~k[i])}
+    out: dict[str, float] = {}
+    for phase, m in (("rest", ~ref.moving[frames] & ev), ("moving", ref.moving[frames] & ev)):
+        c, k, g = consistent[m], keep[m], gate[m]
+        out[f"consistent_share_in_{phase}"] = share(c)
+        out[f"consistent_share_kept_{phase}"] = share(c[k])
+        out[f"kept_share_{phase}"] = share(k)
+        out[f"trivial_gate_consistent_share_kept_{phase}"] = share(c[g])
+    n_out = run.clouds.counts()
+    mov = ref.moving & run.evaluated_mask()
+    out["empty_moving_frames_share"] = float((n_out[mov] == 0).mean()) if mov.any() else float("nan")
+    return out
 
 
 @register_metric("occupancy", MetricKind.MAP, needs_truth=False,
-                 description="occupied and known cells, mean entropy of the known cells (bits)")
+                 description="occupied and known cells, mean entropy of the known cells (bits), occupied share of known")
 def occupancy(inputs: MapInputs) -> dict[str, float]:
-    """Occupied cells (p > 0.65), known cells (observed at least once) and their mean binary
-    entropy in bits."""
+    """Occupied cells (p > 0.65), known cells (observed at least once), their mean binary entropy
+    in bits, and the occupied share of the known cells (coverage-normalised: thin walls over much
+    observed free space score low). Both follow coverage; compare front ends on maps built at
+    equal poses over equal frames (the ``mapping`` back end with ``poses: rio``)."""
     m = inputs.map
     known = m.known()
     p = np.clip(m.probability()[known].astype(float), 1e-9, 1 - 1e-9)
     h = -(p * np.log2(p) + (1 - p) * np.log2(1 - p))
-    return {"occupied_cells": float(m.occupied().sum()), "known_cells": float(known.sum()),
-            "entropy_mean_bits": float(h.mean()) if len(h) else float("nan")}
+    occ = float(m.occupied().sum())
+    return {"occupied_cells": occ, "known_cells": float(known.sum()),
+            "entropy_mean_bits": float(h.mean()) if len(h) else float("nan"),
+            "occupied_share_of_known": occ / float(known.sum()) if known.any() else float("nan")}
 
 
 @register_metric("motion", MetricKind.TRAJECTORY, needs_truth=False,
-                 description="path length, largest step between frames, jumps longer than 0.5 m")
+                 description="path length, largest step, jumps longer than 0.5 m, end pose's offset from the start")
 def motion(inputs: TrajectoryInputs) -> dict[str, float]:
-    """Path length (m), the largest step between consecutive frames (m) and the number of steps
-    longer than :data:`JUMP_M`."""
+    """Path length (m), the largest step between consecutive frames (m), the number of steps
+    longer than :data:`JUMP_M`, and the end pose's offset from the start (m, deg, % of the path):
+    the loop-closure error where the recording starts and ends at the same place."""
     p = np.asarray(inputs.poses, float)
     if len(p) < 2:
         return {}
     step = np.hypot(*np.diff(p[:, :2], axis=0).T)
-    return {"path_length_m": float(step.sum()), "max_step_m": float(step.max()), "jumps": float((step > JUMP_M).sum())}
+    length = float(step.sum())
+    end_m = float(np.hypot(*(p[-1, :2] - p[0, :2])))
+    end_deg = float(np.degrees(abs((p[-1, 2] - p[0, 2] + np.pi) % (2 * np.pi) - np.pi)))
+    return {"path_length_m": length, "max_step_m": float(step.max()), "jumps": float((step > JUMP_M).sum()),
+            "end_to_start_m": end_m, "end_to_start_deg": end_deg,
+            "end_to_start_pct": 100.0 * end_m / length if length > 0 else float("nan")}
