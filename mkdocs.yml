@@ -42,7 +42,7 @@ nav:
       - Data model and frames: data-model.md
       - The simulator: simulator.md
       - Your own floor plans: custom-environments.md
-      - Real radar without truth: real-radar.md
+      - Real radar: real-radar.md
       - Reliability: reliability.md
   - Components:
       - Front ends: frontends.md
@@ -77,6 +77,8 @@ nav:
       - decisions/0018-baselines-on-onnx-runtime.md
       - decisions/0019-slam-scan-factors-gnc-unknowns.md
       - decisions/0020-slam-one-scan-factor-start.md
+      - decisions/0021-radar-ego-velocity-and-imu-reference.md
+      - decisions/0022-reproduction-across-machines.md
   - History:
       - SLAM notebook: history/slam-notebook.md
   - API reference:

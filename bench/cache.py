@@ -69,6 +69,15 @@ def key_of(*parts: Any) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
+def input_file_parts(paths) -> list[str]:
+    """``name:sha256`` of each file's bytes (``name:missing`` where absent): what a back end that
+    reads files of its own reports of the bytes it used (``input_files`` in its diagnostics)."""
+    out = []
+    for p in map(Path, paths):
+        out.append(f"{p.name}:{hashlib.sha256(p.read_bytes()).hexdigest()}" if p.is_file() else f"{p.name}:missing")
+    return out
+
+
 def file_digest(path: str | Path, memo_dir: str | Path | None = None) -> str:
     """SHA-256 of a file's bytes, or of a folder's files (relative names + bytes, sorted).
 

@@ -33,6 +33,9 @@ class CellSpec:
 
     record: CellRecord
     backend: ResolvedBackend | None  # None: the point-cloud cell
+    # for a back end that reads files of its own: the digest of those files at planning (part of the
+    # key); the cell checks the bytes it used against it before anything is stored
+    reads: tuple[str, ...] = ()
 
     @property
     def key(self) -> str:
@@ -153,10 +156,30 @@ def _compute_cell(cell: CellSpec, run: FrontEndRun | None, seq: Sequence, cache:
     else:
         result, arrays = backend_cell(cell.backend, seq, run.clouds if run is not None else None,
                                       map_points, ref_map, task.map_tolerance_m, task.seq.dataset)
+        if cell.reads:
+            _check_reads(cell, result, task)
     result = result.model_copy(update={"wall_s": time.perf_counter() - t0, "frontend_wall_s": fe_s})
     cache.put_arrays("cells", cell.key, **arrays)
     cache.put_json("cells", cell.key, result.model_dump(mode="json"))  # last: its presence means complete
     return cell.record.with_result(result, cached=False)
+
+
+def _check_reads(cell: CellSpec, result: CellResult, task: Task) -> None:
+    """Refuse to store a cell whose back end read other bytes than the plan keyed it by (a file
+    rewritten between planning and the worker's read): the entry would hold one file's values under
+    another's key. The back end reports the digests of the bytes it used (``input_files`` in its
+    diagnostics, ``name:sha256`` each); one that does not is checked against the files as they are
+    now."""
+    from bench.cache import input_file_parts, key_of
+    from ragnnarok.data.errors import DataError
+
+    used = result.diagnostics.get("input_files")
+    if used is None:
+        be = cell.backend
+        used = input_file_parts(be.spec.input_files(be.config, task.seq.dataset, task.seq.name))
+    if key_of("input_files", list(used)) != cell.reads[0]:
+        raise DataError(f"{cell.cell_id}: its input file changed between planning and reading "
+                        f"({', '.join(u.split(':')[0] for u in used)}); nothing was stored, rerun the matrix")
 
 
 def cached_result(cache: Cache, key: str) -> CellResult | None:

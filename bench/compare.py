@@ -1,10 +1,15 @@
 """Compare a run with a reference run: every non-timing value, cell by cell.
 
-A run's numbers are deterministic given its inputs, config, code and the locked environment; its
-compute times are not. :func:`compare_runs` reads two runs' ``metrics.csv`` and ``cells.csv`` and
-reports the values that differ (exactly, or beyond a tolerance), the cells whose status differs,
-and the values only one of them has. ``ragnnarok compare`` prints it; ``reproduce`` runs it
-against the committed reference of a checkout.
+A run's numbers are deterministic given its inputs, config, code, the locked environment and the
+CPU's kind; its compute times are not. :func:`compare_runs` reads two runs' ``metrics.csv`` and
+``cells.csv`` and reports the values that differ (exactly, or beyond a tolerance), the cells whose
+status differs, and the values only one of them has: the same-machine regression check.
+
+Across machines (another CPU kind: numpy's, oneDNN's and open3d's vector kernels round
+differently), :func:`reproduce_across_machines` answers at two levels: (a) every verdict of the
+report identical (:func:`verdict_lines`: each claim's direction and significance), (b) every value
+within its tolerance (:func:`spread_tolerance`, decision 0022). ``ragnnarok compare`` prints
+either; ``reproduce`` runs the two-level one against the committed reference.
 """
 
 from __future__ import annotations
@@ -131,3 +136,121 @@ def committed_reference(run_dir: str | Path) -> Path | None:
         return None
     return ref
 
+
+
+# --- Reproduction across machines: verdicts, then numbers within tolerances ------------------------
+
+#: A verdict line of a report: a bullet that states a claim's direction and significance.
+_VERDICT_MARKERS = (" significant", "(paper:", "ordering", " holds", " reversed")
+_NUMBER = __import__("re").compile(r"[-+]?\d[\d,]*(?:\.\d+)?(?:e[-+]?\d+)?%?")
+
+#: Cross-machine tolerance (decision 0022): a value may differ by this much relative to itself
+#: (float rounding of numpy's, oneDNN's and open3d's vector kernels; measured at most 5e-8) ...
+RTOL_FLOOR = 1e-6
+#: ... and, in the chains of front ends whose output is known to depend on the CPU (a thresholded
+#: network output flips, and the EKF then follows another path), by this share of the spread of
+#: its metric over the reference run's sequences (same dataset, front end, back end, protocol).
+CPU_SENSITIVE_FRONTENDS = ("radcloud", "radarhd")
+SENSITIVE_SPREAD_SHARE = 2.0
+#: The share for every other front end: none (rounding only).
+SPREAD_SHARE = 0.0
+
+
+def verdict_lines(report: str) -> list[str]:
+    """The report's verdicts (each claim's direction and significance), numbers replaced by ``#``:
+    two runs that draw the same conclusions give the same list, whatever their digits."""
+    out = []
+    for line in report.splitlines():
+        s = line.strip()
+        if s.startswith("- ") and any(m in s for m in _VERDICT_MARKERS):
+            out.append(_NUMBER.sub("#", s))
+    return out
+
+
+@dataclasses.dataclass
+class VerdictComparison:
+    """The verdicts of two reports: :attr:`same` when every verdict of each is in the other."""
+
+    compared: int
+    only_run: list[str]
+    only_reference: list[str]
+
+    @property
+    def same(self) -> bool:
+        return not self.only_run and not self.only_reference
+
+
+def compare_verdicts(run_dir: str | Path, reference_dir: str | Path) -> VerdictComparison:
+    """:func:`verdict_lines` of both runs' ``report.md``, as multisets."""
+    from collections import Counter
+
+    a = Counter(verdict_lines((Path(run_dir) / "report.md").read_text()))
+    b = Counter(verdict_lines((Path(reference_dir) / "report.md").read_text()))
+    return VerdictComparison(sum((a & b).values()), sorted((a - b).elements()), sorted((b - a).elements()))
+
+
+def spread_tolerance(reference_dir: str | Path, share: float = SPREAD_SHARE, rtol_floor: float = RTOL_FLOOR,
+                     sensitive_share: float = SENSITIVE_SPREAD_SHARE) -> pd.Series:
+    """Per ``(cell_id, metric)`` of the reference's non-timing values, the absolute tolerance of a
+    cross-machine comparison: ``share`` (``sensitive_share`` for a front end of
+    :data:`CPU_SENSITIVE_FRONTENDS`) times the standard deviation of that metric over the
+    reference's sequences with the same front end and back end (the spread a verdict's test over
+    trials already absorbs), and at least ``rtol_floor`` times the value."""
+    ref = Path(reference_dir)
+    m = pd.read_csv(ref / "metrics.csv")
+    m = m[~m.metric.astype(str).str.contains(TIMING, regex=True)].copy()
+    keys = [k for k in ("dataset", "frontend", "backend", "protocol", "metric") if k in m.columns]
+    sd = m.groupby(keys, dropna=False).value.transform(lambda v: float(np.nanstd(v.astype(float))) if len(v) > 1 else 0.0)
+    k = np.where(m.frontend.astype(str).str.split("[").str[0].isin(CPU_SENSITIVE_FRONTENDS), sensitive_share, share) \
+        if "frontend" in m.columns else share
+    tol = np.maximum(k * sd.fillna(0.0).to_numpy(), rtol_floor * np.abs(m.value.astype(float).to_numpy()))
+    return pd.Series(tol, index=pd.MultiIndex.from_arrays([m.cell_id, m.metric])).sort_index()
+
+
+@dataclasses.dataclass
+class Reproduction:
+    """Two levels: :attr:`verdicts` (each claim's direction and significance identical) and
+    :attr:`numbers` (every value within its :func:`spread_tolerance`)."""
+
+    verdicts: VerdictComparison
+    numbers: Comparison
+
+    @property
+    def same(self) -> bool:
+        return self.verdicts.same and self.numbers.same
+
+    def line(self) -> str:
+        v = (f"verdicts: all {self.verdicts.compared} identical" if self.verdicts.same else
+             f"verdicts: {len(self.verdicts.only_run) + len(self.verdicts.only_reference)} differ")
+        n = self.numbers
+        num = (f"numbers: all {n.compared:,} within tolerance" if n.same else
+               f"numbers: {len(n.differ):,} of {n.compared:,} beyond tolerance"
+               + (f", {len(n.status)} cells' status differs" if not n.status.empty else "")
+               + (f", {len(n.only_run) + len(n.only_reference):,} values in one run only"
+                  if n.only_run or n.only_reference else ""))
+        return f"{n.run} against {n.reference}: {v}; {num} ({'reproduced' if self.same else 'NOT reproduced'})"
+
+    def lines(self, limit: int = 30) -> list[str]:
+        out = [self.line()]
+        out += [f"  verdict only in the run: {x}" for x in self.verdicts.only_run[:limit]]
+        out += [f"  verdict only in the reference: {x}" for x in self.verdicts.only_reference[:limit]]
+        out += self.numbers.lines(limit)[1:]
+        return out
+
+
+def reproduce_across_machines(run_dir: str | Path, reference_dir: str | Path, share: float = SPREAD_SHARE
+                              ) -> Reproduction:
+    """The two-level comparison of a run made on another machine (module docstring)."""
+    run, ref = Path(run_dir), Path(reference_dir)
+    tol = spread_tolerance(ref, share)
+    a, b = read_non_timing(run), read_non_timing(ref)
+    both = a.index.intersection(b.index)
+    x, y = a.loc[both].to_numpy(), b.loc[both].to_numpy()
+    t = tol.reindex(both).fillna(0.0).to_numpy()
+    equal = (x == y) | (np.isnan(x) & np.isnan(y)) | (np.abs(x - y) <= t)
+    exact = compare_runs(run, ref)
+    bad = both[~equal]
+    differ = pd.DataFrame({"cell_id": [i[0] for i in bad], "metric": [i[1] for i in bad],
+                           "run": a.loc[bad].to_numpy(), "reference": b.loc[bad].to_numpy()})
+    numbers = dataclasses.replace(exact, differ=differ)
+    return Reproduction(compare_verdicts(run, ref), numbers)

@@ -77,6 +77,7 @@ def registered_section(records: list[CellRecord], out: Path, dataset: str, cache
         body = _markdown(df, kind)
         if body:
             lines += [f"**{title}**", ""] + body + [""]
+    lines += doppler_verdicts(df)
     truthless = _truthless_cells(records, cache) if figures else []
     fig = _label_free_trajectories(truthless, out)
     if fig:
@@ -86,6 +87,32 @@ def registered_section(records: list[CellRecord], out: Path, dataset: str, cache
         lines += [f"Maps built without ground truth (occupancy probability; the back end's own poses in red): "
                   f"![maps]({dataset}/{fig})", ""]
     return lines
+
+
+def doppler_verdicts(df: pd.DataFrame) -> list[str]:
+    """One line per front end with a ``doppler`` score on moving frames: whether its kept detections
+    are more IMU-consistent than a trivial Doppler gate's on the same frames (a front end at or
+    below the gate is not shown to clean more than a gate), with the share of moving detections it
+    keeps. Where rest frames all score the same, the line says so."""
+    kept = df[df.metric == "doppler.consistent_share_kept_moving"]
+    if kept.empty:
+        return []
+    gate = df[df.metric == "doppler.trivial_gate_consistent_share_kept_moving"].set_index(["frontend", "group"]).value
+    share = df[df.metric == "doppler.kept_share_moving"].set_index(["frontend", "group"]).value
+    rest = df[df.metric == "doppler.consistent_share_kept_rest"].value
+    lines = ["**Doppler consistency against the IMU's motion, moving frames, beside a trivial Doppler gate** "
+             "(one recording: no test; a front end that keeps few detections can score high):", ""]
+    for _, r in kept.iterrows():
+        g = gate.get((r.frontend, r.group), float("nan"))
+        k = share.get((r.frontend, r.group), float("nan"))
+        word = "above" if r.value > g else "NOT above"
+        lines.append(f"- {r.frontend} ({r.group}): {fmt_number(r.value, 3)} of its kept detections consistent, "
+                     f"{word} the trivial gate's {fmt_number(g, 3)}; it keeps {fmt_number(100 * k, 1)} % of the "
+                     "moving frames' detections")
+    if len(rest) and float(rest.min()) == float(rest.max()):
+        lines.append(f"- rest frames: every front end scores {fmt_number(float(rest.iloc[0]), 3)} (at rest every "
+                     "static return reads 0 m/s); they rank nothing")
+    return lines + [""]
 
 
 def _truthless_cells(records: list[CellRecord], cache) -> list[tuple[CellRecord, dict]]:

@@ -106,20 +106,23 @@ datasets:
      frontends: [lidar], backends: ["slam[isam2]", drifted_odometry, "external[kiss_slam_odom]"], optional: true}
   - {name: ti_radar_bag, kind: rosbag, path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag,
      calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml, group: real,
-     frontends: [naive, "ragnnarok[radar_doppler_imu]", "ragnnarok_velocity[radar_doppler_imu]",
-                 "ragnnarok_grid[radar_doppler_imu]"], backends: ["rio[3d]", "rio[planar]", "slam[rio]", "mapping[rio]"],
+     frontends: [naive, "ragnnarok[radar_doppler_3d]", "ragnnarok_velocity[radar_doppler_3d]",
+                 "ragnnarok_grid[radar_doppler_3d]", "ragnnarok[radar_doppler_imu]"], backends: ["rio[3d]", "rio[planar]", "slam[rio]", "mapping[rio]"],
      optional: true}
 frontends:
   - name: lidar
   - name: naive
-  - name: ragnnarok     # the platform's motion from the radar's Doppler and the gyro: the bag has no wheels
-    label: ragnnarok[radar_doppler_imu]
-    params: {motion_source: radar_doppler_imu}
+  - name: ragnnarok     # the platform's 3D motion from the radar's Doppler (REVE) and the gyro: a handheld rig
+    label: ragnnarok[radar_doppler_3d]
+    params: {motion_source: radar_doppler_3d}
   - name: ragnnarok_velocity   # the ablations, with the same motion source
-    label: ragnnarok_velocity[radar_doppler_imu]
-    params: {motion_source: radar_doppler_imu}
+    label: ragnnarok_velocity[radar_doppler_3d]
+    params: {motion_source: radar_doppler_3d}
   - name: ragnnarok_grid
-    label: ragnnarok_grid[radar_doppler_imu]
+    label: ragnnarok_grid[radar_doppler_3d]
+    params: {motion_source: radar_doppler_3d}
+  - name: ragnnarok     # the planar motion of a wheeled robot (forward speed, gyro yaw rate), for comparison
+    label: ragnnarok[radar_doppler_imu]
     params: {motion_source: radar_doppler_imu}
 backends:
   - kind: slam

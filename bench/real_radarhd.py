@@ -9,6 +9,7 @@ from typing import Callable
 
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval import radarhd_real as rr
@@ -22,7 +23,8 @@ def _orderings(per_traj: pd.DataFrame) -> list[str]:
     mean Chamfer distance; with four trajectories no test can reach p < 0.05 two-sided except a
     4-of-4 sign (p = 0.125), so orderings are counts, marked not significant."""
     lines = []
-    pairs = (("radarhd_authors", "naive"), ("radarhd_ours", "naive"), ("radarhd_ours", "radarhd_authors"))
+    pairs = (("radarhd_authors", "naive"), ("radarhd_ours", "naive"), ("radarhd_ours", "radarhd_authors"),
+             ("radarhd_ours_real", "radarhd_ours"), ("radarhd_ours_real", "radarhd_authors"))
     for a, b in pairs:
         pa = per_traj[per_traj.row == a].set_index("trajectory")["chamfer_mean"]
         pb = per_traj[per_traj.row == b].set_index("trajectory")["chamfer_mean"]
@@ -50,8 +52,9 @@ def write(per_frame: pd.DataFrame, summary: pd.DataFrame, realism: rr.Realism, o
              f"Real TI AWR1843 range-azimuth images and the lidar of the same instant "
              f"(`fixtures/real_radarhd`); every {meta['stride']}-th frame with an output of the authors' model "
              f"(frames 40 on). Seen: trajectories {', '.join(rr.SEEN)} (buildings the authors trained in); "
-             f"unseen: {', '.join(rr.UNSEEN)}. {CONVENTIONS.split(' Detection')[0]} Radar frame; the lidar "
-             "image's pixels are the reference points.", "",
+             f"unseen: {', '.join(rr.UNSEEN)}. {CONVENTIONS.split(' Detection')[0].replace('base frame', 'radar frame')} "
+             "The lidar image's pixels are the reference points; an empty frame (no output point) "
+             "counts in `empty` and has no distance, so a row that outputs little is scored on fewer frames.", "",
              "| group | row | frames | empty | avg points | Chamfer mean | Chamfer 90 % | Hausdorff mean | Hausdorff 90 % |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for _, r in summary.iterrows():
@@ -63,8 +66,16 @@ def write(per_frame: pd.DataFrame, summary: pd.DataFrame, realism: rr.Realism, o
     for k in ("RadarHD", "Naive"):
         v = PAPER_TABLE2[k]
         lines.append(f"| {k} (paper) | {v[0]:,} | " + " | ".join(f"{x:.2f}" for x in v[1:]) + " |")
+    if meta.get("real_training"):
+        t = meta["real_training"]
+        lines += ["", f"Ours fine-tuned on real data: from the simulator checkpoint, {t['train_samples']} samples of "
+                      f"trajectories {', '.join(t['train_trajectories'])} (validated on {', '.join(t['val_trajectories'])}), "
+                      f"{t['epochs_run']} epochs{' (the last partial)' if t.get('partial_last_epoch') else ''} in "
+                      f"{t['wall_s'] / 60:.0f} min on this CPU, stopped by {t['stopped_by']} "
+                      f"({'plateaued' if t['plateaued'] else 'not plateaued: under-trained'}); the authors' model "
+                      "trained 120 epochs on a GPU. Command: `" + str(t["command"]) + "`."]
     lines += ["", "## Orderings, per trajectory", ""] + _orderings(per_traj)
-    lines += ["", f"Per trajectory: [`per_trajectory.csv`](per_trajectory.csv); per frame: `per_frame.csv.gz`.", ""]
+    lines += ["", "Per trajectory: [`per_trajectory.csv`](per_trajectory.csv); per frame: `per_frame.csv.gz`.", ""]
     atomic_write_text(out / "table2.md", "\n".join(lines))
     rt = realism.table()
     atomic_write_text(out / "realism.csv", rt.to_csv(index=False))
@@ -109,11 +120,39 @@ def _figure(realism: rr.Realism, path: Path) -> None:
     plt.close(fig)
 
 
+def simulated_images(n_frames: int = 200, environment: str = "env1_office", seed: int = 11) -> NDArray[np.uint8]:
+    """RadarHD-format radar images of one simulated trial (the RadarHD capture rendered from its
+    front radar's propagation paths, encoded as the RadarHD front end does)."""
+    import ragnnarok.sim.builtin as b
+    from ragnnarok.adc.render import RADARHD, render_cube
+    from ragnnarok.models.radarhd import encode_frame
+    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
+
+    seq = simulate_trial(b.load_environment(environment), TrialSpec(environment, 0, n_frames, seed, 2, "test"))
+    rng = np.random.default_rng(seed)
+    r = seq.radars["front"]
+    return np.stack([encode_frame(render_cube(r.paths[i], RADARHD, rng), RADARHD.range_res_m)
+                     for i in range(seq.n_frames)])
+
+
 def evaluate(root: str | Path, out: str | Path, stride: int = 5, engine: str = "onnx",
-             sim_frames: int = 200, progress: Callable[[str], None] | None = None) -> Path:
+             sim_frames: int = 200, progress: Callable[[str], None] | None = None,
+             real_checkpoint: str | Path | None = None) -> Path:
     """Score every test archive under ``root`` and write the results under ``out``."""
-    per_frame, summary, realism = rr.run(root, stride, engine, sim_frames=sim_frames, progress=progress)
+    import json
+
+    per_frame, summary, realism = rr.run(root, simulated_images(sim_frames), stride, engine, progress=progress,
+                                         real_checkpoint=real_checkpoint)
+    trained = None
+    if real_checkpoint:
+        sj = Path(real_checkpoint).with_name("summary.json")
+        if sj.exists():
+            s = json.loads(sj.read_text())
+            trained = {k: s.get(k) for k in ("command", "init", "train_samples", "val_samples", "train_trajectories",
+                                             "val_trajectories", "epochs_run", "partial_last_epoch", "best_epoch",
+                                             "best_val_loss", "wall_s", "plateaued", "stopped_by")}
     meta = {"fixtures": str(root), "stride": stride, "engine": engine, "sim_frames": sim_frames,
+            "real_checkpoint": str(real_checkpoint) if real_checkpoint else None, "real_training": trained,
             "rows": list(rr.ROWS), "output_threshold": rr.OUTPUT_THRESHOLD, "seen": list(rr.SEEN),
             "unseen": list(rr.UNSEEN)}
     return write(per_frame, summary, realism, out, meta)

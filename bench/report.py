@@ -525,7 +525,7 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
     simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
     t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)
     t3_lines, trs, t3 = _table3_part(ds, recs, out, ctx, simulated_radar)
-    lines += t2_lines + t3_lines + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache,
+    lines += t2_lines + t3_lines + cpu_sensitivity_lines(recs) + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache,
                                                                                          ctx.cfg.figures)
     win = window_table(recs, ctx.cache)
     lines += _reacquisition_part(ds, win, trs, out, ctx, weak)
@@ -540,6 +540,20 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
                   for x in ml] + [""]
     _collect_verdicts(ds.name, t2, per_seq, t3, trs, win, weak, out, ctx, verdicts)
     return lines
+
+
+def cpu_sensitivity_lines(recs: list[Any]) -> list[str]:
+    """A note under the tables where rows of the CPU-sensitive front ends appear
+    (:data:`bench.compare.CPU_SENSITIVE_FRONTENDS`)."""
+    from bench.compare import CPU_SENSITIVE_FRONTENDS, SENSITIVE_SPREAD_SHARE
+
+    names = sorted({r.frontend for r in recs if r.frontend.split("[")[0] in CPU_SENSITIVE_FRONTENDS})
+    if not names:
+        return []
+    return [f"CPU-sensitive rows: {', '.join(names)}. Their networks' thresholded outputs flip with the CPU's "
+            f"vector kernels, so on another CPU kind their values may differ by up to {SENSITIVE_SPREAD_SHARE:g}x "
+            "the spread over sequences; the verdicts are what reproduce "
+            "(docs/decisions/0022-reproduction-across-machines.md).", ""]
 
 
 def radar_inertial_lines(recs: list[Any], out: Path) -> list[str]:

@@ -17,6 +17,7 @@ import json
 import logging
 import os
 import platform
+import re
 import subprocess
 import sys
 import time
@@ -29,7 +30,7 @@ import pandas as pd
 import yaml
 
 import ragnnarok
-from bench.cache import Cache, file_digest, key_of
+from bench.cache import Cache, file_digest, input_file_parts, key_of
 from bench.cells import CellSpec, Task, cached_result, run_task
 from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
 from bench.datasets import SequenceRef, prepare_dataset
@@ -69,7 +70,10 @@ class RunSummary:
 
 
 def environment_info() -> dict[str, Any]:
-    """Versions, git commit and machine, written next to every run's results."""
+    """Versions, git commit and machine (CPU model, vector extensions, BLAS, ONNX Runtime:
+    :func:`ragnnarok.hardware.machine_record`), written next to every run's results."""
+    from ragnnarok.hardware import machine_record
+
     vers = {}
     for p in VERSIONED_PACKAGES:
         try:
@@ -92,11 +96,20 @@ def environment_info() -> dict[str, Any]:
     return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
             "requirements_lock_sha256": lock_sha,
             "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
-                        "cpus": os.cpu_count()}}
+                        "cpus": os.cpu_count(), **machine_record()}}
 
 
 def _safe(s: str) -> str:
-    return "".join(c if c.isalnum() or c in "-_.=,[]" else "_" for c in s)
+    """A cell id as one file name: every character outside ``[A-Za-z0-9-_.=,[]~]`` percent-encoded
+    (``/`` becomes ``%2F``), so distinct ids stay distinct files (``a/b_c`` and ``a_b/c`` once both
+    became ``a_b_c``, and one cell's file replaced the other's)."""
+    from urllib.parse import quote
+
+    return quote(s, safe="-_.=,[]")
+
+
+#: The suffix of a staging folder's name after ``.<run>.``: ``<pid>-<8 hex>.partial``.
+_STAGE = re.compile(r"\d+-[0-9a-f]{8}\.partial")
 
 
 def first_line(e: BaseException) -> str:
@@ -245,11 +258,7 @@ class Runner:
         rewritten, is scored again). Nothing for the others, whose keys stay as they were."""
         if be.spec.input_files is None:
             return ()
-        parts = []
-        for p in be.spec.input_files(be.config, ref.dataset, ref.name):
-            p = Path(p)
-            parts.append(f"{p.name}:{file_digest(p)}" if p.exists() else f"{p.name}:missing")
-        return (key_of("input_files", parts),)
+        return (key_of("input_files", input_file_parts(be.spec.input_files(be.config, ref.dataset, ref.name))),)
 
     @staticmethod
     def backend_roots(be: ResolvedBackend) -> list:
@@ -360,13 +369,13 @@ class Runner:
                     key = key_of("backend", be.name, be_code[be.label], fe_key, be.config, be.protocol, map_id,
                                  cfg.map_tolerance_m, *reads[be.label])
                     cells.append(CellSpec(template(f"{ref.dataset}/{ref.name}/{fe.label}/{be.label}", key, fe.label,
-                                                   be, fe, fe_key), be))
+                                                   be, fe, fe_key), be, reads[be.label]))
                 self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.root), cfg.maps_dir,
                                                    cfg.map_tolerance_m))
             dr = [CellSpec(template(f"{ref.dataset}/{ref.name}/{ODOMETRY}/{be.label}",
                                     key_of("backend", be.name, be_code[be.label], ref.digest, be.config, be.protocol,
                                            *reads[be.label]),
-                                    ODOMETRY, be, None, None), be)
+                                    ODOMETRY, be, None, None), be, reads[be.label])
                   for be in mine_be if not be.spec.needs_clouds]
             if dr:
                 self._add_task(tasks, cached, Task(ref, None, None, tuple(dr), str(self.cache.root), cfg.maps_dir,
@@ -426,7 +435,8 @@ class Runner:
         with sigterm_as_interrupt(), results_lock(self.run_dir, self.wait_for_lock):
             # staging folders left by killed runs of this name (their lock is gone, so they are dead)
             for left in parent.glob(f".{self.run_dir.name}.*.partial"):
-                shutil.rmtree(left, ignore_errors=True)
+                if _STAGE.fullmatch(left.name[len(self.run_dir.name) + 2:]):  # not run `t.x`'s for run `t`
+                    shutil.rmtree(left, ignore_errors=True)
             stage = inside(parent, parent / f".{self.run_dir.name}.{os.getpid()}-{secrets.token_hex(4)}.partial")
             stage.mkdir(parents=True)
             try:  # SIGTERM unwinds like Ctrl-C: the staging folder is removed

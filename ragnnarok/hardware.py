@@ -39,3 +39,64 @@ def resolve_bf16(choice: bool | str) -> bool:
     if isinstance(choice, bool):
         return choice
     raise ValueError(f"bf16: expected true, false or 'auto', got {choice!r}")
+
+
+#: The vector extensions a run's numbers can depend on, in the order they are reported.
+VECTOR_FLAGS = ("avx2", "fma", "avx512f", "avx512bw", "avx512dq", "avx512vl", "avx512_vnni", "avx512_bf16",
+                "avx512_fp16", "amx_tile", "amx_bf16", "amx_int8")
+
+
+@functools.lru_cache(maxsize=1)
+def cpu_model() -> str:
+    """The CPU's model name (Linux ``/proc/cpuinfo``; empty where unreadable)."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return ""
+    for line in text.splitlines():
+        if line.startswith("model name"):
+            return line.split(":", 1)[1].strip()
+    return ""
+
+
+def cpu_kind(flags: frozenset[str] | None = None) -> str:
+    """``'amx'``, ``'avx512_bf16'``, ``'avx512'``, ``'avx2'`` or ``'other'``: the widest kind of
+    vector unit, which decides numpy's, oneDNN's and ONNX Runtime's kernels."""
+    f = cpu_flags() if flags is None else flags
+    if "amx_bf16" in f:
+        return "amx"
+    if "avx512_bf16" in f:
+        return "avx512_bf16"
+    if "avx512f" in f:
+        return "avx512"
+    return "avx2" if "avx2" in f else "other"
+
+
+def machine_record() -> dict:
+    """What ``environment.json`` records of the machine: the CPU model, its vector extensions and
+    kind, the BLAS libraries and kernels (threadpoolctl), numpy's dispatch, and ONNX Runtime's
+    version and providers (each None where unavailable)."""
+    out: dict = {"cpu_model": cpu_model(), "cpu_kind": cpu_kind(),
+                 "vector_extensions": [f for f in VECTOR_FLAGS if f in cpu_flags()]}
+    try:
+        import scipy.linalg  # noqa: F401  (loads the BLAS builds threadpoolctl can then see)
+        from threadpoolctl import threadpool_info
+
+        out["blas"] = [{k: i.get(k) for k in ("internal_api", "version", "architecture", "threading_layer")}
+                       for i in threadpool_info() if i.get("user_api") == "blas"]
+    except Exception:  # threadpoolctl absent or unable to inspect: recorded as unknown
+        out["blas"] = None
+    try:
+        import numpy as np
+
+        feats = np.show_runtime.__module__ and np._core._multiarray_umath.__cpu_features__  # type: ignore[attr-defined]
+        out["numpy_dispatch"] = sorted(k for k, v in feats.items() if v and k.startswith(("AVX512", "AVX2", "FMA3")))
+    except Exception:  # a numpy without the private table
+        out["numpy_dispatch"] = None
+    try:
+        import onnxruntime as ort
+
+        out["onnxruntime"] = {"version": ort.__version__, "providers": ort.get_available_providers()}
+    except Exception:  # not installed
+        out["onnxruntime"] = None
+    return out

@@ -442,7 +442,7 @@ def test_a_recording_without_odometry_lidar_or_truth_gets_label_free_or_not_appl
     ok = cells[cells.status == "ok"]
     assert list(ok.index) == ["ti/ti_mmwave_rospkg_demo/naive/pointcloud"]  # label-free metrics only
     m = pd.read_csv(tmp_path / "results" / "bag" / "metrics.csv")
-    assert {"cloud.points_mean", "doppler.consistent_share_in"} <= set(m.metric) and "chamfer_mean" not in set(m.metric)
+    assert {"cloud.points_mean", "doppler.consistent_share_in_moving"} <= set(m.metric) and "chamfer_mean" not in set(m.metric)
     assert "no ground truth" in cells.loc["ti/ti_mmwave_rospkg_demo/naive/ekf[p2p]", "error"]
     assert "wheel odometry" in cells.loc["ti/ti_mmwave_rospkg_demo/odometry/dead_reckoning", "error"]
     assert "wheel odometry" in cells.loc["ti/ti_mmwave_rospkg_demo/ragnnarok/pointcloud", "error"]

@@ -96,6 +96,15 @@ def test_ragnnarok_runs_on_the_real_ti_bag_without_odometry():
     run = run_frontend(create_frontend("ragnnarok", {"motion_source": "radar_doppler_imu"}), seq)
     pts = np.array([len(run.clouds[i]) for i in range(seq.n_frames)])
     assert pts.mean() > 20
+    # the rig moves sideways as much as forwards: the 3D motion keeps far more of the walking frames'
+    # detections than the planar model of a wheeled robot (which calls most of them dynamic)
+    run3 = run_frontend(create_frontend("ragnnarok_velocity", {"motion_source": "radar_doppler_3d"}), seq)
+    run2 = run_frontend(create_frontend("ragnnarok_velocity", {"motion_source": "radar_doppler_imu"}), seq)
+    per_frame = seq.radars["radar"].detections.counts()
+    moving = np.repeat(np.array([np.median(np.abs(seq.radars["radar"].detections[i][:, 3])) > 0.05
+                                 for i in range(seq.n_frames)]), per_frame)
+    kept3, kept2 = np.asarray(run3.keep)[moving].mean(), np.asarray(run2.keep)[moving].mean()
+    assert kept3 > 2 * kept2 and kept3 > 0.4, (kept3, kept2)
     fits = [frame_base_motion(seq.frame(i), True) for i in range(seq.n_frames)]
     speeds = np.array([f.params[0] for f in fits if f.ok])
     assert len(speeds) > 0.95 * seq.n_frames

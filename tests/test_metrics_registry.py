@@ -81,6 +81,10 @@ def test_a_metric_that_breaks_its_contract_is_named(metric_registry):
     spec = metric_registry.MetricSpec("bad_two", metric_registry.MetricKind.TRAJECTORY, lambda x: {"Bad Key": 1.0})
     with pytest.raises(TypeError, match="key 'Bad Key'"):
         spec.compute(None)
+    for bad in (float("nan"), float("inf"), -float("inf")):  # NaN no longer slips through to vanish from metrics.csv
+        spec = metric_registry.MetricSpec("bad_three", metric_registry.MetricKind.TRAJECTORY, lambda x, b=bad: {"v": b})
+        with pytest.raises(TypeError, match="metric 'bad_three'.*v = .* is not finite"):
+            spec.compute(None)
     with pytest.raises(TypeError, match="a name is lower-case"):
         metric_registry.MetricSpec("Bad", metric_registry.MetricKind.MAP, lambda x: {}).check()
     with pytest.raises(ValueError, match="registered twice"):
@@ -118,7 +122,11 @@ def test_the_real_radar_bag_gives_label_free_numbers_through_the_runner(tmp_path
     rio = m.loc["odometry"]
     assert rio["motion.path_length_m"] > 1.0 and "ate_tr_mean" not in m.columns
     assert (tmp_path / "results" / "t" / "bag" / "label_free_trajectories.png").stat().st_size > 5000
-    assert "Registered metrics" in (tmp_path / "results" / "t" / "report.md").read_text()
+    report = (tmp_path / "results" / "t" / "report.md").read_text()
+    assert "Registered metrics" in report
+    # the report says where a front end stands against the trivial gate, and that rest frames rank nothing
+    assert "beside a trivial Doppler gate" in report and "- naive (real): " in report
+    assert "rest frames: every front end scores 1.000" in report
 
 
 def test_the_trivial_doppler_gate_separates_moving_from_static_detections(tiny_dataset):

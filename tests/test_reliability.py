@@ -419,3 +419,126 @@ def test_a_death_is_named_by_its_own_signal_not_the_pools_sigterm():
     assert _death_of([stopped, handled, killed]) == "killed by SIGKILL"
     assert _death_of([stopped, handled]) == "exit code 15"
     assert _death_of([stopped]) == "killed by SIGTERM"
+
+
+def test_cell_files_of_distinct_cells_stay_distinct(tiny_dataset, tmp_path):
+    """Front ends ``a``, ``a_b`` and back ends ``b_c``, ``c``: the ids ``.../a/b_c`` and ``.../a_b/c``
+    once became one file name (``/`` and ``_`` both mapped to ``_``); every cell keeps its file."""
+    from bench.runner import _safe
+
+    ids = [f"tiny/t/{fe}/{be}" for fe in ("a", "a_b") for be in ("b_c", "c", "pointcloud")]
+    assert len({_safe(i) for i in ids}) == len(ids)
+    assert all("/" not in _safe(i) for i in ids)
+    doc = small(tiny_dataset, tmp_path, frontends=[{"name": "naive", "label": "a"}, {"name": "naive", "label": "a_b"}],
+                backends=[{"kind": "ekf", "label": "b_c"}, {"kind": "ekf", "label": "c"}])
+    s = run(doc)
+    cells = pd.read_csv(tmp_path / "results" / "t" / "cells.csv")
+    files = list((tmp_path / "results" / "t" / "cells").glob("*.json"))
+    assert s.failed == 0 and len(files) == len(cells) == cells.cell_id.nunique() >= 6
+    assert {json.loads(f.read_text())["cell_id"] for f in files} == set(cells.cell_id)
+
+
+def test_a_run_leaves_the_staging_folder_of_a_run_whose_name_it_prefixes(tiny_dataset, tmp_path):
+    """Run ``t`` clears the staging folders its own killed runs left, never a live run ``t.x``'s."""
+    doc = small(tiny_dataset, tmp_path)
+    results = tmp_path / "results"
+    results.mkdir(parents=True)
+    other = results / ".t.x.12345-0123abcd.partial"  # a live run named t.x
+    other.mkdir()
+    (other / "cells.csv").write_text("cell_id\n")
+    dead = results / ".t.4242-deadbeef.partial"  # a killed run named t
+    dead.mkdir()
+    assert run(doc).failed == 0
+    assert other.is_dir() and (other / "cells.csv").exists()
+    assert not dead.exists()
+
+
+def test_setup_stops_on_a_failed_install_and_writes_no_stamp(tmp_path):
+    """A lock that cannot install fails the set-up (exit 1, the reason on stderr) and leaves no stamp,
+    so the next run tries again (it used to exit 0 and stamp the broken install as done)."""
+    import shutil
+
+    (tmp_path / "scripts").mkdir()
+    shutil.copy(ROOT / "scripts" / "setup.sh", tmp_path / "scripts" / "setup.sh")
+    (tmp_path / "requirements.lock").write_text("ragnnarok-no-such-package-anywhere==0.0.0\n")
+    p = subprocess.run(["bash", "scripts/setup.sh"], cwd=tmp_path, capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "PIP_RETRIES": "0", "PIP_TIMEOUT": "20"})
+    assert p.returncode != 0, p.stdout
+    assert "could not install requirements.lock" in p.stderr
+    assert not (tmp_path / ".venv" / ".requirements.lock.sha256").exists()
+
+
+def test_an_external_file_rewritten_after_planning_is_never_stored_under_the_old_key(tiny_dataset, tmp_path):
+    """Issue 41's first case, made for real: the file is rewritten after the plan keyed the cell by
+    its bytes and before the worker reads it (by the executor, between planning and the first task).
+    The cell fails naming the change and stores nothing; with the first file restored, the rerun
+    computes the first file's values instead of serving the second's from the cache."""
+    from localizers.backends.dead_reckoning import dead_reckoning
+    from ragnnarok.data import store
+
+    seq_dir = sorted(Path(tiny_dataset).glob("*_t00*"))[0]
+    seq = store.load(seq_dir)
+    truth = dead_reckoning(seq)
+    files = tmp_path / "theirs"
+    files.mkdir()
+    f = files / f"{seq.meta.name}.txt"  # the default pattern
+
+    def rows(shift_x: float) -> str:
+        h = 0.5 * truth[:, 2]
+        a = np.column_stack([seq.t, truth[:, 0] + shift_x, truth[:, 1], np.zeros(len(h)), np.zeros(len(h)),
+                             np.zeros(len(h)), np.sin(h), np.cos(h)])
+        return "\n".join(" ".join(f"{x:.9f}" for x in r) for r in a) + "\n"
+
+    A, B = rows(0.0), rows(3.0)
+    f.write_text(A)
+    doc = {"name": "ext", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+           "datasets": [{"name": "d", "kind": "native", "path": str(tiny_dataset), "sequences": [seq.meta.name]}],
+           "frontends": [{"name": "naive"}],
+           "backends": [{"kind": "external", "params": {"folder": str(files), "name": "mine", "align": "none"}}]}
+
+    class RewriteFirst(LocalExecutor):
+        """A real local executor that rewrites the file once the plan is made, before any task runs."""
+
+        def map_unordered(self, fn, tasks):
+            f.write_text(B)
+            return super().map_unordered(fn, tasks)
+
+    s = Runner(parse_matrix(doc), RewriteFirst(1), progress=False).run()
+    cells = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("backend")
+    assert s.failed == 1 and "changed between planning and reading" in cells.loc["external[mine]", "error"]
+    f.write_text(A)  # the first file back: its key is the first run's; nothing may be served under it
+    run(doc)
+    again = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("backend").loc["external[mine]"]
+    f.write_text(B)
+    run(doc)
+    b = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("backend").loc["external[mine]"]
+    assert again.status == "ok" and not bool(again.cached)
+    assert again.ate_tr_mean < 0.5 < b.ate_tr_mean  # A's own values (dead reckoning itself), not B's 3 m
+
+
+def test_the_radar_simulator_runs_in_a_plain_room(tmp_path):
+    """A plain 10 x 8 m concrete room: frames where no detection falls in the field of view once
+    crashed the radar model (an empty selection against a one-element offset array)."""
+    from ragnnarok.sim.builtin import load_environment
+    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
+
+    env = {"name": "plain_room", "description": "a plain concrete room",
+           "walls": [{"material": "concrete", "points": [[0, 0], [10, 0], [10, 8], [0, 8], [0, 0]]}]}
+    f = tmp_path / "plain_room.yaml"
+    f.write_text(yaml.safe_dump(env))
+    seq = simulate_trial(load_environment(f), TrialSpec("plain_room", 0, 200, 1000, 0, "test"))
+    counts = seq.radars["front"].detections.counts()
+    assert seq.n_frames == 200 and (counts == 0).any() and counts.sum() > 0  # empty frames, and returns elsewhere
+
+
+def test_an_external_pattern_with_a_format_spec_is_refused_at_parse_time(tmp_path):
+    """``{sequence:>5000}`` passed the placeholder check, then made a 5,000-character file name during
+    planning and the whole run failed; it is refused with the key and the plain placeholders."""
+    doc = {"name": "x", "cache_dir": str(tmp_path / "c"), "results_dir": str(tmp_path / "r"),
+           "datasets": [{"name": "d", "kind": "native", "path": str(tmp_path)}], "frontends": [{"name": "naive"}],
+           "backends": [{"kind": "external", "params": {"folder": str(tmp_path), "pattern": "{sequence:>5000}.txt"}}]}
+    with pytest.raises(ConfigError, match=r"\{sequence:>5000\}.*format spec.*\{sequence\}, \{dataset\}"):
+        parse_matrix(doc)
+    doc["backends"][0]["params"]["pattern"] = "{dataset!r}/{sequence}.txt"
+    with pytest.raises(ConfigError, match=r"\{dataset!r\}"):
+        parse_matrix(doc)

@@ -206,10 +206,10 @@ def test_matrix_entries_are_strict(tiny_dataset, tmp_path, backend, expected):
 LAYERS = {
     "ragnnarok": set(),  # the package's own __init__ (its version)
     "ragnnarok.config": set(), "ragnnarok.geometry": set(), "ragnnarok.codehash": set(), "ragnnarok.stats": set(),
-    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(), "ragnnarok.hardware": set(),
+    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(), "ragnnarok.hardware": set(), "ragnnarok.inertial": set(),
     "ragnnarok.selection": {"ragnnarok.numba_cache"}, "ragnnarok.numba_cache": set(),
     "ragnnarok.data": {"ragnnarok.config", "ragnnarok.geometry", "ragnnarok.plugins"},
-    "ragnnarok.metrics": {"ragnnarok.plugins", "ragnnarok.ego_velocity"},  # the registry and label-free metrics
+    "ragnnarok.metrics": {"ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.inertial"},  # the registry and label-free metrics
     "ragnnarok.odometry": {"ragnnarok.data", "ragnnarok.geometry"},
     "ragnnarok.sim": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.codehash"},
     "ragnnarok.adc": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
@@ -224,7 +224,8 @@ LAYERS = {
                        "ragnnarok.stats"},
     "ragnnarok.plot": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
     "localizers": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.stats",
-                   "ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.selection", "ragnnarok.numba_cache"},
+                   "ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.inertial", "ragnnarok.selection",
+                   "ragnnarok.numba_cache"},
     "bench": {"ragnnarok", "localizers"},
 }
 

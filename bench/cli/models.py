@@ -20,7 +20,9 @@ def train(
     out: Path = typer.Option(..., help="Output folder: model.pth (best validation loss), training_log.csv, "
                                       "train_config.yaml, summary.json."),
     model: str = typer.Option("gnn", help="'gnn' (RaGNNarok), 'radcloud' or 'radarhd' (the baselines, within "
-                                          "a CPU wall-time budget: see --budget-s)."),
+                                          "a CPU wall-time budget: see --budget-s), or 'radarhd_real' (RadarHD "
+                                          "fine-tuned from the simulator checkpoint on the RadarHD authors' real "
+                                          "training archives in --dataset; the last archive validates)."),
     budget_s: float = typer.Option(3600.0, help="radcloud/radarhd: training wall-time budget in seconds (summed over "
                                                 "resumed runs)."),
     min_train_s: float = typer.Option(0.0, min=0, help="radcloud/radarhd: no plateau stop before this much training "
@@ -63,8 +65,27 @@ def train(
         atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
         typer.echo(json.dumps(summary, indent=1))
         return
+    if model == "radarhd_real":  # the RadarHD authors' real archives: DATASET is their folder
+        from ragnnarok.data.atomic import atomic_write_text
+        from ragnnarok.frontends.baselines import default_radarhd_checkpoint
+        from ragnnarok.models.train_radarhd import RadarHDTrainConfig, train_real
+
+        archives = sorted(Path(dataset).glob("train_*.tar.gz"))
+        if len(archives) < 2:
+            raise typer.BadParameter(f"{dataset} holds {len(archives)} train_<traj>.tar.gz archives; need 2 or more "
+                                     "(the last one validates)")
+        summary = train_real(archives[:-1], archives[-1:], out,
+                             RadarHDTrainConfig(epochs=epochs, seed=seed, budget_s=budget_s, min_train_s=min_train_s,
+                                                stride=stride, min_epochs=1), init=default_radarhd_checkpoint(),
+                             resume=resume)
+        summary["command"] = (f"ragnnarok train --model radarhd_real --dataset {dataset} --out {out} --epochs {epochs} "
+                              f"--budget-s {budget_s:g} --stride {stride} --seed {seed}")
+        atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
+        typer.echo(json.dumps(summary, indent=1))
+        return
     if model != "gnn":
-        raise typer.BadParameter(f"--model {model!r} is not available; allowed: 'gnn', 'radcloud', 'radarhd'")
+        raise typer.BadParameter(f"--model {model!r} is not available; allowed: 'gnn', 'radcloud', 'radarhd', "
+                                 "'radarhd_real'")
     sets, agree = {}, LabelAgreement()
     for split in ("train", "val"):
         gs = GraphSet()

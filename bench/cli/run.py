@@ -122,14 +122,19 @@ def reproduce(
     is almost instant; a killed run resumes). Wall times on a 2-core machine: README."""
     if quick == paper:
         raise typer.BadParameter("pass exactly one of --quick or --paper")
-    from bench.compare import committed_reference, compare_runs
+    from bench.compare import committed_reference, compare_runs, reproduce_across_machines
     from bench.config import load_matrix
 
     summary, _ = _run_matrix(load_matrix("quick" if quick else "paper"), executor, workers, None)
     ref = committed_reference(summary.run_dir)
-    if ref is not None:  # a checkout: say whether this run reproduced the committed numbers
+    if ref is not None:  # say whether this run reproduced the committed numbers, and its verdicts
         cmp = compare_runs(summary.run_dir, ref)
         typer.echo(cmp.line() if cmp.same else f"{cmp.line()} (list them: ragnnarok compare {summary.run_dir})")
+        two = reproduce_across_machines(summary.run_dir, ref)
+        typer.echo(two.line() if two.same else
+                   f"{two.line()} (list them: ragnnarok compare {summary.run_dir} --across-machines)")
+        if not two.same:
+            raise typer.Exit(1)
 
 
 @app.command()
@@ -140,15 +145,18 @@ def compare(
     rtol: float = typer.Option(0.0, min=0, help="Relative tolerance (default: exact)."),
     atol: float = typer.Option(0.0, min=0, help="Absolute tolerance (default: exact)."),
     limit: int = typer.Option(30, min=0, help="List at most this many differences of each kind."),
+    across_machines: bool = typer.Option(False, "--across-machines", help="Two levels, for a run made on another "
+                                         "CPU: every verdict of the reports identical, and every value within its "
+                                         "tolerance (a share of its metric's spread over sequences; decision 0022)."),
 ) -> None:
     """Print every non-timing value that differs between a run and a reference run (or that they
     match); exit 1 when any differs."""
-    from bench.compare import committed_reference, compare_runs
+    from bench.compare import committed_reference, compare_runs, reproduce_across_machines
 
     ref = reference if reference is not None else committed_reference(run)
     if ref is None:
         raise typer.BadParameter(f"no committed reference for {run.name!r}; pass --reference", param_hint="--reference")
-    cmp = compare_runs(run, ref, rtol, atol)
+    cmp = reproduce_across_machines(run, ref) if across_machines else compare_runs(run, ref, rtol, atol)
     for line in cmp.lines(limit):
         typer.echo(line)
     if not cmp.same:
@@ -213,13 +221,29 @@ def eval_radarhd_real(
     stride: int = typer.Option(5, min=1, help="Score every n-th frame that has an output of the authors' model."),
     engine: str = typer.Option("onnx", help="How our RadarHD runs: onnx, torch, torch_bf16 or auto."),
     sim_frames: int = typer.Option(200, min=1, help="Simulated frames for the realism comparison."),
+    real_checkpoint: Optional[Path] = typer.Option(None, help="A RadarHD checkpoint trained on the real training "
+                                                   "archives (`ragnnarok train --model radarhd_real`): adds its row."),
 ) -> None:
     """Table II on real radar (the RadarHD authors' image pairs with lidar): lidar, Naive, our RadarHD
     and the authors' own model, seen and unseen buildings; and the realism of simulated radar images."""
     from bench.real_radarhd import evaluate
 
-    md = evaluate(fixtures, out, stride, engine, sim_frames, progress=typer.echo)
+    md = evaluate(fixtures, out, stride, engine, sim_frames, progress=typer.echo, real_checkpoint=real_checkpoint)
     typer.echo(md.read_text())
+
+
+@app.command("eval-ego-velocity")
+def eval_ego_velocity(
+    bag: Path = typer.Argument(..., help="A radar + IMU ROS bag that starts and ends at rest."),
+    calibration: Optional[Path] = typer.Option(None, help="Its rio-style extrinsics YAML."),
+    out: Path = typer.Option(wd("results/real/ti_radar_bag"), help="Output folder: ego_velocity.{md,csv}, loop_closure.csv."),
+) -> None:
+    """The radar's ego-velocity (REVE 3D and planar) against the recording's own IMU, and the loop
+    closure of radar-inertial odometry under both motion models."""
+    from bench.ego_velocity_check import write
+    from ragnnarok.data.loaders import load_any
+
+    typer.echo(write(load_any(bag, calibration=calibration), out).read_text())
 
 
 @app.command("eval-trajectories")

@@ -46,7 +46,13 @@ class ExternalConfig(BackEndConfig):
     @field_validator("pattern")
     @classmethod
     def _known_placeholders(cls, v: str) -> str:
-        names = {f for _, f, _, _ in string.Formatter().parse(v) if f is not None}
+        fields = [(f, spec, conv) for _, f, spec, conv in string.Formatter().parse(v) if f is not None]
+        shaped = [f"{{{f}{'!' + conv if conv else ''}{':' + spec if spec else ''}}}" for f, spec, conv in fields
+                  if spec or conv]
+        if shaped:  # `{sequence:>5000}` would make a 5,000-character file name during planning
+            raise ValueError(f"placeholder(s) {', '.join(shaped)} in {v!r} carry a format spec or conversion; "
+                             f"a pattern uses plain {', '.join('{' + p + '}' for p in PLACEHOLDERS)}")
+        names = {f for f, _, _ in fields}
         unknown = sorted(names - set(PLACEHOLDERS))
         if unknown:
             raise ValueError(f"unknown placeholder(s) {{{', '.join(unknown)}}} in {v!r}; "
@@ -64,15 +70,20 @@ def input_files(cfg: ExternalConfig, dataset: str, sequence: str) -> list[Path]:
 
 
 def read_trajectory(path: str | Path, fmt: str, n_frames: int | None = None,
-                    t_frames: NDArray[np.floating] | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``(t, poses (N, 3))``: the planar part (x, y, yaw) of a trajectory file. KITTI has no times:
-    its rows are the frames in order (``n_frames`` of them, timed by ``t_frames``)."""
+                    t_frames: NDArray[np.floating] | None = None, data: bytes | None = None
+                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(t, poses (N, 3))``: the planar part (x, y, yaw) of a trajectory file (or of its bytes
+    ``data``, already read). KITTI has no times: its rows are the frames in order (``n_frames`` of
+    them, timed by ``t_frames``)."""
+    import io
+
     path = Path(path)
     try:
+        src = io.BytesIO(data) if data is not None else path
         if fmt == "euroc":
-            a = np.loadtxt(path, delimiter=",", comments="#", ndmin=2)
+            a = np.loadtxt(src, delimiter=",", comments="#", ndmin=2)
         else:
-            a = np.loadtxt(path, comments="#", ndmin=2)
+            a = np.loadtxt(src, comments="#", ndmin=2)
     except (OSError, ValueError) as exc:
         raise DataError(f"unreadable {fmt} trajectory ({exc})", source=path) from exc
     if fmt == "tum":
@@ -128,8 +139,12 @@ class ExternalTrajectory:
         p = self.cfg.path_for(inputs.dataset, seq.meta.name)
         if not p.exists():
             raise MissingInput(f"no {self.cfg.format} trajectory for {seq.meta.name} ({p} not found)")
+        import hashlib
+
         t = np.asarray(seq.t, float)
-        t_est, est = read_trajectory(p, self.cfg.format, seq.n_frames, t)
+        data = p.read_bytes()  # read once: the digest that keys the cell is the digest of these bytes
+        used = [f"{p.name}:{hashlib.sha256(data).hexdigest()}"]
+        t_est, est = read_trajectory(p, self.cfg.format, seq.n_frames, t, data=data)
         poses, lost = match_to_frames(t_est, est, t, self.cfg.time_tolerance_s)
         if lost.all():
             raise DataError(f"no estimate within {self.cfg.time_tolerance_s} s of any frame time "
@@ -138,7 +153,7 @@ class ExternalTrajectory:
             k = int(np.argmax(~lost))
             poses = _rebase(poses, poses[k], inputs.start_pose() if k == 0 else _start_at(inputs, k))
         return BackEndResult(f"external[{self.cfg.name}]", t, poses, lost,
-                             metrics={"matched_share": float((~lost).mean())})
+                             metrics={"matched_share": float((~lost).mean())}, diagnostics={"input_files": used})
 
 
 def _start_at(inputs: BackEndInputs, k: int) -> NDArray[np.float64]:

@@ -55,6 +55,9 @@ class RIOSettings(StrictConfig):
     zero_velocity_sigma_mps: float = Field(0.01, gt=0)  # body_3d: the zero-velocity update's sigma
     bias_sigma_radps: float = Field(0.02, gt=0)  # body_3d: the gyro bias' initial sigma
     bias_walk_radps2: float = Field(1e-4, gt=0)  # body_3d: the bias' random walk
+    # body_3d: which frames update the bias: those the IMU also calls stationary ('imu_rest'), or every
+    # zero-Doppler frame ('zero_doppler': wrong where a hand turns the rig in place; decision 0021)
+    zero_rate_updates: Literal["imu_rest", "zero_doppler"] = "imu_rest"
 
 
 def radar_inertial_odometry(seq: Sequence, start: NDArray[np.floating], cfg: RIOSettings = RIOSettings()
@@ -143,7 +146,7 @@ def _body_3d(seq: Sequence, start: NDArray[np.float64], cfg: RIOSettings) -> tup
     fits = [frame_ego_velocity(seq.frame(k), cfg.doppler_threshold_mps, cfg.zero_velocity_mps)
             for k in range(seq.n_frames)]
     zero = np.array([f.zero_velocity for f in fits])
-    still = zero & stationary_frames(seq)
+    still = zero & stationary_frames(seq) if cfg.zero_rate_updates == "imu_rest" else zero
     imu = seq.imu.values[np.argsort(seq.imu.values[:, 0], kind="stable")]
     ti = imu[:, 0]
     t = np.asarray(seq.t, float)

@@ -12,14 +12,17 @@ Hausdorff = their maximum; mean and 90th percentile over frames; radar frame, m)
   ``radarhd_sim_paper`` checkpoint) on the real images: the frame and the 40 before it, output
   pixels >= 2 (RadarHD's evaluation threshold);
 - ``radarhd_authors``: the RadarHD authors' own trained model (epoch 120), read from its outputs
-  in the test archives, output pixels >= 2: a real, fully trained baseline.
+  in the test archives, output pixels >= 2: a real, fully trained baseline;
+- ``radarhd_ours_real`` (where a checkpoint is given): our RadarHD fine-tuned on the authors' real
+  training trajectories (``ragnnarok train --model radarhd_real``), output pixels >= 2.
 
 Frames: those with an authors' output (from frame 40 on), every ``stride``-th. Groups: ``seen``
 (trajectories of the buildings the authors trained on: 117, 124) and ``unseen`` (227, 242).
 
 :func:`realism` compares the simulator's RadarHD-format radar images with the real ones: the
 occupied share per image (pixels > 0), the range profile (mean pixel value per range row) and the
-histogram of the non-zero pixel values.
+histogram of the non-zero pixel values (the simulated images come from
+:func:`bench.real_radarhd.simulated_images`).
 """
 
 from __future__ import annotations
@@ -36,9 +39,10 @@ from ragnnarok.eval.pointcloud import one_way_distances
 
 #: Trajectories of the buildings the authors' model was trained in, and of others (PROVENANCE.md).
 SEEN, UNSEEN = ("117", "124"), ("227", "242")
-ROWS = ("lidar", "naive", "radarhd_ours", "radarhd_authors")
+ROWS = ("lidar", "naive", "radarhd_ours", "radarhd_ours_real", "radarhd_authors")
 ROW_LABELS = {"lidar": "Lidar (reference)", "naive": "Naive (radar image > 0)",
               "radarhd_ours": "RadarHD, ours (trained on the simulator)",
+              "radarhd_ours_real": "RadarHD, ours (fine-tuned on the real training trajectories)",
               "radarhd_authors": "RadarHD, the authors' model (epoch 120)"}
 #: RadarHD's own evaluation threshold on its uint8 output image.
 OUTPUT_THRESHOLD = 2
@@ -74,9 +78,10 @@ def _frame_row(points: NDArray[np.floating], reference: NDArray[np.floating]) ->
 
 
 def score_trajectory(traj: RadarHDTrajectory, stride: int = 1, ours: OurRadarHD | None = None,
-                     rows: tuple[str, ...] = ROWS) -> pd.DataFrame:
+                     rows: tuple[str, ...] = ROWS, ours_real: OurRadarHD | None = None) -> pd.DataFrame:
     """Per evaluated frame and row: ``points``, ``chamfer``, ``hausdorff`` (NaN where the output or
-    the lidar is empty). ``ours``: the model for ``radarhd_ours`` (that row is left out without it)."""
+    the lidar is empty). ``ours``/``ours_real``: the models of ``radarhd_ours``/``radarhd_ours_real``
+    (a row is left out without its model)."""
     g = GEOMETRY
     pos = {int(i): k for k, i in enumerate(traj.index)}
     frames = [i for i in sorted(traj.pred) if i >= HISTORY and all(j in pos for j in range(i - HISTORY, i + 1))]
@@ -91,11 +96,12 @@ def score_trajectory(traj: RadarHDTrajectory, stride: int = 1, ours: OurRadarHD 
                 pts = ref
             elif row == "naive":
                 pts = g.points(traj.radar[pos[i]], 1)
-            elif row == "radarhd_ours":
-                if ours is None:
+            elif row in ("radarhd_ours", "radarhd_ours_real"):
+                model = ours if row == "radarhd_ours" else ours_real
+                if model is None:
                     continue
                 hist = traj.radar[[pos[j] for j in range(i - HISTORY, i + 1)]]
-                pts = g.points(ours(hist), OUTPUT_THRESHOLD)
+                pts = g.points(model(hist), OUTPUT_THRESHOLD)
             elif row == "radarhd_authors":
                 if i not in traj.pred:
                     continue
@@ -168,38 +174,26 @@ def realism(images: dict[str, NDArray[np.uint8]]) -> Realism:
     return Realism(occ, prof, hist)
 
 
-def simulated_images(n_frames: int = 200, environment: str = "env1_office", seed: int = 11) -> NDArray[np.uint8]:
-    """RadarHD-format radar images of one simulated trial (the RadarHD capture rendered from its
-    front radar's propagation paths, encoded as the RadarHD front end does)."""
-    import ragnnarok.sim.builtin as b
-    from ragnnarok.adc.render import RADARHD, render_cube
-    from ragnnarok.models.radarhd import encode_frame
-    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
-
-    seq = simulate_trial(b.load_environment(environment), TrialSpec(environment, 0, n_frames, seed, 2, "test"))
-    rng = np.random.default_rng(seed)
-    r = seq.radars["front"]
-    return np.stack([encode_frame(render_cube(r.paths[i], RADARHD, rng), RADARHD.range_res_m)
-                     for i in range(seq.n_frames)])
-
-
 def archives(root: str | Path, split: str = "test") -> list[Path]:
     """The archives of one split under ``root`` (sorted by trajectory)."""
     return sorted(Path(root).glob(f"{split}_*.tar.gz"))
 
 
-def run(root: str | Path, stride: int = 5, engine: str = "onnx", checkpoint: str | Path | None = None,
-        sim_frames: int = 200, progress=None) -> tuple[pd.DataFrame, pd.DataFrame, Realism]:
+def run(root: str | Path, simulated: NDArray[np.uint8], stride: int = 5, engine: str = "onnx",
+        checkpoint: str | Path | None = None, progress=None, real_checkpoint: str | Path | None = None
+        ) -> tuple[pd.DataFrame, pd.DataFrame, Realism]:
     """Table II on every test archive under ``root`` (per-frame rows, the summary) and the realism
-    comparison of the real test images against ``sim_frames`` simulated ones."""
+    comparison of the real test images against the ``simulated`` ones ``(N, 256, 64)``.
+    ``real_checkpoint``: adds the ``radarhd_ours_real`` row."""
     ours = OurRadarHD(checkpoint, engine)
+    ours_real = OurRadarHD(real_checkpoint, engine) if real_checkpoint else None
     parts, real_imgs = [], []
     for p in archives(root, "test"):
         traj = read_archive(p)
-        parts.append(score_trajectory(traj, stride, ours))
+        parts.append(score_trajectory(traj, stride, ours, ours_real=ours_real))
         real_imgs.append(traj.radar[::stride])
         if progress:
             progress(f"{p.name}: {len(parts[-1]) // max(len(ROWS), 1)} frames scored")
     per_frame = pd.concat(parts, ignore_index=True)
-    rl = realism({"sim": simulated_images(sim_frames), "real": np.concatenate(real_imgs)})
+    rl = realism({"sim": np.asarray(simulated), "real": np.concatenate(real_imgs)})
     return per_frame, summarise(per_frame), rl

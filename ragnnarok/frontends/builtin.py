@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ragnnarok.config import PathStr
 from ragnnarok.data.errors import MissingInput
@@ -129,7 +130,14 @@ class RaGNNarokConfig(FrontEndConfig):
       grid's frame-to-frame alignment) comes from: ``'wheel'`` (the paper: wheel speed and the
       gyro), ``'radar_doppler'`` (speed and yaw rate fitted to the radars' Doppler velocities,
       :mod:`ragnnarok.ego_velocity`; no odometry, no IMU) or ``'radar_doppler_imu'`` (Doppler
-      speed, gyro yaw rate): for radar + IMU recordings.
+      speed, gyro yaw rate): for radar + IMU recordings of a wheeled robot; ``'radar_doppler_3d'``
+      for platforms that also move sideways or vertically (handheld rigs, drones): the base's 3D
+      velocity from REVE's Doppler fit (:func:`ragnnarok.ego_velocity.frame_ego_velocity`), its
+      planar part with the gyro's yaw rate integrated into the grid's odometry, and the velocity
+      test ``|v_r + u . v_sensor| <= threshold`` with each detection's 3D direction ``u``. (The
+      prediction is subtracted from each Doppler before the pipeline's own test, which then runs
+      at zero motion: the dynamic points carry the Doppler residual, and no latency is
+      compensated.)
     - ``kernels``: ``'compiled'`` runs a frame (preprocessing, grid, graph, GNN, history) as one
       numba call (:mod:`ragnnarok.pipeline.compiled`; the same points as the numpy steps, GNN
       scores to about 1e-7) where ``engine='numpy'``; ``'numpy'``, or another engine, runs the
@@ -158,7 +166,7 @@ class RaGNNarokConfig(FrontEndConfig):
     grid_threshold: float = 0.5
     output_points: Literal["detections", "cells"] = "detections"
     compensate_latency: bool = True
-    motion_source: Literal["wheel", "radar_doppler", "radar_doppler_imu"] = "wheel"
+    motion_source: Literal["wheel", "radar_doppler", "radar_doppler_imu", "radar_doppler_3d"] = "wheel"
     kernels: Literal["compiled", "numpy"] = "compiled"
 
 
@@ -173,6 +181,7 @@ class RaGNNarok:
         self._yaw_source = "wheel" if cfg.motion_source == "radar_doppler" else cfg.yaw_rate_source
         self.dr = DeadReckoning(self._yaw_source)
         self._last_motion = (0.0, 0.0)
+        self._last_v3, self._T3, self._t3 = np.zeros(3), np.zeros(3), None
         self.grid = OccupancyHistory(cfg.grid_resolution_m, cfg.grid_half_extent_m, cfg.grid_frames)
         self.history = DetectionHistory(cfg.history_frames)
         self._infer = None
@@ -230,6 +239,7 @@ class RaGNNarok:
         if self._compiled is not None:
             self._compiled.reset()
         self._last_motion = (0.0, 0.0)
+        self._last_v3, self._T3, self._t3 = np.zeros(3), np.zeros(3), None
 
     def _with_radar_motion(self, frame: Frame) -> Frame:
         """``frame`` with its odometry replaced by the motion fitted to its Doppler velocities (the
@@ -243,13 +253,50 @@ class RaGNNarok:
             self._last_motion = (float(fit.params[0]), float(fit.params[1]))
         return dataclasses.replace(frame, odom=np.array(self._last_motion))
 
+    def _with_3d_motion(self, frame: Frame) -> tuple[Frame, NDArray[np.float64]]:
+        """``frame`` with each detection's Doppler replaced by its residual against the 3D ego-velocity
+        (the last fit held where a frame has none), and ``T_odom_base`` from that velocity's planar
+        part and the gyro's yaw rate."""
+        import dataclasses
+
+        from ragnnarok.ego_velocity import frame_ego_velocity
+
+        fit = frame_ego_velocity(frame)
+        if fit.ok:
+            self._last_v3 = fit.v_base
+        v = self._last_v3
+        omega = np.mean(frame.imu[:, 1:4], axis=0) if len(frame.imu) else np.zeros(3)
+        radars = {}
+        for name, r in frame.radars.items():
+            p = np.array(r.points_radar, dtype=np.float64)
+            if len(p):
+                mx, my, yaw = (float(x) for x in r.T_base_radar)
+                c, s_ = np.cos(yaw), np.sin(yaw)
+                xyz = p[:, :3] @ np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]).T
+                u = xyz / np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-9)
+                p[:, 3] = p[:, 3] + u @ (v + np.cross(omega, [mx, my, 0.0]))
+            radars[name] = dataclasses.replace(r, points_radar=p.astype(np.float32))
+        if self._t3 is not None:
+            dt = frame.t - self._t3
+            x, y, th = self._T3
+            c, s_ = np.cos(th), np.sin(th)
+            th_new = th + float(omega[2]) * dt
+            self._T3 = np.array([x + (c * v[0] - s_ * v[1]) * dt, y + (s_ * v[0] + c * v[1]) * dt,
+                                 np.arctan2(np.sin(th_new), np.cos(th_new))])
+        self._t3 = frame.t
+        return dataclasses.replace(frame, radars=radars), self._T3.copy()
+
     def process(self, frame: Frame) -> FrontEndOutput:
         cfg = self.cfg
-        if cfg.motion_source != "wheel":
-            frame = self._with_radar_motion(frame)
-        T = self.dr.update(frame)
-        v = float(frame.odom[0])  # type: ignore[index]  (DeadReckoning checked it exists)
-        w = frame_yaw_rate(frame, self._yaw_source)
+        if cfg.motion_source == "radar_doppler_3d":
+            frame, T = self._with_3d_motion(frame)
+            v = w = 0.0  # the Doppler already carries the residual against the 3D motion
+        else:
+            if cfg.motion_source != "wheel":
+                frame = self._with_radar_motion(frame)
+            T = self.dr.update(frame)
+            v = float(frame.odom[0])  # type: ignore[index]  (DeadReckoning checked it exists)
+            w = frame_yaw_rate(frame, self._yaw_source)
         if self._compiled is not None:
             r = self._compiled.step(frame, T, v, w)
             extra = {} if cfg.stage == "velocity" else {"n_nodes": r.n_nodes, "n_valid_nodes": r.n_valid_nodes}

@@ -112,8 +112,9 @@ class MetricSpec:
                 res[f"{self.name}.{k}"] = float(v)
             except (TypeError, ValueError):
                 raise TypeError(f"{where}: {k} = {v!r} is not a number") from None
-            if math.isinf(res[f"{self.name}.{k}"]):
-                raise TypeError(f"{where}: {k} is infinite")
+            if not math.isfinite(res[f"{self.name}.{k}"]):
+                raise TypeError(f"{where}: {k} = {res[f'{self.name}.{k}']} is not finite (a metric leaves out "
+                                "a value it cannot compute)")
         return res
 
 

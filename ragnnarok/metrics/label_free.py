@@ -36,6 +36,11 @@ from ragnnarok.metrics import MapInputs, MetricKind, PointCloudInputs, Trajector
 
 #: A step between consecutive frames longer than this (m) is a jump (a robot at 1 m/s moves 5 cm a frame).
 JUMP_M = 0.5
+def _defined(values: dict[str, float]) -> dict[str, float]:
+    """``values`` without the ones that could not be computed (NaN): a metric's values are finite."""
+    return {k: v for k, v in values.items() if np.isfinite(v)}
+
+
 #: The trivial Doppler gate's threshold (m/s) around the frame's own RANSAC ego-velocity.
 DOPPLER_THRESHOLD = 0.15
 #: A detection is consistent with the IMU's velocity when its Doppler is within this (m/s) of the
@@ -56,8 +61,8 @@ def cloud(inputs: PointCloudInputs) -> dict[str, float]:
         if seq.radars else np.zeros(len(n))
     if not ev.any():
         return {}
-    return {"points_mean": float(n[ev].mean()), "empty_share": float((n[ev] == 0).mean()),
-            "points_per_detection": float(n[ev].sum() / det[ev].sum()) if det[ev].sum() > 0 else float("nan")}
+    return _defined({"points_mean": float(n[ev].mean()), "empty_share": float((n[ev] == 0).mean()),
+                     "points_per_detection": float(n[ev].sum() / det[ev].sum()) if det[ev].sum() > 0 else float("nan")})
 
 
 def imu_predicted_radial(seq, ref) -> tuple[np.ndarray, np.ndarray]:
@@ -147,7 +152,7 @@ def doppler(inputs: PointCloudInputs) -> dict[str, float]:
     n_out = run.clouds.counts()
     mov = ref.moving & run.evaluated_mask()
     out["empty_moving_frames_share"] = float((n_out[mov] == 0).mean()) if mov.any() else float("nan")
-    return out
+    return _defined(out)
 
 
 @register_metric("occupancy", MetricKind.MAP, needs_truth=False,
@@ -162,9 +167,9 @@ def occupancy(inputs: MapInputs) -> dict[str, float]:
     p = np.clip(m.probability()[known].astype(float), 1e-9, 1 - 1e-9)
     h = -(p * np.log2(p) + (1 - p) * np.log2(1 - p))
     occ = float(m.occupied().sum())
-    return {"occupied_cells": occ, "known_cells": float(known.sum()),
-            "entropy_mean_bits": float(h.mean()) if len(h) else float("nan"),
-            "occupied_share_of_known": occ / float(known.sum()) if known.any() else float("nan")}
+    return _defined({"occupied_cells": occ, "known_cells": float(known.sum()),
+                     "entropy_mean_bits": float(h.mean()) if len(h) else float("nan"),
+                     "occupied_share_of_known": occ / float(known.sum()) if known.any() else float("nan")})
 
 
 @register_metric("motion", MetricKind.TRAJECTORY, needs_truth=False,
@@ -180,6 +185,6 @@ def motion(inputs: TrajectoryInputs) -> dict[str, float]:
     length = float(step.sum())
     end_m = float(np.hypot(*(p[-1, :2] - p[0, :2])))
     end_deg = float(np.degrees(abs((p[-1, 2] - p[0, 2] + np.pi) % (2 * np.pi) - np.pi)))
-    return {"path_length_m": length, "max_step_m": float(step.max()), "jumps": float((step > JUMP_M).sum()),
-            "end_to_start_m": end_m, "end_to_start_deg": end_deg,
-            "end_to_start_pct": 100.0 * end_m / length if length > 0 else float("nan")}
+    return _defined({"path_length_m": length, "max_step_m": float(step.max()), "jumps": float((step > JUMP_M).sum()),
+                     "end_to_start_m": end_m, "end_to_start_deg": end_deg,
+                     "end_to_start_pct": 100.0 * end_m / length if length > 0 else float("nan")})

@@ -157,3 +157,57 @@ def train(train_seqs: list[Sequence], val_seqs: list[Sequence], out: str | Path,
                "train_trials": [s.meta.name for s in train_seqs], "val_trials": [s.meta.name for s in val_seqs]}
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
     return summary
+
+
+def real_samples(archives: list[Path], stride: int) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """Samples from the RadarHD authors' real archives (:mod:`ragnnarok.data.radarhd_archive`): every
+    ``stride``-th frame with its full 40-frame history, inputs ``(S, 41, 256, 64)`` uint8 and labels
+    ``(S, 1, 256, 512)`` (the lidar image, 0/255); and the trajectories used."""
+    from ragnnarok.data.radarhd_archive import read_archive
+
+    xs, ys, names = [], [], []
+    for p in archives:
+        tr = read_archive(p, predictions=False)
+        pos = {int(i): k for k, i in enumerate(tr.index)}
+        picks = [int(i) for i in tr.index if all(j in pos for j in range(int(i) - HISTORY, int(i) + 1))][::stride]
+        for i in picks:
+            xs.append(tr.radar[[pos[j] for j in range(i - HISTORY, i + 1)]])
+            ys.append(np.where(tr.lidar[pos[i]] > 0, 255, 0).astype(np.uint8)[None])
+        names.append(tr.trajectory)
+    return np.stack(xs), np.stack(ys), names
+
+
+def train_real(train_archives: list[Path], val_archives: list[Path], out: str | Path,
+               cfg: RadarHDTrainConfig = RadarHDTrainConfig(), init: str | Path | None = None,
+               progress: bool = True, resume: bool = False) -> dict:
+    """UNet1 trained on the RadarHD authors' real training trajectories (validated on held-out
+    training trajectories, never on the test archives), from ``init`` (a checkpoint: fine-tuning,
+    e.g. the simulator-trained one) or from scratch; RadarHD's loss and optimiser, the CPU budget
+    and resume of :func:`train`."""
+    from ragnnarok.models.checkpoint import load_into
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    Xtr, Ytr, tr_names = real_samples(train_archives, cfg.stride)
+    Xva, Yva, va_names = real_samples(val_archives, cfg.stride * 2)
+    model = RadarHDUNet()
+    if init is not None:
+        model = load_into(model, Path(init))
+    elif cfg.prior_bias_init:
+        import torch
+
+        prior = float((Ytr > 0).mean())
+        with torch.no_grad():
+            model.outc.bias.fill_(float(np.log(prior / (1 - prior))))
+    facts = fit(model, (Xtr, Ytr), (Xva, Yva), dice_bce(cfg.bce_weight, cfg.dice_weight), out,
+                epochs=cfg.epochs, batch=cfg.batch, lr=cfg.lr, weight_decay=cfg.weight_decay, budget_s=cfg.budget_s,
+                plateau_share=cfg.plateau_share, min_epochs=cfg.min_epochs, min_patience=cfg.min_patience,
+                min_train_s=cfg.min_train_s, seed=cfg.seed, scale=1 / 255, y_scale=1 / 255,
+                desc="train radarhd (real)", progress=progress, resume=resume, channels_last=cfg.channels_last,
+                bf16=resolve_bf16(cfg.bf16))
+    calib = calibrate_threshold(load_into(RadarHDUNet(), out / BEST), Xva, Yva)
+    summary = {"config": cfg.model_dump(), "init": str(init) if init else None, "train_samples": len(Xtr),
+               "val_samples": len(Xva), "train_trajectories": tr_names, "val_trajectories": va_names,
+               "label_positive_share": float((Ytr > 0).mean()), **facts, "validation_threshold": calib}
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=1))
+    return summary

@@ -505,7 +505,7 @@ class RadarModel:
                 starts = np.append(start, len(paths))
                 cnt = starts[det_c + 1] - starts[det_c]
                 jrep = np.repeat(np.arange(len(det_c)), cnt)
-                goff = np.concatenate([[0], np.cumsum(cnt)[:-1]])
+                goff = np.concatenate([[0], np.cumsum(cnt)[:-1]]) if len(cnt) else np.zeros(0, np.int64)
                 pidx = np.arange(cnt.sum()) - np.repeat(goff, cnt) + np.repeat(starts[det_c], cnt)
                 val = np.abs((contrib[pidx] * w[jrep]).sum(1))
                 order = np.lexsort((-val, jrep))

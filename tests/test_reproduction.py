@@ -1,0 +1,69 @@
+"""Results that reproduce across machines: the committed quick run against the same commit's run
+made on an AVX-512 CPU (``../shared/reference_runs/quick_avx512``), at the verdict level and within
+the documented tolerances; a changed verdict or a number beyond tolerance fails."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from bench.compare import compare_runs, reproduce_across_machines, verdict_lines
+
+ROOT = Path(__file__).resolve().parents[1]
+OTHER = ROOT.parent / "shared" / "reference_runs" / "quick_avx512"
+QUICK = ROOT / "results" / "quick"
+
+
+@pytest.fixture
+def other():
+    if not (OTHER / "metrics.csv").exists():
+        pytest.skip(f"the other machine's run is not available: {OTHER}")
+    return OTHER
+
+
+def _copy(src: Path, dst: Path) -> Path:
+    dst.mkdir()
+    for name in ("metrics.csv", "cells.csv", "report.md"):
+        shutil.copy(src / name, dst / name)
+    return dst
+
+
+def test_the_avx512_run_reproduces_the_committed_quick_run_at_both_levels(other):
+    exact = compare_runs(other, QUICK)
+    assert not exact.same and len(exact.differ) > 1000  # the same-machine check sees the rounding
+    r = reproduce_across_machines(other, QUICK)
+    assert r.verdicts.same and r.verdicts.compared > 50, r.lines()
+    assert r.numbers.same, r.lines()
+    assert "reproduced" in r.line() and "NOT" not in r.line()
+
+
+def test_a_changed_verdict_fails_the_reproduction(other, tmp_path):
+    run = _copy(other, tmp_path / "run")
+    text = (run / "report.md").read_text()
+    line = next(x for x in text.splitlines() if " is below Naive's " in x and "(paper: below)" in x)
+    (run / "report.md").write_text(text.replace(line, line.replace(" is below ", " is NOT below "), 1))
+    r = reproduce_across_machines(run, QUICK)
+    assert not r.verdicts.same and not r.same and "NOT reproduced" in r.line()
+    assert len(r.verdicts.only_run) == 1 and "NOT below" in r.verdicts.only_run[0]
+
+
+def test_a_number_beyond_its_tolerance_fails_the_reproduction(other, tmp_path):
+    run = _copy(other, tmp_path / "run")
+    m = pd.read_csv(run / "metrics.csv")
+    i = m.index[(m.frontend == "ragnnarok") & (m.metric == "ate_tr_mean")][0]
+    m.loc[i, "value"] *= 1.2  # a fifth more ATE on one trial: far beyond rounding, within no spread share
+    m.to_csv(run / "metrics.csv", index=False)
+    r = reproduce_across_machines(run, QUICK)
+    assert r.verdicts.same and not r.numbers.same
+    assert list(r.numbers.differ.metric) == ["ate_tr_mean"]
+
+
+def test_verdict_lines_keep_direction_and_significance_and_drop_digits():
+    a = "- `quick`: unseen: RaGNNarok chamfer_mean 0.236 is below Naive's 0.603 (paper: below): not significant (p = 0.5)"
+    b = "- `quick`: unseen: RaGNNarok chamfer_mean 0.241 is below Naive's 0.598 (paper: below): not significant (p = 0.25)"
+    c = a.replace("not significant", "significant")
+    assert verdict_lines(a) == verdict_lines(b) != verdict_lines(c)
+    assert verdict_lines("| table | row 0.5 |\nplain text significant") == []
