@@ -27,7 +27,8 @@ from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
 from localizers.protocols import ProtocolConfig, TrackingProtocol
 from ragnnarok.data.rosbag import BagTopics
-from ragnnarok.config import StrictConfig, choice, deep_merge, format_validation_error, is_path_field, set_nested
+from ragnnarok.config import (NAME_PATTERN, StrictConfig, choice, deep_merge, format_validation_error, is_path_field,
+                              set_nested)
 
 #: The folder that relative input paths in the shipped matrices resolve against: the project root of a
 #: checkout, or the installed package's parent (where ``bench/plans`` and the checkpoints are).
@@ -78,9 +79,6 @@ class ConfigError(ValueError):
     """A matrix config is invalid; the message names the file, key and allowed values."""
 
 
-#: What a run or dataset name may be: a single path component, never hidden, never ``.`` or ``..``
-#: (it names a folder under results/ and the cache, so it must not reach outside them).
-NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]*$"
 #: Upper bounds of counts in a matrix: far above any real run, low enough that a typo fails at
 #: ``--check`` instead of running until it is killed.
 MAX_FRAMES = 10_000_000  # about 6 days of radar at 20 Hz

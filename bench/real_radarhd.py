@@ -54,7 +54,9 @@ def write(per_frame: pd.DataFrame, summary: pd.DataFrame, realism: rr.Realism, o
              f"(frames 40 on). Seen: trajectories {', '.join(rr.SEEN)} (buildings the authors trained in); "
              f"unseen: {', '.join(rr.UNSEEN)}. {CONVENTIONS.split(' Detection')[0].replace('base frame', 'radar frame')} "
              "The lidar image's pixels are the reference points; an empty frame (no output point) "
-             "counts in `empty` and has no distance, so a row that outputs little is scored on fewer frames.", "",
+             "counts in `empty` and has no distance, so a row that outputs little is scored on fewer frames. "
+             "One-way distances (output to lidar) reward a sparse output and do not see what a row misses: "
+             "read them beside the points per frame.", "",
              "| group | row | frames | empty | avg points | Chamfer mean | Chamfer 90 % | Hausdorff mean | Hausdorff 90 % |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for _, r in summary.iterrows():
@@ -72,8 +74,9 @@ def write(per_frame: pd.DataFrame, summary: pd.DataFrame, realism: rr.Realism, o
                       f"trajectories {', '.join(t['train_trajectories'])} (validated on {', '.join(t['val_trajectories'])}), "
                       f"{t['epochs_run']} epochs{' (the last partial)' if t.get('partial_last_epoch') else ''} in "
                       f"{t['wall_s'] / 60:.0f} min on this CPU, stopped by {t['stopped_by']} "
-                      f"({'plateaued' if t['plateaued'] else 'not plateaued: under-trained'}); the authors' model "
-                      "trained 120 epochs on a GPU. Command: `" + str(t["command"]) + "`."]
+                      f"({'plateaued' if t['plateaued'] else 'not plateaued: under-trained'}); its output threshold "
+                      f"{t['output_threshold']} was chosen on the validation trajectory (RadarHD's 2 leaves most "
+                      "pixels on). The authors' model trained 120 epochs on a GPU. Command: `" + str(t["command"]) + "`."]
     lines += ["", "## Orderings, per trajectory", ""] + _orderings(per_traj)
     lines += ["", "Per trajectory: [`per_trajectory.csv`](per_trajectory.csv); per frame: `per_frame.csv.gz`.", ""]
     atomic_write_text(out / "table2.md", "\n".join(lines))
@@ -151,6 +154,8 @@ def evaluate(root: str | Path, out: str | Path, stride: int = 5, engine: str = "
             trained = {k: s.get(k) for k in ("command", "init", "train_samples", "val_samples", "train_trajectories",
                                              "val_trajectories", "epochs_run", "partial_last_epoch", "best_epoch",
                                              "best_val_loss", "wall_s", "plateaued", "stopped_by")}
+    if trained is not None:
+        trained["output_threshold"] = rr.validation_threshold(real_checkpoint)
     meta = {"fixtures": str(root), "stride": stride, "engine": engine, "sim_frames": sim_frames,
             "real_checkpoint": str(real_checkpoint) if real_checkpoint else None, "real_training": trained,
             "rows": list(rr.ROWS), "output_threshold": rr.OUTPUT_THRESHOLD, "seen": list(rr.SEEN),

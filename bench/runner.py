@@ -112,6 +112,32 @@ def _safe(s: str) -> str:
 _STAGE = re.compile(r"\d+-[0-9a-f]{8}\.partial")
 
 
+def _cells_with(run_dir: Path, statuses: tuple[str, ...]) -> int:
+    """Cells of a run folder's ``cells.csv`` with one of ``statuses`` (0 where there is none)."""
+    f = run_dir / "cells.csv"
+    if not f.exists():
+        return 0
+    try:
+        return int(pd.read_csv(f, usecols=["status"]).status.isin(statuses).sum())
+    except (ValueError, OSError, pd.errors.ParserError):
+        return 0
+
+
+def _refuse_empty_replacement(stage: Path, run_dir: Path, skipped: list[str] = ()) -> None:
+    """:class:`NothingComputed` when the staged run ran no cell at all (none finished, none failed:
+    every input skipped or not applicable) and ``run_dir`` holds a run that finished cells
+    (``skipped``: the run's skip notes, the first of which says why). A run whose cells failed did
+    run: it replaces the folder, its errors recorded."""
+    if _cells_with(stage, ("ok", "failed")) == 0 and (held := _cells_with(run_dir, ("ok",))) > 0:
+        cells = pd.read_csv(stage / "cells.csv", usecols=["status", "error"]) if (stage / "cells.csv").exists() \
+            else pd.DataFrame(columns=["status", "error"])
+        why = next((str(e) for e in cells.error.dropna() if str(e).strip()),
+                   f"{len(skipped)} skipped, the first: {skipped[0]}" if skipped else "no cell ran")
+        raise NothingComputed(f"{run_dir}: this run ran none of its {len(cells)} cells ({why}); the folder's "
+                              f"previous run ({held} finished cells) is kept. Check the inputs (--fixtures, paths), "
+                              "or remove the folder to start anew")
+
+
 def first_line(e: BaseException) -> str:
     """``Type: message`` cut to its first line and 300 characters (torch's unpickling errors run to
     a dozen lines)."""
@@ -133,6 +159,11 @@ def _map_digest(maps_dir: str, env: str) -> str:
 
 class ResultsFolderBusy(RuntimeError):
     """Another live run holds the results folder's lock (and this run was told not to wait)."""
+
+
+class NothingComputed(ValueError):
+    """A run produced no finished cell while its results folder holds a run that did: the folder is
+    kept as it was (a run whose inputs all went missing must not replace real results)."""
 
 
 class DiskFull(OSError):
@@ -168,15 +199,10 @@ def disk_full(folders: list[Path], filename: str | None = None) -> DiskFull:
 
 
 def check_name(name: str, what: str = "name") -> str:
-    """``name`` if it is a plain folder name (``bench.config.NAME_PATTERN``), else ``ValueError``."""
-    import re
+    """:func:`ragnnarok.config.check_name` (kept here for the runner's callers)."""
+    from ragnnarok.config import check_name as check
 
-    from bench.config import NAME_PATTERN
-
-    if not isinstance(name, str) or not re.fullmatch(NAME_PATTERN, name) or len(name) > 100:
-        raise ValueError(f"{what}: {name!r} is not a plain folder name (letters, digits, '.', '_', '-'; "
-                         "not starting with a dot)")
-    return name
+    return check(name, what)
 
 
 def inside(folder: Path, path: Path) -> Path:
@@ -449,6 +475,7 @@ class Runner:
                 summary.wall_s = time.perf_counter() - t0
                 atomic_write_text(stage / "run.json", json.dumps({"report_key": self._report_key,
                                                                   "summary": portable(asdict(summary), self.cfg.base_dir)}, indent=1))
+                _refuse_empty_replacement(stage, self.run_dir, summary.skipped)
                 old = parent / f".{self.run_dir.name}.{os.getpid()}.old"
                 if self.run_dir.exists():
                     os.replace(self.run_dir, old)

@@ -24,6 +24,22 @@ import yaml
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, Strict, ValidationError
 
 
+#: What a name that becomes a folder or file name (a run, dataset, environment or split) may be: a
+#: single path component, never hidden, never ``.`` or ``..``, at most 100 characters.
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9._-]*$"
+
+
+def check_name(name: Any, what: str = "name") -> str:
+    """``name`` if it is a plain folder name (:data:`NAME_PATTERN`), else ``ValueError`` naming
+    ``what``: the one check every name that becomes a path goes through."""
+    import re
+
+    if not isinstance(name, str) or not re.fullmatch(NAME_PATTERN, name) or len(name) > 100:
+        raise ValueError(f"{what}: {name!r} is not a plain folder name (letters, digits, '.', '_', '-'; "
+                         "not starting with a dot)")
+    return name
+
+
 def _list_to_tuple(v: Any) -> Any:
     return tuple(v) if isinstance(v, list) else v
 

@@ -542,3 +542,35 @@ def test_an_external_pattern_with_a_format_spec_is_refused_at_parse_time(tmp_pat
     doc["backends"][0]["params"]["pattern"] = "{dataset!r}/{sequence}.txt"
     with pytest.raises(ConfigError, match=r"\{dataset!r\}"):
         parse_matrix(doc)
+
+
+def test_a_run_that_finishes_nothing_never_replaces_a_folder_that_holds_results(tiny_dataset, tmp_path):
+    """Issue 41's third case: every input gone (here the optional dataset's path points nowhere, as
+    `--fixtures` pointing nowhere does for the real matrix) used to replace the results with an empty
+    run and exit 0; now the run stops with one line and the folder keeps its previous run."""
+    from bench.runner import NothingComputed
+
+    doc = small(tiny_dataset, tmp_path)
+    assert run(doc).failed == 0
+    before = (tmp_path / "results" / "t" / "cells.csv").read_bytes()
+    gone = {**doc, "datasets": [{**doc["datasets"][0], "path": str(tmp_path / "nowhere"), "optional": True}]}
+    with pytest.raises(NothingComputed, match=r"ran none of its .*skipped.*previous run \(\d+ finished cells\) is kept"):
+        run(gone)
+    assert (tmp_path / "results" / "t" / "cells.csv").read_bytes() == before
+    assert not list((tmp_path / "results").glob(".t.*.partial"))
+
+
+@pytest.mark.parametrize("name", ["../../../escaped_env", "../victim", "/abs/env", ".hidden", "a/b", ""])
+def test_an_environment_name_that_would_escape_its_folder_is_refused(tmp_path, name):
+    """An environment's ``name:`` becomes the data folder's and the reference map's file name; one that
+    leaves its folder is refused when the plan is read, naming the file (it once made ``simulate``
+    write outside its data folder and ``build-maps`` overwrite an unrelated ``victim.yaml``)."""
+    from ragnnarok.data.errors import DataError
+    from ragnnarok.sim.builtin import load_environment
+
+    f = tmp_path / "plan.yaml"
+    f.write_text(yaml.safe_dump({"name": name, "walls": [{"material": "concrete",
+                                                          "points": [[0, 0], [6, 0], [6, 5], [0, 5], [0, 0]]}]}))
+    with pytest.raises(DataError, match=r"plan\.yaml.*is not a plain folder name"):
+        load_environment(f)
+    assert not (tmp_path.parent / "victim.yaml").exists()

@@ -14,7 +14,9 @@ Hausdorff = their maximum; mean and 90th percentile over frames; radar frame, m)
 - ``radarhd_authors``: the RadarHD authors' own trained model (epoch 120), read from its outputs
   in the test archives, output pixels >= 2: a real, fully trained baseline;
 - ``radarhd_ours_real`` (where a checkpoint is given): our RadarHD fine-tuned on the authors' real
-  training trajectories (``ragnnarok train --model radarhd_real``), output pixels >= 2.
+  training trajectories (``ragnnarok train --model radarhd_real``), output pixels at or above the
+  threshold chosen on its validation trajectory (:func:`validation_threshold`): a few CPU epochs
+  leave its background above RadarHD's 2.
 
 Frames: those with an authors' output (from frame 40 on), every ``stride``-th. Groups: ``seen``
 (trajectories of the buildings the authors trained on: 117, 124) and ``unseen`` (227, 242).
@@ -54,9 +56,13 @@ def group_of(trajectory: str) -> str:
 
 
 class OurRadarHD:
-    """This suite's RadarHD on real images: ``(41, 256, 64)`` history / 255 -> output image."""
+    """This suite's RadarHD on real images: ``(41, 256, 64)`` history / 255 -> output image.
+    ``threshold``: the output pixels that are points (RadarHD's evaluation: 2; an under-trained
+    model's background sits higher, so a validation-chosen threshold may be given instead)."""
 
-    def __init__(self, checkpoint: str | Path | None = None, engine: str = "onnx") -> None:
+    def __init__(self, checkpoint: str | Path | None = None, engine: str = "onnx",
+                 threshold: int = OUTPUT_THRESHOLD) -> None:
+        self.threshold = int(threshold)
         from ragnnarok.frontends.baselines import _load, default_radarhd_checkpoint
         from ragnnarok.models.engine import LazyEngine
         from ragnnarok.models.radarhd import HISTORY as H
@@ -101,7 +107,7 @@ def score_trajectory(traj: RadarHDTrajectory, stride: int = 1, ours: OurRadarHD 
                 if model is None:
                     continue
                 hist = traj.radar[[pos[j] for j in range(i - HISTORY, i + 1)]]
-                pts = g.points(model(hist), OUTPUT_THRESHOLD)
+                pts = g.points(model(hist), model.threshold)
             elif row == "radarhd_authors":
                 if i not in traj.pred:
                     continue
@@ -174,6 +180,19 @@ def realism(images: dict[str, NDArray[np.uint8]]) -> Realism:
     return Realism(occ, prof, hist)
 
 
+def validation_threshold(checkpoint: str | Path) -> int:
+    """The output threshold chosen on a trained checkpoint's validation trajectory (its
+    ``summary.json``: ``validation_threshold.threshold``; never test frames), else RadarHD's 2."""
+    import json
+
+    sj = Path(checkpoint).with_name("summary.json")
+    if sj.exists():
+        t = (json.loads(sj.read_text()).get("validation_threshold") or {}).get("threshold")
+        if t:
+            return int(t)
+    return OUTPUT_THRESHOLD
+
+
 def archives(root: str | Path, split: str = "test") -> list[Path]:
     """The archives of one split under ``root`` (sorted by trajectory)."""
     return sorted(Path(root).glob(f"{split}_*.tar.gz"))
@@ -186,7 +205,7 @@ def run(root: str | Path, simulated: NDArray[np.uint8], stride: int = 5, engine:
     comparison of the real test images against the ``simulated`` ones ``(N, 256, 64)``.
     ``real_checkpoint``: adds the ``radarhd_ours_real`` row."""
     ours = OurRadarHD(checkpoint, engine)
-    ours_real = OurRadarHD(real_checkpoint, engine) if real_checkpoint else None
+    ours_real = OurRadarHD(real_checkpoint, engine, validation_threshold(real_checkpoint)) if real_checkpoint else None
     parts, real_imgs = [], []
     for p in archives(root, "test"):
         traj = read_archive(p)

@@ -273,8 +273,13 @@ class Environment:
                               float(p.get("rcs_dbsm", -5.0)), bool(p.get("movable", False)),
                               float(p.get("jitter_m", 0.0)))
                   for i, p in enumerate(d.get("points", []))]
-        return cls(name=str(d["name"]), walls=walls, boxes=boxes, points=points,
-                   description=str(d.get("description", "")))
+        from ragnnarok.config import check_name
+
+        try:  # the name becomes the data folder's and the map's file name: nothing may escape them
+            name = check_name(str(d["name"]), "name")
+        except ValueError as exc:
+            raise DataError(str(exc), source=source) from exc
+        return cls(name=name, walls=walls, boxes=boxes, points=points, description=str(d.get("description", "")))
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -366,5 +371,11 @@ def from_map_server(yaml_path: str | Path, material: Material = Material.CONCRET
             segs.append(np.array([[ox + c * res, oy + s * res], [ox + c * res, oy + e * res]]))
     if not segs:
         raise DataError("map has no occupied cells", source=img_path)
-    return Environment(name=name or yaml_path.stem, walls=[(material, s) for s in segs],
+    from ragnnarok.config import check_name
+
+    try:
+        env_name = check_name(name or yaml_path.stem, "name")
+    except ValueError as exc:
+        raise DataError(str(exc), source=yaml_path) from exc
+    return Environment(name=env_name, walls=[(material, s) for s in segs],
                        description=f"imported from map_server map {yaml_path.name}")

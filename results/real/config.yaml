@@ -14,7 +14,7 @@ datasets:
 - name: intel_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/intel-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/intel-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -48,7 +48,7 @@ datasets:
 - name: intel_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/intel-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/intel-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -80,7 +80,7 @@ datasets:
 - name: intel_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/intel-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/intel-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -112,7 +112,7 @@ datasets:
 - name: intel_2x_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/intel-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/intel-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -144,7 +144,7 @@ datasets:
 - name: intel_2x_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/intel-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/intel-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -176,7 +176,7 @@ datasets:
 - name: intel_2x_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/intel-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/intel-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -208,7 +208,7 @@ datasets:
 - name: aces_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/aces-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/aces-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -242,7 +242,7 @@ datasets:
 - name: aces_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/aces-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/aces-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -274,7 +274,7 @@ datasets:
 - name: aces_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/aces-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/aces-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -306,7 +306,7 @@ datasets:
 - name: aces_2x_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/aces-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/aces-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -338,7 +338,7 @@ datasets:
 - name: aces_2x_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/aces-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/aces-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -370,7 +370,7 @@ datasets:
 - name: aces_2x_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/aces-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/aces-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -402,7 +402,7 @@ datasets:
 - name: csail_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/csail-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/csail-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -436,7 +436,7 @@ datasets:
 - name: csail_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/csail-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/csail-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -468,7 +468,7 @@ datasets:
 - name: csail_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/csail-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/csail-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -500,7 +500,7 @@ datasets:
 - name: csail_2x_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/csail-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/csail-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -532,7 +532,7 @@ datasets:
 - name: csail_2x_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/csail-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/csail-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -564,7 +564,7 @@ datasets:
 - name: csail_2x_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/csail-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/csail-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -596,7 +596,7 @@ datasets:
 - name: fhw_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/fhw-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -630,7 +630,7 @@ datasets:
 - name: fhw_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/fhw-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -662,7 +662,7 @@ datasets:
 - name: fhw_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/fhw-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -694,7 +694,7 @@ datasets:
 - name: fhw_2x_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/fhw-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -726,7 +726,7 @@ datasets:
 - name: fhw_2x_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/fhw-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -758,7 +758,7 @@ datasets:
 - name: fhw_2x_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/fhw-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/fhw-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -790,7 +790,7 @@ datasets:
 - name: freiburg079_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -824,7 +824,7 @@ datasets:
 - name: freiburg079_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -856,7 +856,7 @@ datasets:
 - name: freiburg079_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -888,7 +888,7 @@ datasets:
 - name: freiburg079_2x_s0
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -920,7 +920,7 @@ datasets:
 - name: freiburg079_2x_s1
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -952,7 +952,7 @@ datasets:
 - name: freiburg079_2x_s2
   kind: carmen
   preset: null
-  path: /work/shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
+  path: ../shared/fixtures/real_lidar/freiburg-079-corrected.log.gz
   seed: 0
   groups:
     val: seen
@@ -984,24 +984,27 @@ datasets:
 - name: ti_radar_bag
   kind: rosbag
   preset: null
-  path: /work/shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag
+  path: ../shared/fixtures/real_radar/ti_mmwave_rospkg_demo.bag
   seed: 0
   groups:
     val: seen
     test: unseen
   group: real
-  calibration: /work/shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml
+  calibration: ../shared/fixtures/real_radar/calib_ti_mmwave_rospkg_dataset.yaml
   odometry_drift: null
   map: reference
   map_resolution_m: 0.05
   frontends:
   - naive
+  - ragnnarok[radar_doppler_3d]
+  - ragnnarok_velocity[radar_doppler_3d]
+  - ragnnarok_grid[radar_doppler_3d]
   - ragnnarok[radar_doppler_imu]
-  - ragnnarok_velocity[radar_doppler_imu]
-  - ragnnarok_grid[radar_doppler_imu]
   backends:
-  - rio[radar_imu]
+  - rio[3d]
+  - rio[planar]
   - slam[rio]
+  - mapping[rio]
   optional: true
   repair: null
   topics: null
@@ -1024,22 +1027,28 @@ frontends:
   label: null
   optional: false
 - params:
+    motion_source: radar_doppler_3d
+  sweep: {}
+  name: ragnnarok
+  label: ragnnarok[radar_doppler_3d]
+  optional: false
+- params:
+    motion_source: radar_doppler_3d
+  sweep: {}
+  name: ragnnarok_velocity
+  label: ragnnarok_velocity[radar_doppler_3d]
+  optional: false
+- params:
+    motion_source: radar_doppler_3d
+  sweep: {}
+  name: ragnnarok_grid
+  label: ragnnarok_grid[radar_doppler_3d]
+  optional: false
+- params:
     motion_source: radar_doppler_imu
   sweep: {}
   name: ragnnarok
   label: ragnnarok[radar_doppler_imu]
-  optional: false
-- params:
-    motion_source: radar_doppler_imu
-  sweep: {}
-  name: ragnnarok_velocity
-  label: ragnnarok_velocity[radar_doppler_imu]
-  optional: false
-- params:
-    motion_source: radar_doppler_imu
-  sweep: {}
-  name: ragnnarok_grid
-  label: ragnnarok_grid[radar_doppler_imu]
   optional: false
 backends:
 - params:
@@ -1074,9 +1083,20 @@ backends:
     kind: tracking
 - params:
     source: radar_imu
+    motion_model: body_3d
   sweep: {}
   kind: rio
-  label: null
+  label: rio[3d]
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params:
+    source: radar_imu
+    motion_model: planar
+  sweep: {}
+  kind: rio
+  label: rio[planar]
   preset: null
   sequences: null
   protocol:
@@ -1084,9 +1104,21 @@ backends:
 - params:
     odometry:
       source: rio
+      rio:
+        source: radar_imu
+        motion_model: body_3d
   sweep: {}
   kind: slam
   label: slam[rio]
+  preset: null
+  sequences: null
+  protocol:
+    kind: tracking
+- params:
+    poses: rio
+  sweep: {}
+  kind: mapping
+  label: mapping[rio]
   preset: null
   sequences: null
   protocol:
@@ -1137,6 +1169,81 @@ expanded:
       yaw_rate_source: gyro
     optional: false
     family: naive
+  - label: ragnnarok[radar_doppler_3d]
+    name: ragnnarok
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: gnn
+      grid_threshold: 0.5
+      output_points: detections
+      compensate_latency: true
+      motion_source: radar_doppler_3d
+      kernels: compiled
+    optional: false
+    family: ragnnarok[radar_doppler_3d]
+  - label: ragnnarok_velocity[radar_doppler_3d]
+    name: ragnnarok_velocity
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: velocity
+      grid_threshold: 0.5
+      output_points: detections
+      compensate_latency: true
+      motion_source: radar_doppler_3d
+      kernels: compiled
+    optional: false
+    family: ragnnarok_velocity[radar_doppler_3d]
+  - label: ragnnarok_grid[radar_doppler_3d]
+    name: ragnnarok_grid
+    params:
+      min_range_m: 1.5
+      velocity_threshold_mps: 0.05
+      velocity_test: abs
+      yaw_rate_source: gyro
+      grid_resolution_m: 0.2
+      grid_half_extent_m: 5.0
+      grid_frames: 20
+      graph_mode: knn
+      graph_radius_m: 10.0
+      max_neighbors: 32
+      threshold: 0.5
+      history_frames: 10
+      checkpoint: null
+      engine: numpy
+      stage: grid
+      grid_threshold: 0.5
+      output_points: detections
+      compensate_latency: true
+      motion_source: radar_doppler_3d
+      kernels: compiled
+    optional: false
+    family: ragnnarok_grid[radar_doppler_3d]
   - label: ragnnarok[radar_doppler_imu]
     name: ragnnarok
     params:
@@ -1162,56 +1269,6 @@ expanded:
       kernels: compiled
     optional: false
     family: ragnnarok[radar_doppler_imu]
-  - label: ragnnarok_velocity[radar_doppler_imu]
-    name: ragnnarok_velocity
-    params:
-      min_range_m: 1.5
-      velocity_threshold_mps: 0.05
-      velocity_test: abs
-      yaw_rate_source: gyro
-      grid_resolution_m: 0.2
-      grid_half_extent_m: 5.0
-      grid_frames: 20
-      graph_mode: knn
-      graph_radius_m: 10.0
-      max_neighbors: 32
-      threshold: 0.5
-      history_frames: 10
-      checkpoint: null
-      engine: numpy
-      stage: velocity
-      grid_threshold: 0.5
-      output_points: detections
-      compensate_latency: true
-      motion_source: radar_doppler_imu
-      kernels: compiled
-    optional: false
-    family: ragnnarok_velocity[radar_doppler_imu]
-  - label: ragnnarok_grid[radar_doppler_imu]
-    name: ragnnarok_grid
-    params:
-      min_range_m: 1.5
-      velocity_threshold_mps: 0.05
-      velocity_test: abs
-      yaw_rate_source: gyro
-      grid_resolution_m: 0.2
-      grid_half_extent_m: 5.0
-      grid_frames: 20
-      graph_mode: knn
-      graph_radius_m: 10.0
-      max_neighbors: 32
-      threshold: 0.5
-      history_frames: 10
-      checkpoint: null
-      engine: numpy
-      stage: grid
-      grid_threshold: 0.5
-      output_points: detections
-      compensate_latency: true
-      motion_source: radar_doppler_imu
-      kernels: compiled
-    optional: false
-    family: ragnnarok_grid[radar_doppler_imu]
   backends:
   - label: slam[isam2]
     kind: slam
@@ -1233,6 +1290,13 @@ expanded:
           doppler_omega_sigma_radps: 0.05
           gate_probability: 0.997
           restart_after_rejected: 3
+          motion_model: planar
+          doppler_threshold_mps: 0.1
+          zero_velocity_mps: 0.05
+          zero_velocity_sigma_mps: 0.01
+          bias_sigma_radps: 0.02
+          bias_walk_radps2: 0.0001
+          zero_rate_updates: imu_rest
         sigma_base:
         - 0.01
         - 0.01
@@ -1388,7 +1452,7 @@ expanded:
     config:
       yaw_rate_source: gyro
       source: odom_pose
-  - label: rio[radar_imu]
+  - label: rio[3d]
     kind: rio
     sequences: null
     protocol:
@@ -1402,6 +1466,34 @@ expanded:
       doppler_omega_sigma_radps: 0.05
       gate_probability: 0.997
       restart_after_rejected: 3
+      motion_model: body_3d
+      doppler_threshold_mps: 0.1
+      zero_velocity_mps: 0.05
+      zero_velocity_sigma_mps: 0.01
+      bias_sigma_radps: 0.02
+      bias_walk_radps2: 0.0001
+      zero_rate_updates: imu_rest
+  - label: rio[planar]
+    kind: rio
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      source: radar_imu
+      accel_sigma_mps2: 1.0
+      omega_sigma_radps2: 1.0
+      gyro_sigma_radps: 0.01
+      doppler_sigma_mps: 0.03
+      doppler_omega_sigma_radps: 0.05
+      gate_probability: 0.997
+      restart_after_rejected: 3
+      motion_model: planar
+      doppler_threshold_mps: 0.1
+      zero_velocity_mps: 0.05
+      zero_velocity_sigma_mps: 0.01
+      bias_sigma_radps: 0.02
+      bias_walk_radps2: 0.0001
+      zero_rate_updates: imu_rest
   - label: slam[rio]
     kind: slam
     sequences: null
@@ -1422,6 +1514,13 @@ expanded:
           doppler_omega_sigma_radps: 0.05
           gate_probability: 0.997
           restart_after_rejected: 3
+          motion_model: body_3d
+          doppler_threshold_mps: 0.1
+          zero_velocity_mps: 0.05
+          zero_velocity_sigma_mps: 0.01
+          bias_sigma_radps: 0.02
+          bias_walk_radps2: 0.0001
+          zero_rate_updates: imu_rest
         sigma_base:
         - 0.01
         - 0.01
@@ -1526,6 +1625,37 @@ expanded:
         l_max: 4.0
         max_range_m: 10.0
         margin_m: 1.0
+  - label: mapping[rio]
+    kind: mapping
+    sequences: null
+    protocol:
+      kind: tracking
+    config:
+      map:
+        resolution: 0.1
+        l_occ: 0.85
+        l_free: -0.4
+        l_min: -4.0
+        l_max: 4.0
+        max_range_m: 10.0
+        margin_m: 1.0
+      poses: rio
+      rio:
+        source: radar_imu
+        accel_sigma_mps2: 1.0
+        omega_sigma_radps2: 1.0
+        gyro_sigma_radps: 0.01
+        doppler_sigma_mps: 0.03
+        doppler_omega_sigma_radps: 0.05
+        gate_probability: 0.997
+        restart_after_rejected: 3
+        motion_model: body_3d
+        doppler_threshold_mps: 0.1
+        zero_velocity_mps: 0.05
+        zero_velocity_sigma_mps: 0.01
+        bias_sigma_radps: 0.02
+        bias_walk_radps2: 0.0001
+        zero_rate_updates: imu_rest
   - label: external[kiss_slam]
     kind: external
     sequences: null
