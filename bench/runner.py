@@ -35,6 +35,7 @@ from bench.cells import CellSpec, Task, cached_result, run_task
 from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
 from bench.datasets import SequenceRef, prepare_dataset
 from bench.executors import Executor, LocalExecutor, sigterm_as_interrupt
+from ragnnarok.config import check_name
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
 from ragnnarok.codehash import code_digest
 from ragnnarok.config import selected_code
@@ -196,13 +197,6 @@ def disk_full(folders: list[Path], filename: str | None = None) -> DiskFull:
     where = Path(filename).parent if filename else min(folders, key=_free_bytes)
     return DiskFull(errno.ENOSPC, f"no space left on device writing to {where} ({_free(where)} free); "
                     "free some space and rerun: finished cells are kept")
-
-
-def check_name(name: str, what: str = "name") -> str:
-    """:func:`ragnnarok.config.check_name` (kept here for the runner's callers)."""
-    from ragnnarok.config import check_name as check
-
-    return check(name, what)
 
 
 def inside(folder: Path, path: Path) -> Path:

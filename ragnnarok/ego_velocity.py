@@ -176,6 +176,31 @@ class EgoVelocity:
         return bool(np.all(np.isfinite(self.v_base)))
 
 
+def directions_base(radar) -> NDArray[np.float64]:
+    """A :class:`ragnnarok.data.sequence.RadarFrame`'s detections ``(N, 3)`` rotated from its
+    levelled frame into the base frame's axes (its mounting yaw; not translated: directions from
+    the radar)."""
+    p = np.asarray(radar.points_radar, float)
+    xyz = p[:, :3] if p.shape[1] >= 5 else np.column_stack([p[:, :2], np.zeros(len(p))])
+    c, s = np.cos(float(radar.T_base_radar[2])), np.sin(float(radar.T_base_radar[2]))
+    return xyz @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]).T
+
+
+def lever_velocity(radar, omega: NDArray[np.floating]) -> NDArray[np.float64]:
+    """``omega x r``: the velocity (m/s, base frame) a radar mounted at ``r = (x, y, 0)`` of the base
+    has from the base's angular velocity ``omega`` (rad/s, 3D)."""
+    return np.cross(np.asarray(omega, float), [float(radar.T_base_radar[0]), float(radar.T_base_radar[1]), 0.0])
+
+
+def static_radial(radar, v_base: NDArray[np.floating], omega: NDArray[np.floating]) -> NDArray[np.float64]:
+    """Per detection of a radar frame, the radial velocity (m/s) a static reflector in its direction
+    shows when the base moves at ``v_base`` (3D, base frame) turning at ``omega``:
+    ``-u . (v_base + omega x r)``."""
+    xyz = directions_base(radar)
+    u = xyz / np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-9)
+    return -u @ (np.asarray(v_base, float) + lever_velocity(radar, omega))
+
+
 def _unit_rows(points_base_rel: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     r = np.linalg.norm(points_base_rel, axis=1)
     ok = np.isfinite(points_base_rel).all(1) & (r > 0.1)
@@ -240,14 +265,9 @@ def frame_ego_velocity(frame, threshold: float = 0.1, zero_velocity_mps: float =
             us.append(np.zeros((0, 3)))
             vrs.append(np.zeros(0))
             continue
-        mx, my, yaw = (float(x) for x in r.T_base_radar)
-        c, s = np.cos(yaw), np.sin(yaw)
-        Rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        xyz = p[:, :3] if p.shape[1] >= 5 else np.column_stack([p[:, :2], np.zeros(len(p))])
-        u, good = _unit_rows(xyz @ Rz.T)
-        lever = np.cross(omega, np.array([mx, my, float(getattr(r, "z_m", 0.0))]))
+        u, good = _unit_rows(directions_base(r))
         # v_r = -u . (v_base + omega x r)  ->  -u . v_base = v_r + u . lever
-        vr = p[:, 3] + u @ lever
+        vr = p[:, 3] + u @ lever_velocity(r, omega)
         vr[~good] = np.nan
         us.append(u)
         vrs.append(vr)

@@ -72,6 +72,18 @@ def cpu_kind(flags: frozenset[str] | None = None) -> str:
     return "avx2" if "avx2" in f else "other"
 
 
+def numpy_dispatch() -> list[str] | None:
+    """The vector extensions numpy's ufuncs dispatch to here (``AVX2``, ``FMA3``, ``AVX512*``), from
+    its runtime feature table; None for a numpy without that (private) table."""
+    try:
+        import numpy as np
+
+        feats = np._core._multiarray_umath.__cpu_features__  # type: ignore[attr-defined]
+    except (ImportError, AttributeError):
+        return None
+    return sorted(k for k, v in feats.items() if v and k.startswith(("AVX512", "AVX2", "FMA3")))
+
+
 def machine_record() -> dict:
     """What ``environment.json`` records of the machine: the CPU model, its vector extensions and
     kind, the BLAS libraries and kernels (threadpoolctl), numpy's dispatch, and ONNX Runtime's
@@ -86,13 +98,7 @@ def machine_record() -> dict:
                        for i in threadpool_info() if i.get("user_api") == "blas"]
     except Exception:  # threadpoolctl absent or unable to inspect: recorded as unknown
         out["blas"] = None
-    try:
-        import numpy as np
-
-        feats = np.show_runtime.__module__ and np._core._multiarray_umath.__cpu_features__  # type: ignore[attr-defined]
-        out["numpy_dispatch"] = sorted(k for k, v in feats.items() if v and k.startswith(("AVX512", "AVX2", "FMA3")))
-    except Exception:  # a numpy without the private table
-        out["numpy_dispatch"] = None
+    out["numpy_dispatch"] = numpy_dispatch()
     try:
         import onnxruntime as ort
 

@@ -197,7 +197,6 @@ def imu_velocity_reference(seq, rest: str = "imu", min_rest_s: float = 0.5, gyro
     R = integrate_attitude(ti, w, bias, gravity_attitude(f0))
     a_world = np.einsum("nij,nj->ni", R, f) - np.array([0.0, 0.0, g])
     seg = (ti > t[k0]) & (ti <= t[k1])
-    v = np.zeros_like(a_world)
     dt = np.diff(ti, prepend=ti[0])
     inc = 0.5 * (a_world + np.roll(a_world, 1, axis=0)) * dt[:, None]
     inc[~seg] = 0.0

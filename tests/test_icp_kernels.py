@@ -54,7 +54,9 @@ def test_batched_windows_are_bit_identical_with_the_compiled_kernels():
     # bit for bit where numpy's ufuncs run their AVX2 loops (the compiled kernels' libm arctan2 gives
     # the same bits); where numpy dispatches AVX-512 its arctan2 differs by one unit in the last place
     # on some inputs, so the poses agree to 1e-12 there (measured: at most 1.8e-15, issue 40)
-    avx512 = any(k.startswith("AVX512") for k, on in np._core._multiarray_umath.__cpu_features__.items() if on)
+    from ragnnarok.hardware import numpy_dispatch
+
+    avx512 = any(k.startswith("AVX512") for k in numpy_dispatch() or ())
     for a, b in zip(out["compiled"], out["numpy"]):
         assert np.array_equal(a.lost, b.lost)
         ma = {k: v for k, v in a.metrics.items() if not k.endswith("_ms_per_frame")}

@@ -48,7 +48,7 @@ def simulate(
                                        simulate_environments)
 
     if env:
-        from bench.runner import check_name
+        from ragnnarok.config import check_name
 
         files = resolve_environments(list(env))
         root = out / check_name(name, "--name")
@@ -177,7 +177,7 @@ def generate_plans_cmd(
     you can open, plot, edit and simulate (`simulate --env`, a matrix's `kind: simulate`)."""
     import pandas as pd
 
-    from bench.runner import check_name
+    from ragnnarok.config import check_name
     from ragnnarok.data.atomic import atomic_write_text
     from ragnnarok.plot import plot_environment
     from ragnnarok.sim.floorplan import generate_plans, plan_stats

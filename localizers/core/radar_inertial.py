@@ -118,16 +118,8 @@ def radar_inertial_odometry(seq: Sequence, start: NDArray[np.floating], cfg: RIO
                 z, R = np.asarray(fit.params[:2], float), np.diag([sv * sv, sw * sw])
                 H = np.zeros((2, n))
                 H[0, 3] = H[1, 4] = 1.0
-            innov = z - H @ kf.x
-            S = H @ kf.P @ H.T + R
-            if float(innov @ np.linalg.solve(S, innov)) <= gate:
-                kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=R)
-                run = 0
-            else:
-                rejected, run = rejected + 1, run + 1
-                if cfg.restart_after_rejected and run >= cfg.restart_after_rejected:
-                    _restart_motion(kf, z, R)
-                    run, restarts = 0, restarts + 1
+            run, rej, res = _gated_update(kf, z, H, R, gate, run, cfg.restart_after_rejected)
+            rejected, restarts = rejected + rej, restarts + res
         kf.x[2] = (kf.x[2] + np.pi) % (2 * np.pi) - np.pi
         poses[k] = kf.x[:3]
     metrics = {"doppler_rejected_share": rejected / max(seq.n_frames, 1), "motion_restarts": float(restarts)}
@@ -195,22 +187,33 @@ def _body_3d(seq: Sequence, start: NDArray[np.float64], cfg: RIOSettings) -> tup
             z = v_lvl[:2]
             H = np.zeros((2, 6))
             H[0, 3] = H[1, 4] = 1.0
-            innov = z - H @ kf.x
-            S = H @ kf.P @ H.T + Rm
-            if float(innov @ np.linalg.solve(S, innov)) <= gate:
-                kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=Rm)
-                run = 0
-            else:
-                rejected, run = rejected + 1, run + 1
-                if cfg.restart_after_rejected and run >= cfg.restart_after_rejected:
-                    _restart_motion(kf, z, Rm)
-                    run, restarts = 0, restarts + 1
+            run, rej, res = _gated_update(kf, z, H, Rm, gate, run, cfg.restart_after_rejected)
+            rejected, restarts = rejected + rej, restarts + res
         kf.x[2] = (kf.x[2] + np.pi) % (2 * np.pi) - np.pi
         poses[k] = kf.x[:3]
     metrics = {"doppler_rejected_share": rejected / max(moving, 1), "motion_restarts": float(restarts),
                "zero_velocity_share": float(zero.mean()), "zero_rate_share": float(still.mean()),
                "gyro_bias_radps": float(kf.x[5])}
     return poses, metrics
+
+
+def _gated_update(kf, z: np.ndarray, H: np.ndarray, R: np.ndarray, gate: float, run: int,
+                  restart_after: int) -> tuple[int, int, int]:
+    """One Doppler measurement ``z = H x`` through the chi-square ``gate``: applied when its
+    normalised innovation is within the gate; otherwise counted as rejected, and after
+    ``restart_after`` rejections in a row (0: never) the motion states restart from it
+    (:func:`_restart_motion`). Returns the new run of rejections, and whether this one was
+    rejected and whether it restarted (0 or 1 each)."""
+    innov = z - H @ kf.x
+    S = H @ kf.P @ H.T + R
+    if float(innov @ np.linalg.solve(S, innov)) <= gate:
+        kf.update(z, HJacobian=lambda _x, H=H: H, Hx=lambda x, H=H: H @ x, R=R)
+        return 0, 0, 0
+    run += 1
+    if restart_after and run >= restart_after:
+        _restart_motion(kf, z, R)
+        return 0, 1, 1
+    return run, 1, 0
 
 
 def _restart_motion(kf, z: np.ndarray, R: np.ndarray) -> None:

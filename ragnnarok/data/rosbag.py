@@ -129,11 +129,12 @@ def levelled_rotation(R_b_msg: np.ndarray) -> tuple[np.ndarray, float]:
     return Rz_inv @ R_b_msg, yaw
 
 
-def read_calibration(path: str | Path, point_axes: str = "auto") -> dict[str, Any]:
+def read_calibration(path: str | Path, point_axes: str = "auto", topic: str | None = None) -> dict[str, Any]:
     """Parse a rio-style calibration YAML into topics and the body-to-radar extrinsic.
 
     ``point_axes`` (see :data:`POINT_AXES`; ``'auto'`` decides by the calibration's radar topic):
-    how the driver's point axes map into the calibration's radar frame. The result's ``R_b_msg``
+    how the driver's point axes map into the calibration's radar frame (``topic``: the radar topic
+    ``auto`` decides by, where it is not the calibration's). The result's ``R_b_msg``
     rotates a message's points into the body frame, ``R_lvl_msg`` into the radar's levelled frame,
     and ``T_base_radar`` is the levelled frame's planar pose ``(x, y, yaw)``."""
     path = Path(path)
@@ -150,7 +151,7 @@ def read_calibration(path: str | Path, point_axes: str = "auto") -> dict[str, An
     R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
                   [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                   [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-    axes = resolve_point_axes(point_axes, c.get("topic_radar_scan"))
+    axes = resolve_point_axes(point_axes, topic or c.get("topic_radar_scan"))
     R_b_msg = R @ POINT_AXES[axes]
     R_lvl_msg, yaw = levelled_rotation(R_b_msg)
     return {"topic_radar": c.get("topic_radar_scan"), "topic_imu": c.get("topic_imu"),
@@ -171,12 +172,7 @@ def read(bag: str | Path, radar_topic: str | None = None, imu_topic: str | None 
     bag = Path(bag)
     if not bag.exists():
         raise DataError("bag not found", source=bag)
-    if calibration is not None:
-        calib_topic = read_calibration(calibration, "as_is").get("topic_radar")
-        axes = resolve_point_axes(point_axes, radar_topic or calib_topic)
-        calib = read_calibration(calibration, axes)
-    else:
-        calib = None
+    calib = read_calibration(calibration, point_axes, radar_topic) if calibration is not None else None
     radar_topic = radar_topic or (calib or {}).get("topic_radar")
     imu_topic = imu_topic or (calib or {}).get("topic_imu")
     if time_source not in ("auto", "header", "bag"):

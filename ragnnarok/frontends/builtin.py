@@ -259,7 +259,7 @@ class RaGNNarok:
         part and the gyro's yaw rate."""
         import dataclasses
 
-        from ragnnarok.ego_velocity import frame_ego_velocity
+        from ragnnarok.ego_velocity import frame_ego_velocity, static_radial
 
         fit = frame_ego_velocity(frame)
         if fit.ok:
@@ -270,11 +270,7 @@ class RaGNNarok:
         for name, r in frame.radars.items():
             p = np.array(r.points_radar, dtype=np.float64)
             if len(p):
-                mx, my, yaw = (float(x) for x in r.T_base_radar)
-                c, s_ = np.cos(yaw), np.sin(yaw)
-                xyz = p[:, :3] @ np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]).T
-                u = xyz / np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-9)
-                p[:, 3] = p[:, 3] + u @ (v + np.cross(omega, [mx, my, 0.0]))
+                p[:, 3] = p[:, 3] - static_radial(r, v, omega)
             radars[name] = dataclasses.replace(r, points_radar=p.astype(np.float32))
         if self._t3 is not None:
             dt = frame.t - self._t3

@@ -44,7 +44,7 @@ def _defined(values: dict[str, float]) -> dict[str, float]:
 #: The trivial Doppler gate's threshold (m/s) around the frame's own RANSAC ego-velocity.
 DOPPLER_THRESHOLD = 0.15
 #: A detection is consistent with the IMU's velocity when its Doppler is within this (m/s) of the
-#: prediction: about twice the IMU reference's own median velocity error on the TI bag (decision 0014).
+#: prediction: about twice the IMU reference's own median velocity error on the TI bag (decision 0021).
 IMU_CONSISTENT_MPS = 0.25
 
 
@@ -65,28 +65,25 @@ def cloud(inputs: PointCloudInputs) -> dict[str, float]:
                      "points_per_detection": float(n[ev].sum() / det[ev].sum()) if det[ev].sum() > 0 else float("nan")})
 
 
-def imu_predicted_radial(seq, ref) -> tuple[np.ndarray, np.ndarray]:
-    """Per merged detection of every frame (the order of ``Frame.radar_points_base``): the radial
-    velocity a static reflector would show under the IMU reference's motion (m/s), and the frame
-    index. The reference velocity is the base's (the IMU's body frame is the base frame); each
-    radar's lever arm turns with the frame's mean gyro."""
+def imu_predicted_radial(seq, ref) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per merged detection of every frame (the order of ``Frame.radar_points_base``): its measured
+    radial velocity, the one a static reflector would show under the IMU reference's motion (m/s;
+    :func:`ragnnarok.ego_velocity.static_radial`, the IMU's body frame being the base frame, each
+    radar's lever arm turning with the frame's mean gyro), and the frame index."""
+    from ragnnarok.ego_velocity import static_radial
+
     v_body = ref.v_body()
-    pred, frames = [], []
+    measured, pred, frames = [], [], []
     for k, fr in enumerate(seq):
         omega = np.mean(fr.imu[:, 1:4], axis=0) if len(fr.imu) else np.zeros(3)
         for r in fr.radars.values():
-            p = np.asarray(r.points_radar, float)
-            if not len(p):
+            if not len(r.points_radar):
                 continue
-            mx, my, yaw = (float(x) for x in r.T_base_radar)
-            c, s_ = np.cos(yaw), np.sin(yaw)
-            xyz = p[:, :3] @ np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]).T
-            u = xyz / np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-9)
-            v_s = v_body[k] + np.cross(omega, [mx, my, 0.0])
-            pred.append(-u @ v_s)
-            frames.append(np.full(len(p), k))
+            measured.append(np.asarray(r.points_radar, float)[:, 3])
+            pred.append(static_radial(r, v_body[k], omega))
+            frames.append(np.full(len(r.points_radar), k))
     cat = (lambda xs, d: np.concatenate(xs) if xs else np.zeros(0, d))
-    return cat(pred, float), cat(frames, int)
+    return cat(measured, float), cat(pred, float), cat(frames, int)
 
 
 def trivial_gate(seq, threshold: float = DOPPLER_THRESHOLD) -> np.ndarray:
@@ -133,9 +130,7 @@ def doppler(inputs: PointCloudInputs) -> dict[str, float]:
     if ref is None:
         return {}
     keep = np.asarray(run.keep, bool)
-    vr = np.concatenate([np.asarray(r.detections.values, float)[:, 3] for r in seq.radars.values()]) \
-        if len(seq.radars) == 1 else np.concatenate([fr.radar_points_base()[:, 3] for fr in seq])
-    pred, frames = imu_predicted_radial(seq, ref)
+    vr, pred, frames = imu_predicted_radial(seq, ref)
     if len(keep) != len(pred):
         return {}
     consistent = np.abs(vr - pred) <= IMU_CONSISTENT_MPS
