@@ -67,12 +67,15 @@ def reference_dir() -> Path | None:
 
 
 def fixtures_dir() -> Path:
-    """The real fixtures' folder: ``RAGNNAROK_FIXTURES`` if set, else ``../shared/fixtures`` beside the
-    project root (the checkout's default)."""
+    """The real fixtures' folder, looked up in this order: ``--fixtures`` (which sets
+    ``RAGNNAROK_FIXTURES``), ``RAGNNAROK_FIXTURES``, then ``../shared/fixtures`` beside the project
+    root in a checkout, or the working folder's ``fixtures/`` for an installed package."""
     import os
 
     env = os.environ.get("RAGNNAROK_FIXTURES")
-    return Path(env).expanduser().resolve() if env else (PROJECT_ROOT / FIXTURES_PREFIX).resolve()
+    if env:
+        return Path(env).expanduser().resolve()
+    return (PROJECT_ROOT / FIXTURES_PREFIX).resolve() if is_checkout() else workdir() / "fixtures"
 
 
 class ConfigError(ValueError):

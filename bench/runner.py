@@ -36,6 +36,7 @@ from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_r
 from bench.datasets import SequenceRef, prepare_dataset
 from bench.executors import Executor, LocalExecutor, sigterm_as_interrupt
 from ragnnarok.config import check_name
+from ragnnarok.data.errors import DataError
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
 from ragnnarok.codehash import code_digest
 from ragnnarok.config import selected_code
@@ -278,7 +279,11 @@ class Runner:
         rewritten, is scored again). Nothing for the others, whose keys stay as they were."""
         if be.spec.input_files is None:
             return ()
-        return (key_of("input_files", input_file_parts(be.spec.input_files(be.config, ref.dataset, ref.name))),)
+        try:
+            files = be.spec.input_files(be.config, ref.dataset, ref.name)
+        except DataError as exc:  # refused (a path outside its folder): the cell fails with it, the rest runs
+            return (key_of("input_files_refused", str(exc)),)
+        return (key_of("input_files", input_file_parts(files)),)
 
     @staticmethod
     def backend_roots(be: ResolvedBackend) -> list:

@@ -7,6 +7,7 @@ benchmark matrices) subclasses :class:`StrictConfig`:
 - values are never coerced: an ``int`` field refuses ``2.5`` and ``True``, a ``float``
   field refuses ``True`` and ``"1"``, a ``bool`` field refuses ``1`` (``strict=True``);
 - choices are ``Literal`` values or enums; bounds are ``Field(gt=..., lt=...)``;
+- every number is finite: NaN and infinities are refused (``allow_inf_nan=False``);
 - instances are immutable (``frozen=True``), so a config can be part of a cache key.
 
 Fixed-length numeric vectors (sigmas, perturbations) are tuples; YAML gives lists, so the
@@ -100,7 +101,7 @@ def choice(enum_cls: type) -> Any:
 class StrictConfig(BaseModel):
     """Base of every typed config in the suite (see the module docstring)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)  # every number finite
 
     def selected_code(self) -> tuple[str, ...]:
         """Modules this config selects by name at run time (an engine chosen by a string), which no

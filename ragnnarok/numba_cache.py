@@ -10,16 +10,23 @@ starts from an empty cache (the first call compiles again, once). Each module wi
 kernels calls it before its ``@njit(cache=True)`` definitions.
 
 The folder lies under ``$NUMBA_CACHE_DIR`` when that is set, else under the user's cache
-(``$XDG_CACHE_HOME`` or ``~/.cache``) in ``ragnnarok/numba``. Where it cannot be created,
-numba's own default stays in place.
+(``$XDG_CACHE_HOME`` or ``~/.cache``) in ``ragnnarok/numba``; the CLI sets ``$NUMBA_CACHE_DIR`` to
+the working folder's ``cache/numba`` unless it is set already. Where that folder cannot be created
+or written, the process compiles into a private temporary folder (removed at exit) and says so in
+one line: numba's own fallback, the source tree's ``__pycache__``, is the stale cache this module
+exists to avoid.
 """
 
 from __future__ import annotations
 
+import atexit
 import functools
 import hashlib
 import os
 import re
+import shutil
+import sys
+import tempfile
 from pathlib import Path
 
 #: The project's packages whose compiled modules name the cache folder.
@@ -43,9 +50,9 @@ def kernel_digest(roots: tuple[Path, ...] = ROOTS) -> str:
 
 @functools.lru_cache(maxsize=None)
 def configure(roots: tuple[Path, ...] = ROOTS, base: str | None = None) -> Path | None:
-    """Set ``numba.config.CACHE_DIR`` to ``<base>/<digest of roots' compiled sources>`` and return it
-    (None, numba's default kept, where the folder cannot be made). ``base``: default as the module
-    docstring says. Idempotent per arguments."""
+    """Set ``numba.config.CACHE_DIR`` to ``<base>/<digest of roots' compiled sources>`` and return it;
+    where that folder cannot be made or written, a private temporary folder (one warning line on
+    stderr). ``base``: default as the module docstring says. Idempotent per arguments."""
     import numba
 
     if base is None:
@@ -54,7 +61,14 @@ def configure(roots: tuple[Path, ...] = ROOTS, base: str | None = None) -> Path 
     folder = Path(base) / f"kernels-{kernel_digest(roots)}"
     try:
         folder.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return None
+        probe = tempfile.NamedTemporaryFile(dir=folder, prefix=".probe-")  # mkdir passes on a read-only folder
+        probe.close()
+    except OSError as e:
+        private = Path(tempfile.mkdtemp(prefix="ragnnarok-numba-"))
+        atexit.register(shutil.rmtree, private, True)
+        print(f"ragnnarok: numba cache folder {folder} is unusable ({e.strerror or e}); compiling into "
+              f"{private} for this process (set NUMBA_CACHE_DIR to a writable folder to keep compiled kernels)",
+              file=sys.stderr)
+        folder = private
     numba.config.CACHE_DIR = str(folder)
     return folder

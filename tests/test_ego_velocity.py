@@ -180,3 +180,35 @@ def test_slam_takes_radar_inertial_odometry_where_there_are_no_wheels():
 
     assert res.metrics["scan_factors"] > 0.9 * (res.metrics["keyframes"] - 1)
     assert ate(res.poses) < ate(rio), (ate(res.poses), ate(rio))
+
+
+def test_slam_on_radar_inertial_odometry_closes_the_real_ti_bags_loop():
+    """The TI bag starts and ends at the same spot. ``slam[rio]`` (body_3d RIO as the odometry, the
+    Naive radar clouds for scan matching) ends within the issue's 0.5 m and 5 deg of its start. With
+    the wheel-odometry bias state forced on (its per-metre heading drift lets noisy radar scan factors
+    turn the graph), it ended 25 deg off: the default for ``source: rio`` is off (decision 0023)."""
+    from conftest import fixture_path
+
+    from bench.config import load_matrix
+    from localizers.backends.base import BackEndInputs
+    from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
+    from ragnnarok.data.loaders import load_any
+    from ragnnarok.frontends.discovery import create_frontend
+    from ragnnarok.frontends.run import run_frontend
+
+    fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")
+    ds = next(d for d in load_matrix("real").datasets if d.name == "ti_radar_bag")
+    seq = load_any(ds.path, calibration=ds.calibration, topics=ds.topics)
+    clouds = run_frontend(create_frontend("naive", {}), seq).clouds
+    odometry = {"source": "rio", "rio": {"source": "radar_imu", "motion_model": "body_3d"}}
+
+    def loop_error(cfg):
+        p = PoseGraphSLAM(cfg).run(BackEndInputs(seq, clouds)).poses
+        return float(np.hypot(*(p[-1, :2] - p[0, :2]))), float(np.degrees(abs(np.angle(np.exp(1j * (p[-1, 2] - p[0, 2]))))))
+
+    cfg = SLAMConfig(odometry=odometry)
+    assert not cfg.odometry.bias
+    d, h = loop_error(cfg)
+    assert d <= 0.5 and h <= 5.0, (d, h)
+    d_bias, h_bias = loop_error(SLAMConfig(odometry={**odometry, "bias": True}))
+    assert h_bias > 3 * h, (h_bias, h)

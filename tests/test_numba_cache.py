@@ -63,3 +63,39 @@ def test_the_project_kernels_cache_in_a_folder_named_by_their_sources():
     from ragnnarok.numba_cache import kernel_digest
 
     assert Path(numba.config.CACHE_DIR).name == f"kernels-{kernel_digest()}"
+
+
+def test_an_unusable_cache_folder_still_serves_no_stale_callee(tmp_path):
+    """The cache's base under a regular file (mkdir fails), and read-only (mkdir passes, writing
+    fails): each run compiles into its own temporary folder and says so, and after an edit to the
+    callee the caller gives the new value, never numba's ``__pycache__`` copy of the old one."""
+    import os
+    import stat
+
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    readonly = tmp_path / "ro"
+    readonly.mkdir()
+    for base in (blocker / "cache", readonly):
+        root = tmp_path / f"src_{base.name}"
+        root.mkdir()
+        _write(root, 1)
+        if base == readonly:
+            (readonly / f"kernels-{_digest(root)}").mkdir()
+            readonly.chmod(stat.S_IRUSR | stat.S_IXUSR)
+            (readonly / f"kernels-{_digest(root)}").chmod(stat.S_IRUSR | stat.S_IXUSR)
+        if base == readonly and os.access(readonly / f"kernels-{_digest(root)}", os.W_OK):
+            continue  # root ignores the mode bits; the regular-file case still runs
+        for value in (1, 1, 22):
+            _write(root, value)
+            proc = subprocess.run([sys.executable, "-c", RUN, str(root), str(base)], capture_output=True,
+                                  text=True, check=True)
+            assert int(proc.stdout.split()[0]) == 1000 + value, proc
+            assert "numba cache folder" in proc.stderr and "unusable" in proc.stderr, proc.stderr
+        assert not list((root / "kpkg").rglob("*.nbi")), "numba fell back to the source tree's __pycache__"
+
+
+def _digest(root: Path) -> str:
+    from ragnnarok.numba_cache import kernel_digest
+
+    return kernel_digest((root / "kpkg",))

@@ -574,3 +574,159 @@ def test_an_environment_name_that_would_escape_its_folder_is_refused(tmp_path, n
     with pytest.raises(DataError, match=r"plan\.yaml.*is not a plain folder name"):
         load_environment(f)
     assert not (tmp_path.parent / "victim.yaml").exists()
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), float("-inf")])
+def test_a_non_finite_parameter_is_refused_at_check_naming_its_key(tiny_dataset, tmp_path, value):
+    """NaN in a back end's parameters used to pass ``--check`` and fail later inside LAPACK; every
+    number of every config is now finite or refused with its key path."""
+    with pytest.raises(ConfigError, match=r"backends\.0.*gate_probability.*finite"):
+        parse_matrix(small(tiny_dataset, tmp_path, backends=[{"kind": "ekf", "params": {"gate_probability": value}}]))
+
+
+@pytest.mark.parametrize("edit, where", [
+    ({"boxes": [{"center": [2, 2], "size": [-1, 1]}]}, "boxes[0].size must be positive"),
+    ({"boxes": [{"center": [2, float("nan")], "size": [1, 1]}]}, "boxes[0].center must be two finite"),
+    ({"points": [{"position": [1e12, 1]}]}, "points[0].position must be two finite"),
+    ({"walls": [{"points": [[0, 0], [10, 0]]}, {"points": [[0, 0]]}]}, "walls[1].points must be a list of at least two"),
+    ({"boxes": [{"size": [1, 1]}]}, "boxes[0] needs the key 'center'"),
+])
+def test_a_plan_with_a_bad_box_or_coordinate_is_refused_in_one_line(tmp_path, edit, where):
+    """Negative box sizes, NaN and huge coordinates were accepted (or ended in a numpy message with
+    no file): each is one line naming the plan file and the key."""
+    from ragnnarok.data.errors import DataError
+    from ragnnarok.sim.environment import Environment
+
+    plan = {"name": "room", "walls": [{"points": [[0, 0], [10, 0], [10, 8], [0, 8]], "closed": True}], **edit}
+    path = tmp_path / "room.yaml"
+    path.write_text(yaml.safe_dump(plan))
+    with pytest.raises(DataError) as err:
+        Environment.load(path)
+    assert str(err.value).startswith(str(path)) and where in str(err.value) and "\n" not in str(err.value)
+
+
+def _map(folder: Path, image: str, pixels: np.ndarray | None = None, **info) -> Path:
+    from PIL import Image
+
+    folder.mkdir(parents=True, exist_ok=True)
+    if pixels is not None:
+        Image.fromarray(pixels).save(folder / image)
+    path = folder / "map.yaml"
+    path.write_text(yaml.safe_dump({"image": image, "resolution": 0.05, "origin": [0.0, 0.0, 0.0], **info}))
+    return path
+
+
+def test_import_map_refuses_an_unbounded_map_fast_and_in_one_line(tmp_path):
+    """A random 1000 x 1000 PGM was 501,060 walls, 133 s and 2.26 GB; now it is one line within
+    seconds, before any per-segment work; a room's map imports to the same walls as the loop did."""
+    from ragnnarok.data.errors import DataError
+    from ragnnarok.sim.environment import MAX_WALL_SEGMENTS, from_map_server
+
+    rng = np.random.default_rng(0)
+    noise = np.where(rng.random((1000, 1000)) < 0.5, 0, 254).astype(np.uint8)
+    t0 = time.perf_counter()
+    with pytest.raises(DataError, match=f"over the {MAX_WALL_SEGMENTS:,}"):
+        from_map_server(_map(tmp_path / "noise", "m.pgm", noise))
+    assert time.perf_counter() - t0 < 10
+    room = np.full((80, 100), 254, np.uint8)
+    room[[0, -1], :] = 0
+    room[:, [0, -1]] = 0
+    room[30:50, 40:45] = 0  # a pillar
+    env = from_map_server(_map(tmp_path / "room", "m.pgm", room))
+    segs = np.array([p for _, p in env.walls])
+    assert len(segs) == 12  # outer and inner edges of the frame, the pillar's 4 sides: each merged into one
+    length = np.linalg.norm(segs[:, 1] - segs[:, 0], axis=1).sum()
+    assert length == pytest.approx(0.05 * (2 * (100 + 80) + 2 * (98 + 78) + 2 * (20 + 5)))
+
+
+def test_import_map_keeps_its_image_inside_the_map_folder(tmp_path):
+    """`image:` through `..`, an absolute path or a symlink out of the folder is refused unless
+    ``allow_outside``; so are bad resolutions, an empty YAML and an image past the pixel bound."""
+    from ragnnarok.data.errors import DataError
+    from ragnnarok.sim.environment import from_map_server
+
+    room = np.full((20, 20), 254, np.uint8)
+    room[5:8, 5:8] = 0
+    outside = _map(tmp_path / "elsewhere", "room.pgm", room)
+    for image in ("../elsewhere/room.pgm", str(tmp_path / "elsewhere" / "room.pgm"), "link.pgm"):
+        folder = tmp_path / f"maps_{abs(hash(image))}"
+        folder.mkdir()
+        (folder / "link.pgm").symlink_to(outside.parent / "room.pgm")
+        with pytest.raises(DataError, match="outside the map's folder"):
+            from_map_server(_map(folder, image))
+        assert from_map_server(_map(folder, image), allow_outside=True).walls
+    for bad in (float("nan"), 0.0, -1.0, "fine"):
+        with pytest.raises(DataError, match="resolution"):
+            from_map_server(_map(tmp_path / "elsewhere", "room.pgm", resolution=bad))
+    (tmp_path / "empty.yaml").write_text("")
+    with pytest.raises(DataError, match="empty map YAML"):
+        from_map_server(tmp_path / "empty.yaml")
+
+
+def test_user_caused_file_errors_are_not_internal_errors(tmp_path):
+    """`generate-plans --out` a file, into a folder with plans, and a read-only folder: one line
+    naming the file, never "internal error"; with --force the folder's previous plans are replaced
+    and none is left stale beside the new index.csv."""
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+
+    a_file = tmp_path / "plans.txt"
+    a_file.write_text("")
+    def flat(res) -> str:  # typer's error box wraps lines
+        import re
+
+        return re.sub(r"[\s│╭╮╰╯─]+", " ", res.output)
+
+    res = CliRunner().invoke(app, ["generate-plans", "--n", "1", "--out", str(a_file), "--no-figures"])
+    assert res.exit_code != 0 and "is a file" in flat(res) and "internal error" not in res.output
+    out = tmp_path / "plans"
+    assert CliRunner().invoke(app, ["generate-plans", "--n", "3", "--out", str(out), "--no-figures"]).exit_code == 0
+    res = CliRunner().invoke(app, ["generate-plans", "--n", "2", "--out", str(out), "--no-figures"])
+    assert res.exit_code != 0 and "already holds 4 plan file(s)" in flat(res)
+    res = CliRunner().invoke(app, ["generate-plans", "--n", "2", "--seed", "5", "--out", str(out), "--no-figures", "--force"])
+    assert res.exit_code == 0, res.output
+    assert sorted(p.name for p in out.iterdir()) == ["index.csv", "plan_000.yaml", "plan_001.yaml"]
+    assert list(pd.read_csv(out / "index.csv")["name"]) == ["plan_000", "plan_001"]
+    from bench.cli import _one_line
+
+    msg, code = _one_line(OSError(30, "Read-only file system", str(tmp_path / "work" / "results")))
+    assert msg == f"Read-only file system: {tmp_path / 'work' / 'results'}" and code == 1
+
+
+def test_an_external_file_cannot_bring_a_file_from_outside_its_folder(tiny_dataset, tmp_path):
+    """A symlink to a file outside ``folder`` (it put ``/etc/passwd``'s first line into the cell
+    record and the report) and a pattern through ``..``: the cell fails naming the path, nothing of
+    the outside file reaches any results file, the other cells run; ``allow_outside`` opts in."""
+    from localizers.backends.dead_reckoning import dead_reckoning
+    from ragnnarok.data import store
+
+    seq = store.load(sorted(Path(tiny_dataset).glob("*_t00*"))[0])
+    p = dead_reckoning(seq)
+    h = 0.5 * p[:, 2]
+    secret = tmp_path / "secret"
+    secret.mkdir()
+    (secret / "est.txt").write_text("\n".join(" ".join(f"{x:.9f}" for x in r) for r in np.column_stack(
+        [seq.t, p[:, :2], np.zeros(len(h)), np.zeros(len(h)), np.zeros(len(h)), np.sin(h), np.cos(h)])) + "\n")
+    files = tmp_path / "theirs"
+    files.mkdir()
+    (files / f"{seq.meta.name}.txt").symlink_to(secret / "est.txt")
+    backends = [{"kind": "external", "params": {"folder": str(files), "name": "linked"}},
+                {"kind": "external", "label": "dotdot", "params": {"folder": str(files), "name": "dotdot",
+                                                                    "pattern": "../secret/est.txt"}},
+                {"kind": "dead_reckoning"}]
+    doc = {"name": "ext", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+           "datasets": [{"name": "d", "kind": "native", "path": str(tiny_dataset), "sequences": [seq.meta.name]}],
+           "frontends": [{"name": "naive"}], "backends": backends}
+    s = run(doc)
+    cells = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("backend")
+    assert s.failed == 2 and cells.loc["dead_reckoning", "status"] == "ok"
+    for label in ("external[linked]", "dotdot"):
+        assert "outside the external back end's folder" in cells.loc[label, "error"]
+    text = "".join(f.read_text(errors="replace") for f in (tmp_path / "results" / "ext").rglob("*")
+                   if f.is_file() and f.suffix in (".csv", ".json", ".md"))
+    assert f"{seq.t[0]:.9f}" not in text
+    for b in backends[:2]:
+        b["params"]["allow_outside"] = True
+    s = run(doc)
+    assert s.failed == 0

@@ -9,6 +9,7 @@ code 2 (usage: bad arguments or config) or 1 (data); ``--debug`` shows the trace
 from __future__ import annotations
 
 import logging
+import os
 import sys
 from pathlib import Path
 from typing import Optional
@@ -40,6 +41,9 @@ def _one_line(e: BaseException) -> tuple[str, int]:
     if isinstance(e, OSError) and e.errno == 28 and not isinstance(e, DiskFull):  # no space left, outside a run
         where = f" writing to {e.filename}" if e.filename else ""
         return f"no space left on device{where}; free some space and rerun", 1
+    if isinstance(e, OSError) and not isinstance(e, DiskFull) and e.errno is not None and e.filename:
+        # the user's file system said no (read-only folder, a file where a folder belongs, ...)
+        return f"{e.strerror or os.strerror(e.errno)}: {e.filename}", 1
     msg = (str(e.args[0]) if isinstance(e, KeyError) and e.args else
            e.strerror if isinstance(e, DiskFull) else (str(e).strip() or type(e).__name__))
     if not user:
@@ -86,6 +90,10 @@ def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at IN
         os.environ["RAGNNAROK_HOME"] = str(workdir.resolve())
     if fixtures is not None:
         os.environ["RAGNNAROK_FIXTURES"] = str(fixtures.resolve())
+    if not os.environ.get("NUMBA_CACHE_DIR"):  # numba's compiled kernels stay in the working folder
+        from bench.config import workdir as _workdir
+
+        os.environ["NUMBA_CACHE_DIR"] = str(_workdir() / "cache" / "numba")
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
 
 

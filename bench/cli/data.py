@@ -147,11 +147,12 @@ def import_map(
     map_yaml: Path = typer.Argument(..., help="ROS map_server YAML (with its PGM/PNG image)."),
     out: Path = typer.Argument(..., help="Output environment YAML."),
     material: WallMaterial = typer.Option(WallMaterial.CONCRETE, help="Wall material for every occupied boundary."),
+    allow_outside: bool = typer.Option(False, help="Read an `image:` that resolves outside the YAML's folder."),
 ) -> None:
     """Turn a ROS map_server map into a simulator environment YAML."""
     from ragnnarok.sim.environment import Material, from_map_server
 
-    env = from_map_server(map_yaml, Material[material.value.upper()])
+    env = from_map_server(map_yaml, Material[material.value.upper()], allow_outside=allow_outside)
     env.save(out)
     typer.echo(f"{out}: {sum(len(p) - 1 for _, p in env.walls)} wall segments")
 
@@ -172,6 +173,7 @@ def generate_plans_cmd(
     out: Path = typer.Option(Path("plans"), help="Folder for <prefix>_<i>.yaml (+ .png and index.csv)."),
     prefix: str = typer.Option("plan", help="Name prefix of the plans."),
     figures: bool = typer.Option(True, help="Also draw each plan as a PNG."),
+    force: bool = typer.Option(False, help="Replace the plans already in --out (the files its index.csv lists)."),
 ) -> None:
     """Generate seeded procedural floor plans (offices, rooms, halls) in the simulator's format: files
     you can open, plot, edit and simulate (`simulate --env`, a matrix's `kind: simulate`)."""
@@ -183,6 +185,18 @@ def generate_plans_cmd(
     from ragnnarok.sim.floorplan import generate_plans, plan_stats
 
     check_name(prefix, "--prefix")
+    if out.exists() and not out.is_dir():
+        raise typer.BadParameter(f"{out} is a file; give a folder", param_hint="--out")
+    old = sorted(out.glob("*.yaml")) + ([out / "index.csv"] if (out / "index.csv").exists() else [])
+    if old and not force:  # an edited plan would be overwritten, a stale one left beside a wrong index.csv
+        raise typer.BadParameter(f"{out} already holds {len(old)} plan file(s) (e.g. {old[0].name}); choose an "
+                                 "empty folder or pass --force to replace them", param_hint="--out")
+    if old:
+        listed = set(pd.read_csv(out / "index.csv")["name"].astype(str)) if (out / "index.csv").exists() else set()
+        for p in out.iterdir():
+            if p.suffix in (".yaml", ".png") and (p.stem in listed or p.stem.startswith(f"{prefix}_")):
+                p.unlink()
+        (out / "index.csv").unlink(missing_ok=True)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for env in generate_plans(n, seed, prefix):

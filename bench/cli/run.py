@@ -49,6 +49,11 @@ def _finish(summary) -> None:
     typer.echo(summary.line())
     for s in summary.skipped:
         typer.echo(f"skipped: {s}", err=True)
+    from bench.config import fixtures_dir
+
+    if summary.skipped and not fixtures_dir().is_dir():
+        typer.echo(f"hint: the real fixtures' folder {fixtures_dir()} does not exist; name it with --fixtures DIR "
+                   "or RAGNNAROK_FIXTURES (lookup order: docs/getting-started.md, 'Real fixtures')", err=True)
     if summary.failed:
         typer.echo(f"{summary.failed} cells failed; errors in {summary.run_dir}/cells/*.json and report.md", err=True)
         raise typer.Exit(1)

@@ -34,7 +34,8 @@ class ExternalConfig(BackEndConfig):
     """``folder``: where the files are; ``pattern``: a file's name from the sequence's
     (``{sequence}``) and its matrix dataset's (``{dataset}``: one sequence scored under several
     datasets, such as seeds of a drift, reads one file each); ``name``: the system's name in the
-    tables (``external[<name>]``)."""
+    tables (``external[<name>]``). A file must resolve (symlinks, ``..``) inside ``folder``
+    unless ``allow_outside``: a pattern or link cannot bring another file into the results."""
 
     folder: PathStr = "trajectories"
     pattern: str = "{sequence}.txt"
@@ -42,6 +43,7 @@ class ExternalConfig(BackEndConfig):
     name: str = Field("external", pattern=r"^[A-Za-z0-9._-]+$")
     time_tolerance_s: float = Field(0.05, gt=0, le=10.0)
     align: Literal["start", "none"] = "start"
+    allow_outside: bool = False
 
     @field_validator("pattern")
     @classmethod
@@ -60,8 +62,15 @@ class ExternalConfig(BackEndConfig):
         return v
 
     def path_for(self, dataset: str, sequence: str) -> Path:
-        """The trajectory file of ``sequence`` of the matrix dataset ``dataset``."""
-        return Path(self.folder) / self.pattern.format(sequence=sequence, dataset=dataset)
+        """The trajectory file of ``sequence`` of the matrix dataset ``dataset``; a
+        :class:`DataError` where it resolves outside ``folder`` (and ``allow_outside`` is off)."""
+        p = Path(self.folder) / self.pattern.format(sequence=sequence, dataset=dataset)
+        if not self.allow_outside:
+            root, real = Path(self.folder).resolve(), p.resolve()
+            if not real.is_relative_to(root):
+                raise DataError(f"resolves to {real}, outside the external back end's folder {root} "
+                                "(set allow_outside: true to read it)", source=p)
+        return p
 
 
 def input_files(cfg: ExternalConfig, dataset: str, sequence: str) -> list[Path]:

@@ -107,6 +107,13 @@ MATERIALS: dict[Material, MaterialProps] = {
 }
 
 
+#: the largest coordinate a plan may use (m): a floor plan, not a map of the world
+MAX_COORD_M = 1e4
+#: the largest map_server image :func:`from_map_server` takes (pixels), and the most wall segments
+MAX_MAP_PIXELS = 16_000_000
+MAX_WALL_SEGMENTS = 20_000
+
+
 @dataclass
 class Box:
     material: Material
@@ -255,23 +262,54 @@ class Environment:
                 raise DataError(f"unknown material {v!r} at {where}; allowed: "
                                 f"{[m.name.lower() for m in Material]}", source=source) from exc
 
+        def vec(v: Any, where: str, positive: bool = False) -> NDArray[np.float64]:
+            """A finite [x, y] within the plan's bound (m), > 0 each where ``positive``."""
+            try:
+                a = np.asarray(v, float)
+            except (TypeError, ValueError) as exc:
+                raise DataError(f"{where} must be [x, y] numbers, got {v!r}", source=source) from exc
+            if a.shape != (2,) or not np.isfinite(a).all() or np.abs(a).max() > MAX_COORD_M:
+                raise DataError(f"{where} must be two finite numbers within +/-{MAX_COORD_M:g} m, got {v!r}",
+                                source=source)
+            if positive and (a <= 0).any():
+                raise DataError(f"{where} must be positive, got {v!r}", source=source)
+            return a
+
+        def num(v: Any, where: str, low: float = -MAX_COORD_M, high: float = MAX_COORD_M) -> float:
+            try:
+                x = float(v)
+            except (TypeError, ValueError) as exc:
+                raise DataError(f"{where} must be a number, got {v!r}", source=source) from exc
+            if not (np.isfinite(x) and low <= x <= high):
+                raise DataError(f"{where} must be a finite number in [{low:g}, {high:g}], got {v!r}", source=source)
+            return x
+
+        def need(item: dict[str, Any], key: str, where: str) -> Any:
+            if not isinstance(item, dict) or key not in item:
+                raise DataError(f"{where} needs the key {key!r}", source=source)
+            return item[key]
+
         if "name" not in d:
             raise DataError("missing key 'name'", source=source)
         walls = []
         for i, w in enumerate(d.get("walls", [])):
-            pts = np.asarray(w["points"], float)
-            if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2:
+            raw = need(w, "points", f"walls[{i}]")
+            if not isinstance(raw, (list, tuple)) or len(raw) < 2:
                 raise DataError(f"walls[{i}].points must be a list of at least two [x, y]", source=source)
+            pts = np.array([vec(q, f"walls[{i}].points[{j}]") for j, q in enumerate(raw)])
             if w.get("closed", False):
                 pts = np.vstack([pts, pts[:1]])
             walls.append((mat(w.get("material", "concrete"), f"walls[{i}]"), pts))
-        boxes = [Box(mat(b.get("material", "wood"), f"boxes[{i}]"), np.asarray(b["center"], float),
-                     np.asarray(b["size"], float), np.deg2rad(b.get("yaw_deg", 0.0)), bool(b.get("movable", False)),
-                     float(b.get("jitter_m", 0.0)), np.deg2rad(b.get("jitter_deg", 0.0)))
+        boxes = [Box(mat(b.get("material", "wood"), f"boxes[{i}]"), vec(need(b, "center", f"boxes[{i}]"), f"boxes[{i}].center"),
+                     vec(need(b, "size", f"boxes[{i}]"), f"boxes[{i}].size", positive=True),
+                     np.deg2rad(num(b.get("yaw_deg", 0.0), f"boxes[{i}].yaw_deg", -360, 360)),
+                     bool(b.get("movable", False)), num(b.get("jitter_m", 0.0), f"boxes[{i}].jitter_m", 0),
+                     np.deg2rad(num(b.get("jitter_deg", 0.0), f"boxes[{i}].jitter_deg", 0, 180)))
                  for i, b in enumerate(d.get("boxes", []))]
-        points = [PointObject(mat(p.get("material", "metal"), f"points[{i}]"), np.asarray(p["position"], float),
-                              float(p.get("rcs_dbsm", -5.0)), bool(p.get("movable", False)),
-                              float(p.get("jitter_m", 0.0)))
+        points = [PointObject(mat(p.get("material", "metal"), f"points[{i}]"),
+                              vec(need(p, "position", f"points[{i}]"), f"points[{i}].position"),
+                              num(p.get("rcs_dbsm", -5.0), f"points[{i}].rcs_dbsm", -100, 100),
+                              bool(p.get("movable", False)), num(p.get("jitter_m", 0.0), f"points[{i}].jitter_m", 0))
                   for i, p in enumerate(d.get("points", []))]
         from ragnnarok.config import check_name
 
@@ -321,13 +359,24 @@ class Environment:
 
 # --------------------------------------------------------------------------- map_server import
 
+def _runs(boundary: NDArray[np.bool_]) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """Maximal runs of True along each row of ``boundary``: (row, start, end) with end exclusive."""
+    d = np.diff(np.pad(boundary.astype(np.int8), ((0, 0), (1, 1))), axis=1)
+    r0, s0 = np.nonzero(d == 1)
+    _, e0 = np.nonzero(d == -1)  # row-major order: the k-th start and the k-th end share a row
+    return r0, s0, e0
+
+
 def from_map_server(yaml_path: str | Path, material: Material = Material.CONCRETE,
-                    name: str | None = None) -> Environment:
+                    name: str | None = None, allow_outside: bool = False) -> Environment:
     """Build an environment from a ROS map_server map (YAML + PGM/PNG image).
 
     Occupied pixels (``occupancy > occupied_thresh`` with ROS's trinary convention,
     honouring ``negate``) become wall segments along the boundaries between occupied
-    and free pixels; collinear unit edges are merged into long segments.
+    and free pixels; collinear unit edges are merged into long segments. The image must lie in
+    the YAML's folder (symlinks resolved) unless ``allow_outside``; an image over
+    :data:`MAX_MAP_PIXELS` or a map over :data:`MAX_WALL_SEGMENTS` merged segments is refused
+    before any per-segment work, in one line.
     """
     from PIL import Image
 
@@ -336,39 +385,55 @@ def from_map_server(yaml_path: str | Path, material: Material = Material.CONCRET
         info = yaml.safe_load(yaml_path.read_text())
     except FileNotFoundError as exc:
         raise DataError("map YAML not found", source=yaml_path) from exc
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise DataError(f"not a YAML file ({type(exc).__name__})", source=yaml_path) from exc
+    if not isinstance(info, dict):
+        raise DataError("empty map YAML: it needs the keys image, resolution, origin", source=yaml_path)
     for key in ("image", "resolution", "origin"):
         if key not in info:
             raise DataError(f"missing key '{key}'", source=yaml_path)
-    img_path = (yaml_path.parent / info["image"]).resolve()
     try:
-        img = np.asarray(Image.open(img_path).convert("L"), dtype=float)
-    except (FileNotFoundError, OSError) as exc:
-        raise DataError(f"cannot read map image ({exc})", source=img_path) from exc
-    res = float(info["resolution"])
-    ox, oy = float(info["origin"][0]), float(info["origin"][1])
+        res = float(info["resolution"])
+        ox, oy = float(info["origin"][0]), float(info["origin"][1])
+        thresh = float(info.get("occupied_thresh", 0.65))
+    except (TypeError, ValueError, IndexError, KeyError) as exc:
+        raise DataError(f"resolution, origin and occupied_thresh must be numbers ({exc})", source=yaml_path) from exc
+    if not (np.isfinite(res) and res > 0):
+        raise DataError(f"resolution must be a finite number > 0 (m per pixel), got {info['resolution']!r}",
+                        source=yaml_path)
+    if not (np.isfinite([ox, oy]).all() and max(abs(ox), abs(oy)) <= MAX_COORD_M):
+        raise DataError(f"origin must be finite, within +/-{MAX_COORD_M:g} m, got {info['origin']!r}", source=yaml_path)
+    if not 0 < thresh < 1:
+        raise DataError(f"occupied_thresh must lie in (0, 1), got {info.get('occupied_thresh')!r}", source=yaml_path)
+    folder = yaml_path.parent.resolve()
+    img_path = (yaml_path.parent / str(info["image"])).resolve()
+    if not allow_outside and not img_path.is_relative_to(folder):
+        raise DataError(f"image {info['image']!r} resolves to {img_path}, outside the map's folder {folder} "
+                        "(allow it with --allow-outside)", source=yaml_path)
+    try:
+        with Image.open(img_path) as im:
+            if im.width * im.height > MAX_MAP_PIXELS:
+                raise DataError(f"map image of {im.width} x {im.height} pixels is over the {MAX_MAP_PIXELS:,} "
+                                "this importer takes; crop or downsample it", source=img_path)
+            img = np.asarray(im.convert("L"), dtype=float)
+    except (FileNotFoundError, OSError, Image.DecompressionBombError, ValueError) as exc:
+        raise DataError(f"cannot read map image ({type(exc).__name__}: {exc})", source=img_path) from exc
     occ_p = (255.0 - img) / 255.0 if not info.get("negate", 0) else img / 255.0
-    occ = occ_p > float(info.get("occupied_thresh", 0.65))
+    occ = occ_p > thresh
     occ = occ[::-1]  # row 0 = lowest y
-    h, w = occ.shape
     pad = np.pad(occ, 1)
-    segs: list[NDArray[np.float64]] = []
-    # horizontal boundaries: between rows r-1 and r (in padded coords)
-    hb = pad[1:, 1:-1] != pad[:-1, 1:-1]  # (h+1, w)
-    for r in range(h + 1):
-        row = hb[r]
-        if not row.any():
-            continue
-        d = np.diff(np.concatenate([[0], row.astype(int), [0]]))
-        for s, e in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)):
-            segs.append(np.array([[ox + s * res, oy + r * res], [ox + e * res, oy + r * res]]))
-    vb = pad[1:-1, 1:] != pad[1:-1, :-1]  # (h, w+1)
-    for c in range(w + 1):
-        col = vb[:, c]
-        if not col.any():
-            continue
-        d = np.diff(np.concatenate([[0], col.astype(int), [0]]))
-        for s, e in zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)):
-            segs.append(np.array([[ox + c * res, oy + s * res], [ox + c * res, oy + e * res]]))
+    # horizontal boundaries between padded rows r-1 and r, one run per merged segment; vertical ones
+    # between padded columns c-1 and c (the transposed runs)
+    hr, hs, he = _runs(pad[1:, 1:-1] != pad[:-1, 1:-1])
+    vc, vs, ve = _runs((pad[1:-1, 1:] != pad[1:-1, :-1]).T)
+    n_segments = len(hr) + len(vc)
+    if n_segments > MAX_WALL_SEGMENTS:
+        raise DataError(f"map gives {n_segments:,} wall segments after merging collinear edges, over the "
+                        f"{MAX_WALL_SEGMENTS:,} the simulator ray-casts in reasonable time; crop it, downsample "
+                        "it or clean isolated pixels", source=img_path)
+    h_segs = np.stack([np.column_stack([ox + hs * res, oy + hr * res]), np.column_stack([ox + he * res, oy + hr * res])], 1)
+    v_segs = np.stack([np.column_stack([ox + vc * res, oy + vs * res]), np.column_stack([ox + vc * res, oy + ve * res])], 1)
+    segs = list(np.concatenate([h_segs, v_segs]).astype(np.float64))
     if not segs:
         raise DataError("map has no occupied cells", source=img_path)
     from ragnnarok.config import check_name

@@ -7,7 +7,7 @@ decision records (``docs/decisions/``: 0002-0005 and 0016); the named presets of
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
@@ -37,10 +37,19 @@ class OdometryConfig(StrictConfig):
     sigma_base: Pos3 = (0.01, 0.01, 0.002)  # sigma = sigma_base + sigma_per_m * (m driven + rad turned)
     sigma_per_m: NonNeg3 = (0.01, 0.01, 0.003)
     # a bias state per keyframe (scale error, heading drift per metre, turn scale error; 1, rad/m,
-    # rad/rad) that corrects each increment: localizers/backends/odometry_bias.py. False: raw increments
+    # rad/rad) that corrects each increment: localizers/backends/odometry_bias.py. False: raw increments.
+    # Unset, it is on for wheel odometry and off for rio (a wheel's error model; rio carries its gyro
+    # bias in its own state: decision 0023)
     bias: bool = True
     bias_prior_sigma: Pos3 = (0.05, 0.05, 0.05)  # the bias's zero-mean prior at the first keyframe
     bias_walk: Pos3 = (0.0005, 0.0005, 0.0005)  # its random walk: sigma per sqrt(m) driven
+
+    @model_validator(mode="before")
+    @classmethod
+    def _bias_default_by_source(cls, data: Any) -> Any:
+        if isinstance(data, dict) and data.get("source") == "rio" and "bias" not in data:
+            return {**data, "bias": False}
+        return data
 
 
 class ScanFactorConfig(StrictConfig):
