@@ -125,18 +125,61 @@ def arrays_digest(arrays: dict[str, np.ndarray]) -> str:
     return h.hexdigest()
 
 
+def _writable(folder: Path) -> bool:
+    """Whether entries can be written under ``folder`` (made where absent)."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return False
+    return os.access(folder, os.W_OK)  # EROFS on a read-only mount, even for root
+
+
+def overlay_for(root: Path) -> Path:
+    """Where a run writes when the cache ``root`` is read-only: a folder in the system's temporary
+    folder named by the cache's path, so every process of a run (and a later run) finds it."""
+    import tempfile
+
+    return Path(tempfile.gettempdir()) / "ragnnarok-cache-overlay" / hashlib.sha256(
+        str(root.resolve()).encode()).hexdigest()[:16]
+
+
 class Cache:
-    """Stage objects on disk: JSON documents and named numpy arrays (``.npz``), each verified on read."""
+    """Stage objects on disk: JSON documents and named numpy arrays (``.npz``), each verified on read.
+
+    A read-only cache (a shared lab cache mounted read-only) is read as it is and written to an
+    overlay (:func:`overlay_for`): ``root`` is then the overlay, ``base`` the read-only cache, and
+    every read looks in the overlay first. A bad entry in ``base`` cannot be moved aside: it is
+    ignored and recomputed into the overlay."""
 
     def __init__(self, root: str | Path) -> None:
         self.root = Path(root)
+        self.base: Path | None = None
+        if not _writable(self.root):
+            self.base, self.root = self.root, overlay_for(self.root)
+            if not _writable(self.root):
+                raise PermissionError(13, "cache folder and its overlay are not writable", str(self.base))
+            log.warning("cache %s is read-only: reading it, writing new entries to %s", self.base, self.root)
+
+    @property
+    def source(self) -> Path:
+        """The cache folder as given (the read-only one where there is an overlay)."""
+        return self.base or self.root
 
     def path(self, stage: str, key: str, ext: str) -> Path:
+        """Where the entry is read from (the overlay's copy first) and, without an overlay, written."""
+        p = self.root / stage / key[:2] / f"{key}.{ext}"
+        if self.base is not None and not p.exists():
+            q = self.base / stage / key[:2] / f"{key}.{ext}"
+            if q.exists():
+                return q
+        return p
+
+    def _write_path(self, stage: str, key: str, ext: str) -> Path:
         return self.root / stage / key[:2] / f"{key}.{ext}"
 
     # -------------------------------------------------------------------- writing
     def put_json(self, stage: str, key: str, doc: dict[str, Any]) -> Path:
-        p = self.path(stage, key, "json")
+        p = self._write_path(stage, key, "json")
         body = _canonical(doc)
         # the digest is of the document as it reads back (floats and strings round-tripped by json)
         body = json.loads(json.dumps(body, default=str, allow_nan=True))
@@ -145,7 +188,7 @@ class Cache:
         return p
 
     def put_arrays(self, stage: str, key: str, **arrays: np.ndarray) -> Path:
-        p = self.path(stage, key, "npz")
+        p = self._write_path(stage, key, "npz")
         buf = io.BytesIO()
         arrays = {k: np.asarray(v) for k, v in arrays.items()}
         np.savez(buf, **arrays, **{_DIGEST_ARRAY: np.frombuffer(arrays_digest(arrays).encode(), np.uint8)})
@@ -172,12 +215,17 @@ class Cache:
 
     def quarantine(self, p: Path, why: str) -> Path | None:
         """Move a bad entry aside to ``<root>/quarantine/`` (kept for inspection) and say so once."""
-        rel = p.relative_to(self.root) if p.is_relative_to(self.root) else Path(p.name)
+        src = self.base if self.base is not None and p.is_relative_to(self.base) else self.root
+        rel = p.relative_to(src) if p.is_relative_to(src) else Path(p.name)
         dest = self.root / "quarantine" / rel.parent / f"{rel.name}.{os.getpid()}"
         try:
             dest.parent.mkdir(parents=True, exist_ok=True)
             os.replace(p, dest)
         except FileNotFoundError:  # another run moved it first
+            return None
+        except OSError as e:  # a read-only cache: the bad entry stays, never trusted, and is recomputed
+            log.warning("cache entry %s failed its check (%s); it cannot be moved aside (%s), so it is ignored "
+                        "and recomputed", p, why, e.strerror or e)
             return None
         log.warning("cache entry %s failed its check (%s); moved to %s and recomputed", p, why,
                     dest.relative_to(self.root))
@@ -197,14 +245,78 @@ class Cache:
             fcntl.flock(fd, fcntl.LOCK_UN)
             os.close(fd)
 
+    @contextlib.contextmanager
+    def lease(self) -> Iterator["Lease"]:
+        """A live run's claim on entries, held (``flock``) for the run's whole life: ``cache-gc`` never
+        removes an entry a live lease names, and removes nothing while a live run is still planning
+        (its keys not yet written). A killed run's lease is released by the kernel."""
+        import secrets
+
+        folder = self.root / "leases"
+        folder.mkdir(parents=True, exist_ok=True)
+        stem = folder / f"{os.getpid()}-{secrets.token_hex(4)}"
+        fd = os.open(f"{stem}.lock", os.O_RDWR | os.O_CREAT, 0o666)
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        try:
+            yield Lease(Path(f"{stem}.keys.json"))
+        finally:
+            for suffix in (".keys.json", ".lock"):
+                Path(f"{stem}{suffix}").unlink(missing_ok=True)
+            fcntl.flock(fd, fcntl.LOCK_UN)
+            os.close(fd)
+
+    def live_leases(self) -> tuple[set[str], int]:
+        """The keys every live run's lease names, and how many live runs are still planning (no keys
+        yet); a dead run's lease files are removed."""
+        keys: set[str] = set()
+        planning = 0
+        folder = self.root / "leases"
+        for lock in sorted(folder.glob("*.lock")) if folder.exists() else []:
+            try:
+                fd = os.open(lock, os.O_RDWR)
+            except FileNotFoundError:
+                continue  # its run just finished
+            try:
+                try:
+                    fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                except BlockingIOError:  # held: a live run
+                    kf = lock.with_name(lock.name[: -len(".lock")] + ".keys.json")
+                    try:
+                        keys.update(json.loads(kf.read_text()))
+                    except (FileNotFoundError, ValueError):
+                        planning += 1
+                    continue
+                lock.with_name(lock.name[: -len(".lock")] + ".keys.json").unlink(missing_ok=True)
+                lock.unlink(missing_ok=True)  # dead: nobody holds it
+                fcntl.flock(fd, fcntl.LOCK_UN)
+            finally:
+                os.close(fd)
+        return keys, planning
+
     def entries(self) -> Iterator[Path]:
-        """Every stored entry file (``.json`` and ``.npz`` under a stage), outside quarantine and locks."""
-        for stage in sorted(self.root.iterdir()) if self.root.exists() else []:
+        """Every stored entry file (``.json`` and ``.npz`` under a stage), outside quarantine and locks,
+        of the cache as given (``base`` where there is an overlay)."""
+        root = self.source
+        for stage in sorted(root.iterdir()) if root.exists() else []:
             if not stage.is_dir() or stage.name in ("quarantine", "locks", "digests", "datasets"):
                 continue
             for f in sorted(stage.rglob("*")):
                 if f.is_file() and f.suffix in (".json", ".npz") and not f.name.startswith("."):
                     yield f
+
+
+class CacheBusy(Exception):
+    """cache-gc cannot tell yet which entries a live run will use."""
+
+
+class Lease:
+    """What :meth:`Cache.lease` yields: :meth:`claim` the keys a run uses once it has planned them."""
+
+    def __init__(self, keys_file: Path) -> None:
+        self.keys_file = keys_file
+
+    def claim(self, keys: set[str]) -> None:
+        atomic_write_text(self.keys_file, json.dumps(sorted(k for k in keys if k and k != "-")))
 
 
 def read_json_entry(p: Path) -> dict[str, Any]:
@@ -263,19 +375,31 @@ def reachable_keys(results_dirs: list[Path]) -> set[str]:
 
 
 def collect_garbage(cache: Cache, results_dirs: list[Path], dry_run: bool = False) -> tuple[int, int, int]:
-    """Remove the ``cells`` and ``frontend`` entries no run under ``results_dirs`` uses (datasets,
-    digests and locks stay). Returns ``(entries kept, entries removed, bytes removed)``."""
-    keep = reachable_keys(results_dirs)
+    """Remove the ``cells`` and ``frontend`` entries no run under ``results_dirs`` and no live run
+    (its :meth:`Cache.lease`) uses; datasets, digests, locks and in-flight temporary files stay.
+    Returns ``(entries kept, entries removed, bytes removed)``; :class:`CacheBusy` while a live run
+    is still planning."""
+    live, planning = cache.live_leases()
+    if planning:
+        raise CacheBusy(f"{planning} run(s) using {cache.root} are still planning (their entries are not yet "
+                           "named); nothing removed: rerun cache-gc when they have started computing")
+    keep = reachable_keys(results_dirs) | live
     kept = removed = size = 0
     for stage in ("cells", "frontend"):
         for f in sorted((cache.root / stage).rglob("*")) if (cache.root / stage).exists() else []:
-            if not f.is_file():
+            if f.name.startswith("."):  # an in-flight temporary file of a live write
                 continue
-            if f.name.split(".")[0] in keep:
-                kept += 1
+            try:
+                if not f.is_file():
+                    continue
+                if f.name.split(".")[0] in keep:
+                    kept += 1
+                    continue
+                n = f.stat().st_size
+                if not dry_run:
+                    f.unlink()
+            except FileNotFoundError:  # moved or replaced meanwhile
                 continue
             removed += 1
-            size += f.stat().st_size
-            if not dry_run:
-                f.unlink()
+            size += n
     return kept, removed, size

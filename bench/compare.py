@@ -51,17 +51,22 @@ class Comparison:
     only_reference: list[tuple[str, str]]
     cells_only_run: list[str] = dataclasses.field(default_factory=list)  # cells (any status) one run lacks
     cells_only_reference: list[str] = dataclasses.field(default_factory=list)
+    # files of either run edited, removed or added after it ran (its manifest.json; bench/manifest.py)
+    edited: list[str] = dataclasses.field(default_factory=list)
 
     @property
     def same(self) -> bool:
         return (self.differ.empty and self.status.empty and not self.only_run and not self.only_reference
-                and not self.cells_only_run and not self.cells_only_reference)
+                and not self.cells_only_run and not self.cells_only_reference and not self.edited)
 
     def line(self) -> str:
         """One line: the verdict and the counts."""
         if self.same:
-            return f"{self.run} matches {self.reference}: all {self.compared:,} non-timing values equal"
+            return (f"{self.run} matches {self.reference}: all {self.compared:,} non-timing values equal "
+                    "(metrics.csv; every other file checked against its run's manifest)")
         parts = [f"{len(self.differ):,} of {self.compared:,} non-timing values differ"]
+        if self.edited:
+            parts.insert(0, f"{len(self.edited)} file(s) changed after their run ({self.edited[0]})")
         if not self.status.empty:
             parts.append(f"{len(self.status)} cells' status differs")
         if self.only_run:
@@ -86,6 +91,7 @@ class Comparison:
         for what, cells in (("cell only in the run", self.cells_only_run),
                             ("cell only in the reference", self.cells_only_reference)):
             out += [f"  {c}: {what}" for c in cells[:limit]]
+        out += [f"  {e}" for e in self.edited[:limit]]
         kinds = (self.status, self.differ, self.only_run, self.only_reference, self.cells_only_run,
                  self.cells_only_reference)
         shown = sum(min(limit, len(k)) for k in kinds)
@@ -118,9 +124,12 @@ def compare_runs(run_dir: str | Path, reference_dir: str | Path, rtol: float = 0
     common = sa.index.intersection(sb.index)
     changed = [c for c in common if sa[c] != sb[c]]
     status = pd.DataFrame({"cell_id": changed, "run": [sa[c] for c in changed], "reference": [sb[c] for c in changed]})
+    from bench.manifest import check_manifest
+
+    edited = [f"run {e}" for e in check_manifest(run)[1]] + [f"reference {e}" for e in check_manifest(ref)[1]]
     return Comparison(run, ref, int(len(both)), differ, status,
                       [tuple(i) for i in a.index.difference(b.index)], [tuple(i) for i in b.index.difference(a.index)],
-                      sorted(set(sa.index) - set(sb.index)), sorted(set(sb.index) - set(sa.index)))
+                      sorted(set(sa.index) - set(sb.index)), sorted(set(sb.index) - set(sa.index)), edited)
 
 
 def committed_reference(run_dir: str | Path) -> Path | None:

@@ -250,7 +250,8 @@ class MatrixConfig(StrictConfig):
     maps_dir: str = "maps"
     results_dir: str = "results"
     datasets: list[DatasetConfig] = Field(min_length=1)
-    frontends: list[FrontEndVariant] = Field(min_length=1)
+    # empty where no back end needs clouds (external trajectories against a ground-truth file)
+    frontends: list[FrontEndVariant] = Field(default_factory=list)
     backends: list[BackendVariant] = Field(default_factory=list)
     latency: LatencyConfig = Field(default_factory=lambda: LatencyConfig(enabled=False))
     figures: bool = True
@@ -293,16 +294,24 @@ def load_matrix(path_or_name: str | Path) -> MatrixConfig:
         raise ConfigError(f"{p}: base_dir: set by the loader (the matrix file's folder), not in the file")
     if base == PROJECT_ROOT and str(path_or_name) in shipped:
         doc = _shipped_paths(doc)
+    elif os.environ.get("RAGNNAROK_HOME"):  # --workdir: a user matrix's outputs go there too; inputs stay beside it
+        doc = _outputs_under_workdir(doc)
     return parse_matrix({**doc, "base_dir": str(base)}, str(p))
 
 
-def _shipped_paths(doc: dict[str, Any]) -> dict[str, Any]:
-    """A shipped matrix's paths: outputs under :func:`workdir`, fixtures under :func:`fixtures_dir`."""
+def _outputs_under_workdir(doc: dict[str, Any]) -> dict[str, Any]:
+    """The relative output folders (data, cache, maps, results) of a matrix under :func:`workdir`."""
     out = dict(doc)
     for k, default in (("data_root", "data"), ("cache_dir", "cache"), ("maps_dir", "maps"), ("results_dir", "results")):
         v = out.get(k, default)
         if isinstance(v, str) and not Path(v).is_absolute():
             out[k] = str(workdir() / v)
+    return out
+
+
+def _shipped_paths(doc: dict[str, Any]) -> dict[str, Any]:
+    """A shipped matrix's paths: outputs under :func:`workdir`, fixtures under :func:`fixtures_dir`."""
+    out = _outputs_under_workdir(doc)
 
     def fix(v: Any) -> Any:
         if isinstance(v, str) and v.startswith(FIXTURES_PREFIX + "/"):
@@ -333,6 +342,11 @@ def parse_matrix(doc: dict[str, Any], src: str = "<matrix>") -> MatrixConfig:
     fes, bes = resolve(cfg, src)  # every front end's and back end's parameters, unique labels
     fe_labels = list(dict.fromkeys(f.family for f in fes))
     be_labels = list(dict.fromkeys(b.family for b in bes))
+    if not fes:
+        needing = [b.label for b in bes if b.spec.needs_clouds]
+        if not bes or needing:
+            raise ConfigError(f"{src}: frontends: at least one front end is needed "
+                              + (f"(back end(s) {needing} take clouds)" if needing else "(there is no back end either)"))
     for i, ds in enumerate(cfg.datasets):
         for key, wanted, have in (("frontends", ds.frontends, fe_labels), ("backends", ds.backends, be_labels)):
             for w in wanted or []:

@@ -108,8 +108,9 @@ def _convert(ds: DatasetConfig, cache: Cache) -> Path:
     from ragnnarok.data.readers import get_reader
 
     spec = get_reader(ds.kind)
+    companions = [file_digest(c, cache.root) for c in (spec.companions(src) if spec.companions else [])]
     key = key_of("dataset", code_digest("ragnnarok.data.loaders", "ragnnarok.odometry", store, spec.read), ds.kind,
-                 file_digest(src, cache.root), calib, ds.odometry_drift, ds.repair, ds.topics)
+                 file_digest(src, cache.root), calib, ds.odometry_drift, ds.repair, ds.topics, *companions)
     folder = cache.root / "datasets" / f"{ds.name}-{key[:16]}"
     done = folder / "complete.json"
     with cache.lock("datasets", key):

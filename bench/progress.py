@@ -2,13 +2,15 @@
 
 In a terminal (stderr is a TTY) this is a tqdm bar. Elsewhere (a log file, CI, ``nohup``)
 bars would fill the log with carriage returns, so a :class:`LogProgress` writes one plain
-line when it starts, at most one every ``every_s`` seconds, and one at the end: ``cells: 120/1246 (10%),
-2.0 min elapsed, about 18 min left``.
+line when it starts, one every ``every_s`` seconds (a heartbeat: also while no item finishes, as
+during a long reference map or the report), and one at the end: ``cells: 120/1246 (10%), 2.0 min
+elapsed, about 18 min left``.
 """
 
 from __future__ import annotations
 
 import sys
+import threading
 import time
 from typing import Any
 
@@ -23,7 +25,19 @@ class LogProgress:
         self.t0 = self.last = time.monotonic()
         self.start_n = initial
         self.closed = False
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
         print(self._line(), file=self.stream, flush=True)  # a stage's start shows in the log
+        self._beat = threading.Thread(target=self._heartbeat, name=f"progress-{desc}", daemon=True)
+        self._beat.start()
+
+    def _heartbeat(self) -> None:
+        """A line every ``every_s`` seconds since the last one, until :meth:`close`."""
+        while not self._stop.wait(max(0.05, self.every_s - (time.monotonic() - self.last))):
+            with self._lock:
+                if time.monotonic() - self.last >= self.every_s and not self.closed:
+                    self.last = time.monotonic()
+                    print(self._line(), file=self.stream, flush=True)
 
     def _line(self) -> str:
         el = time.monotonic() - self.t0
@@ -35,16 +49,26 @@ class LogProgress:
         return f"{self.desc}: {self.n}/{self.total}{pct}, {el / 60:.1f} min elapsed{eta}"
 
     def update(self, k: int = 1) -> None:
-        self.n += k
-        now = time.monotonic()
-        if now - self.last >= self.every_s:
-            self.last = now
-            print(self._line(), file=self.stream, flush=True)
+        with self._lock:
+            self.n += k
+            now = time.monotonic()
+            if now - self.last >= self.every_s:
+                self.last = now
+                print(self._line(), file=self.stream, flush=True)
 
     def close(self) -> None:
-        if not self.closed:
+        with self._lock:
+            if self.closed:
+                return
             self.closed = True
             print(self._line(), file=self.stream, flush=True)
+        self._stop.set()
+
+    def __enter__(self) -> "LogProgress":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
 
 
 class _Null:
@@ -52,6 +76,12 @@ class _Null:
         pass
 
     def close(self) -> None:
+        pass
+
+    def __enter__(self) -> "_Null":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
         pass
 
 

@@ -154,7 +154,9 @@ backends:
   # (scripts/peer_kiss_slam.py writes them, in its own environment: kiss-slam pins numpy < 2.3).
   # As it ships (no odometry: one run per log, scored under the base drift's seed-0 dataset) ...
   - kind: external
-    params: {folder: results/real_peer/none, pattern: "{sequence}.tum", format: tum, name: kiss_slam}
+    params: {folder: results/real_peer/none, pattern: "{sequence}.tum", format: tum, name: kiss_slam,
+             association: interpolate, max_diff_s: 0.05}
   # ... and with each dataset's drifted odometry as its per-scan motion prior
   - kind: external
-    params: {folder: results/real_peer/odometry, pattern: "{dataset}.tum", format: tum, name: kiss_slam_odom}
+    params: {folder: results/real_peer/odometry, pattern: "{dataset}.tum", format: tum, name: kiss_slam_odom,
+             association: interpolate, max_diff_s: 0.05}

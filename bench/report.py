@@ -525,8 +525,8 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
     simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
     t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)
     t3_lines, trs, t3 = _table3_part(ds, recs, out, ctx, simulated_radar)
-    lines += t2_lines + t3_lines + cpu_sensitivity_lines(recs) + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache,
-                                                                                         ctx.cfg.figures)
+    lines += (t2_lines + t3_lines + evo_lines(recs, ctx.cfg, out) + cpu_sensitivity_lines(recs)
+              + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache, ctx.cfg.figures))
     win = window_table(recs, ctx.cache)
     lines += _reacquisition_part(ds, win, trs, out, ctx, weak)
     lines += _generalisation_part(ds, mine, per_seq, trs, win, out, ctx)
@@ -554,6 +554,38 @@ def cpu_sensitivity_lines(recs: list[Any]) -> list[str]:
             f"vector kernels, so on another CPU kind their values may differ by up to {SENSITIVE_SPREAD_SHARE:g}x "
             "the spread over sequences; the verdicts are what reproduce "
             "(docs/decisions/0022-reproduction-across-machines.md).", ""]
+
+
+def evo_lines(recs: list[Any], cfg: Any, out: Path) -> list[str]:
+    """External trajectories as evo scores them (``evo_ape_*``, ``evo_rpe_*``), one row per cell,
+    with each back end's association, alignment and plane in the header (``<dataset>/evo.csv``)."""
+    rows = [r for r in recs if isinstance(r, CellRecord) and r.ok and "evo_ape_rmse_m" in r.metrics]
+    if not rows:
+        return []
+    from bench.config import resolve
+
+    how = {}
+    for be in resolve(cfg)[1]:
+        c = be.config
+        if hasattr(c, "max_diff_s") and hasattr(c, "plane"):
+            how[be.label] = f"nearest stamp within {c.max_diff_s:g} s, align {c.align}, {c.plane}"
+    cols = ["evo_pairs", "evo_ape_rmse_m", "evo_ape_mean_m", "evo_ape_median_m", "evo_ape_max_m",
+            "evo_rpe_rmse_m", "evo_rpe_mean_m", "evo_scale"]
+    df = pd.DataFrame([{"frontend": r.frontend, "backend": r.backend, "sequence": r.sequence,
+                        "scored_as": how.get(r.backend, ""), **{c: r.metrics.get(c, float("nan")) for c in cols}}
+                       for r in rows])
+    atomic_write_text(out / "evo.csv", df.to_csv(index=False))
+    lines = ["### As evo scores it: [`csv`](" + out.name + "/evo.csv)", "",
+             "evo's own association, alignment, APE and RPE (translation part, m; RPE between consecutive "
+             "associated poses), called through evo's Python API: the numbers `evo_ape` / `evo_rpe` print "
+             "with the same flags (docs/extending.md).", "",
+             "| estimate | back end | sequence | scored as | pairs | APE RMSE | APE mean | APE median | APE max "
+             "| RPE RMSE | RPE mean | scale |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in df.itertuples():
+        lines.append(f"| {r.frontend} | {r.backend} | {r.sequence} | {r.scored_as} | {int(r.evo_pairs)} | "
+                     f"{r.evo_ape_rmse_m:.6f} | {r.evo_ape_mean_m:.6f} | {r.evo_ape_median_m:.6f} | {r.evo_ape_max_m:.6f} | "
+                     f"{r.evo_rpe_rmse_m:.6f} | {r.evo_rpe_mean_m:.6f} | {r.evo_scale:.4f} |")
+    return lines + [""]
 
 
 def radar_inertial_lines(recs: list[Any], out: Path) -> list[str]:

@@ -236,6 +236,12 @@ def results_lock(run_dir: Path, wait: bool = True) -> Iterator[None]:
         os.close(fd)  # closing the descriptor releases the lock
 
 
+def _row_source(be: ResolvedBackend) -> str:
+    """The front-end column of a back end that takes no clouds: ``odometry``, or what its spec names
+    (an external back end's estimate)."""
+    return be.spec.row_source(be.config) if be.spec.row_source is not None else ODOMETRY
+
+
 class Runner:
     """Plans and runs a matrix. ``progress=False`` silences the bars (tests)."""
 
@@ -395,15 +401,15 @@ class Runner:
                                  cfg.map_tolerance_m, *reads[be.label])
                     cells.append(CellSpec(template(f"{ref.dataset}/{ref.name}/{fe.label}/{be.label}", key, fe.label,
                                                    be, fe, fe_key), be, reads[be.label]))
-                self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.root), cfg.maps_dir,
+                self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.source), cfg.maps_dir,
                                                    cfg.map_tolerance_m))
-            dr = [CellSpec(template(f"{ref.dataset}/{ref.name}/{ODOMETRY}/{be.label}",
+            dr = [CellSpec(template(f"{ref.dataset}/{ref.name}/{_row_source(be)}/{be.label}",
                                     key_of("backend", be.name, be_code[be.label], ref.digest, be.config, be.protocol,
                                            *reads[be.label]),
-                                    ODOMETRY, be, None, None), be, reads[be.label])
+                                    _row_source(be), be, None, None), be, reads[be.label])
                   for be in mine_be if not be.spec.needs_clouds]
             if dr:
-                self._add_task(tasks, cached, Task(ref, None, None, tuple(dr), str(self.cache.root), cfg.maps_dir,
+                self._add_task(tasks, cached, Task(ref, None, None, tuple(dr), str(self.cache.source), cfg.maps_dir,
                                                    cfg.map_tolerance_m))
         return tasks, cached + failed_early, refs
 
@@ -457,7 +463,8 @@ class Runner:
         t0 = time.perf_counter()
         summary = RunSummary(str(self.run_dir), executor=self.executor.name)
         parent = self.run_dir.parent
-        with sigterm_as_interrupt(), results_lock(self.run_dir, self.wait_for_lock):
+        with sigterm_as_interrupt(), results_lock(self.run_dir, self.wait_for_lock), self.cache.lease() as lease:
+            self._lease = lease  # cache-gc keeps every entry this run plans to use
             # staging folders left by killed runs of this name (their lock is gone, so they are dead)
             for left in parent.glob(f".{self.run_dir.name}.*.partial"):
                 if _STAGE.fullmatch(left.name[len(self.run_dir.name) + 2:]):  # not run `t.x`'s for run `t`
@@ -474,6 +481,9 @@ class Runner:
                 summary.wall_s = time.perf_counter() - t0
                 atomic_write_text(stage / "run.json", json.dumps({"report_key": self._report_key,
                                                                   "summary": portable(asdict(summary), self.cfg.base_dir)}, indent=1))
+                from bench.manifest import write_manifest
+
+                write_manifest(stage)  # last: every file the run wrote, so a later edit to any table is found
                 _refuse_empty_replacement(stage, self.run_dir, summary.skipped)
                 old = parent / f".{self.run_dir.name}.{os.getpid()}.old"
                 if self.run_dir.exists():
@@ -490,6 +500,9 @@ class Runner:
         env = environment_info()
         atomic_write_text(out / "environment.json", json.dumps(env, indent=1))
         tasks, records, refs = self.plan(summary)
+        if getattr(self, "_lease", None) is not None:
+            self._lease.claim({k for r in records for k in (r.key, r.frontend_key) if k}
+                              | {k for t in tasks for k in (t.frontend_key, *(c.record.key for c in t.cells)) if k})
         for rec in records:
             self._write_cell(out, rec)
         summary.failed += sum(r.status == "failed" for r in records)
@@ -534,8 +547,12 @@ class Runner:
                 and not summary.failed):
             self._reuse_report(out)
         else:
-            write_report(out, self.cfg, records, refs, self.cache, summary, self.artifact_paths,
-                         progress=self.progress)
+            from bench.progress import progress as bar
+
+            with bar(1, "report", enabled=self.progress and not sys.stderr.isatty()) as b:  # a heartbeat in logs
+                write_report(out, self.cfg, records, refs, self.cache, summary, self.artifact_paths,
+                             progress=self.progress)
+                b.update()
         summary.report = str(self.run_dir / "report.md")
         self.records, self.refs = records, refs
 

@@ -231,8 +231,13 @@ def _figures(results: list[TrajectoryRecord], gt_of: dict[str, np.ndarray], out:
         return
     name = order[0][1]
     mine = [r for r in results if r.sequence == name]
-    m = (map_of or {}).get(name) or reference_map(mine[0].environment, maps_dir)
-    occ = m.occupied_points()
+    m = (map_of or {}).get(name)
+    if m is None:
+        try:  # a background only: a trajectory file's environment has no floor plan to map
+            m = reference_map(mine[0].environment, maps_dir)
+        except FileNotFoundError:
+            m = None
+    occ = m.occupied_points() if m is not None else np.zeros((0, 2))
     gt = gt_of[name]
     panels = [f for f in fes if any(r.label == f for r in mine)]
     cols = min(4, len(panels))

@@ -267,7 +267,7 @@ def test_an_external_trajectory_matches_frames_by_time_and_marks_the_rest_lost()
     t = np.arange(0, 10, 0.05)
     est_t = np.arange(0, 5, 0.1) + 0.01  # 10 Hz, half the run, 10 ms late
     est = np.column_stack([est_t, 2 * est_t, np.full(len(est_t), 3.1)])
-    poses, lost = match_to_frames(est_t, est, t, 0.05)
+    poses, lost = match_to_frames(est_t, est, t, 0.05, "interpolate")
     inside = t <= est_t[-1] + 0.05
     assert not lost[inside].any() and lost[~inside].all()
     within = (t > est_t[0]) & (t < est_t[-1])

@@ -730,3 +730,131 @@ def test_an_external_file_cannot_bring_a_file_from_outside_its_folder(tiny_datas
         b["params"]["allow_outside"] = True
     s = run(doc)
     assert s.failed == 0
+
+
+def test_log_progress_beats_while_no_item_finishes():
+    """Outside a terminal, progress printed only when an item finished: silent for minutes at
+    "reference maps 0/3". A heartbeat line comes every ``every_s`` seconds regardless, and stops at close."""
+    import io
+
+    from bench.progress import LogProgress
+
+    buf = io.StringIO()
+    p = LogProgress(3, "reference maps", every_s=0.2, stream=buf)
+    time.sleep(0.9)
+    p.close()
+    lines = buf.getvalue().splitlines()
+    assert len(lines) >= 4 and all(ln.startswith("reference maps: 0/3 (0%)") for ln in lines)
+    time.sleep(0.5)
+    assert buf.getvalue().splitlines() == lines  # nothing after close
+
+
+def test_a_read_only_cache_with_a_bad_entry_neither_stops_a_run_nor_cache_verify(clean, tiny_dataset, tmp_path):
+    """On a real read-only mount, quarantine's move failed with EROFS and stopped the whole run;
+    ``cache-verify --quarantine`` crashed before its summary. Now the bad entry is never trusted,
+    the run goes on, and cache-verify lists it, says it could not be moved, and prints its summary."""
+    import shutil
+
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+
+    mnt = tmp_path / "ro"
+    mnt.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=200m", "tmpfs", str(mnt)],
+                                           capture_output=True).returncode != 0:
+        pytest.skip("needs root and tmpfs to make a real read-only mount (CI runs as root)")
+    try:
+        doc, src, want = clean
+        shutil.copytree(src / "cache", mnt / "cache")
+        victim = sorted((mnt / "cache" / "cells").rglob("*.json"))[0]
+        victim.write_text(victim.read_text()[: len(victim.read_text()) // 2])  # cut
+        subprocess.run(["mount", "-o", "remount,ro", str(mnt)], check=True)
+        res = CliRunner().invoke(app, ["cache-verify", "--cache-dir", str(mnt / "cache"), "--quarantine"])
+        assert res.exit_code == 1 and "entries, 1 bad" in res.output and "could not be moved aside" in res.output
+        s = run({**doc, "cache_dir": str(mnt / "cache"), "results_dir": str(tmp_path / "results")})
+        cells = pd.read_csv(tmp_path / "results" / "t" / "cells.csv")
+        assert s.failed == 0, cells[cells.status != "ok"].error.tolist()
+        assert non_timing(tmp_path / "results" / "t").equals(want)
+    finally:
+        subprocess.run(["umount", str(mnt)], check=False)
+        from bench.cache import overlay_for
+
+        shutil.rmtree(overlay_for(mnt / "cache"), ignore_errors=True)
+
+
+def test_cache_gc_during_a_live_run_keeps_that_runs_entries_and_temp_files(clean, tiny_dataset, tmp_path):
+    """cache-gc (a real ``ragnnarok cache-gc`` process) between a run's planning and its first task,
+    with no finished run protecting anything: it used to delete the entries the run had planned to
+    reuse and the run died in its report. The run's lease keeps them, an in-flight temporary file
+    stays, the run's values equal the clean run's; a run still planning makes gc remove nothing."""
+    from bench.cache import Cache, CacheBusy, collect_garbage
+
+    doc = _copy_cache(clean, tmp_path)
+    cache = Path(doc["cache_dir"])
+    victim_dir = next((cache / "cells").iterdir())
+    (victim_dir / ".tmp-inflight.json").write_text("{")
+    n_before = sum(1 for _ in Cache(cache).entries())
+    nobody = tmp_path / "no_results"
+    nobody.mkdir()
+    outputs = []
+
+    class GcFirst(LocalExecutor):
+        def map_unordered(self, fn, tasks):
+            outputs.append(subprocess.run([sys.executable, "-m", "bench.cli", "cache-gc", "--cache-dir", str(cache),
+                                           "--results-dir", str(nobody)], cwd=ROOT, capture_output=True, text=True))
+            return super().map_unordered(fn, tasks)
+
+    doc["backends"] = doc["backends"] + [{"kind": "dead_reckoning", "label": "dr2", "params": {}}]  # one new cell
+    s = Runner(parse_matrix(doc), GcFirst(1), progress=False).run()
+    assert outputs[0].returncode == 0, outputs[0].stderr
+    assert "removed 0" in outputs[0].stdout, outputs[0].stdout
+    assert s.failed == 0 and s.cached >= 5
+    got = non_timing(Path(doc["results_dir"]) / "t")
+    want = clean[2]
+    assert got.loc[want.index].equals(want)
+    assert (victim_dir / ".tmp-inflight.json").exists()
+    assert sum(1 for _ in Cache(cache).entries()) >= n_before
+    with Cache(cache).lease():  # a live run that has not claimed its keys yet
+        with pytest.raises(CacheBusy, match="still planning"):
+            collect_garbage(Cache(cache), [nobody])
+    assert not list((cache / "leases").glob("*"))  # released and removed
+    kept, removed, _ = collect_garbage(Cache(cache), [nobody])  # no live run: everything unprotected goes
+    assert removed > 0 and kept == 0
+
+
+def test_compare_and_rederive_find_an_edit_to_any_table_of_a_run(clean, tiny_dataset, tmp_path):
+    """compare read metrics.csv only: an ATE edited in cells.csv, cells.parquet or metrics.parquet,
+    or a restart window set to success, passed as "matches". Each is now found through the run's
+    manifest, named, and rederive refuses to draw verdicts from an edited file."""
+    import shutil
+
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+    from bench.compare import compare_runs
+
+    doc, src, _ = clean
+    ref = src / "results" / "t"
+    assert (ref / "manifest.json").exists()
+    assert compare_runs(ref, ref).same
+    for name in ("cells.csv", "cells.parquet", "metrics.parquet", "report.md"):
+        run = tmp_path / name / "t"
+        shutil.copytree(ref, run)
+        f = run / name
+        if name.endswith(".parquet"):
+            df = pd.read_parquet(f)
+            col = "value" if "value" in df else "ate_tr_mean"
+            df.loc[df[col].notna().idxmax(), col] = 0.0
+            df.to_parquet(f)
+        elif name == "cells.csv":
+            df = pd.read_csv(f)
+            df.loc[df.ate_tr_mean.notna().idxmax(), "ate_tr_mean"] = 0.0
+            df.to_csv(f, index=False)
+        else:
+            f.write_text(f.read_text().replace("ATE", "ATF", 1))
+        c = compare_runs(run, ref)
+        assert not c.same and f"run {name}: edited after the run" in c.edited, (name, c.line())
+        assert "changed after their run" in c.line()
+        res = CliRunner().invoke(app, ["rederive", str(run)])
+        assert res.exit_code == 1 and f"{name}: edited after the run" in res.output, res.output

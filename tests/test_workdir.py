@@ -119,3 +119,22 @@ def test_committed_maps_seed_the_workdir_without_a_rebuild(tmp_path, monkeypatch
     for ext in (".yaml", ".pgm", ".json"):
         assert got[env].with_suffix(ext).read_bytes() == (ROOT / "maps" / f"{env}{ext}").read_bytes()
     assert json.loads(got[env].with_suffix(".json").read_text())["key"] == map_key(env, 0, 0.05, "slam")
+
+
+def test_workdir_decides_a_user_matrixs_outputs_and_its_inputs_stay_beside_it(tmp_path, monkeypatch):
+    """A matrix saved inside a checkout wrote into the checkout even with --workdir: with
+    RAGNNAROK_HOME set, its relative output folders go under it; a dataset path still resolves
+    beside the matrix file; without it, everything resolves beside the file as before."""
+    from bench.config import load_matrix
+
+    mine = tmp_path / "checkout" / "studies"
+    mine.mkdir(parents=True)
+    (mine / "m.yaml").write_text("name: m\ndatasets: [{name: d, kind: native, path: data/seqs}]\n"
+                                 "frontends: [{name: naive}]\nresults_dir: out\n")
+    monkeypatch.setenv("RAGNNAROK_HOME", str(tmp_path / "wd"))
+    cfg = load_matrix(mine / "m.yaml")
+    for k, sub in (("results_dir", "out"), ("cache_dir", "cache"), ("data_root", "data"), ("maps_dir", "maps")):
+        assert Path(getattr(cfg, k)) == (tmp_path / "wd" / sub).resolve(), k
+    assert Path(cfg.datasets[0].path) == (mine / "data" / "seqs").resolve()
+    monkeypatch.delenv("RAGNNAROK_HOME")
+    assert Path(load_matrix(mine / "m.yaml").results_dir) == (mine / "out").resolve()

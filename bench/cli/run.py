@@ -348,8 +348,14 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
     if not (run_dir / "report.md").exists():
         raise FileNotFoundError(f"{run_dir}: not a finished run (no report.md)")
     from bench.generalisation import rederive_generalisation
+    from bench.manifest import check_manifest, update_manifest
 
+    _, problems = check_manifest(run_dir)
+    if problems:  # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
+        raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
+                         + "; rederive reads only files as the run wrote them")
     written = rederive_report(run_dir) + rederive_generalisation(run_dir)
+    update_manifest(run_dir, written)
     typer.echo(f"{run_dir}: {len(written)} files rewritten" if written else f"{run_dir}: no windows.csv.gz to derive from")
 
 
@@ -366,9 +372,8 @@ def cache_verify(cache_dir: Path = typer.Option(wd("cache"), help="The cache fol
         why = verify_entry(p)
         if why is not None:
             bad += 1
-            typer.echo(f"{p}: {why}")
-            if quarantine:
-                cache.quarantine(p, why)
+            moved = cache.quarantine(p, why) if quarantine else None
+            typer.echo(f"{p}: {why}" + (" (could not be moved aside)" if quarantine and moved is None else ""))
     typer.echo(f"{cache_dir}: {n} entries, {bad} bad")
     if bad:
         raise typer.Exit(1)
@@ -396,8 +401,12 @@ def cache_gc(cache_dir: Path = typer.Option(wd("cache"), help="The cache folder.
                                                     help="Results folders whose runs' cells are kept (repeatable)."),
              dry_run: bool = typer.Option(False, "--dry-run", help="Say what would go, remove nothing.")) -> None:
     """Remove the cache's cell and front-end entries that no run in the results folders uses, with sizes."""
-    from bench.cache import Cache, collect_garbage
+    from bench.cache import Cache, CacheBusy, collect_garbage
 
-    kept, removed, size = collect_garbage(Cache(cache_dir), list(results_dir), dry_run)
+    try:
+        kept, removed, size = collect_garbage(Cache(cache_dir), list(results_dir), dry_run)
+    except CacheBusy as e:
+        typer.echo(f"error: {e}", err=True)
+        raise typer.Exit(1) from None
     verb = "would remove" if dry_run else "removed"
     typer.echo(f"{cache_dir}: kept {kept} entries, {verb} {removed} ({size / 1e6:.1f} MB)")

@@ -21,7 +21,8 @@ register_backend("dead_reckoning", DeadReckoningConfig, needs_clouds=False)(Dead
 register_backend("slam", SLAMConfig, builds_map=True, reports=SLAM_REPORTS,
                  label=lambda cfg: f"slam[{cfg.optimiser.mode}]")(PoseGraphSLAM)
 register_backend("external", ExternalConfig, needs_clouds=False, reports=("matched_share",),
-                 label=lambda cfg: f"external[{cfg.name}]", input_files=input_files)(ExternalTrajectory)
+                 label=lambda cfg: f"external[{cfg.name}]", input_files=input_files,
+                 row_source=lambda cfg: cfg.name)(ExternalTrajectory)
 register_backend("rio", RIOConfig, needs_clouds=False, reports=("doppler_rejected_share",),
                  label=lambda cfg: f"rio[{cfg.source}]")(RadarInertialOdometry)
 register_backend("mapping", MappingConfig, trajectory=False, builds_map=True)(GroundTruthMapping)

@@ -1,14 +1,21 @@
 """Bring your own trajectories: a back end that reads another system's output from files.
 
 ``external`` reads one trajectory file per sequence, in the TUM (``t x y z qx qy qz qw``), KITTI
-(12 numbers per line: a 3 x 4 pose matrix, one line per frame, or with a ``times`` file) or EuRoC
-(``timestamp_ns, p_x, p_y, p_z, q_w, q_x, q_y, q_z, ...`` CSV) format, as evo reads them. Its
-planar part is matched to the sequence's frames: each frame takes the estimate interpolated at its
-timestamp where an estimate lies within ``time_tolerance_s``; a frame without one is *lost* (it
-keeps the last pose). ``align: start`` moves the estimate rigidly so that its pose at the first
-matched frame is the sequence's start pose, as every built-in back end starts; ``none`` takes the
-file's frame as the world frame. The result is then scored like any back end's: ATE, RTE, evo's RPE,
-the relative-relations error and the report's tables.
+(12 numbers per line: a 3 x 4 pose matrix, with a times file or one row per frame) or EuRoC
+(``timestamp_ns, p_x, p_y, p_z, q_w, q_x, q_y, q_z, ...`` CSV) format, as evo reads them
+(:mod:`ragnnarok.data.trajectory_files`). Its result carries two views of the same file:
+
+- **as evo scores it** (``evo_ape_*``, ``evo_rpe_*``: :mod:`localizers.core.evo_scores`): against
+  the sequence's ground truth in 3D where the dataset is a trajectory file (``kind: tum``, ``euroc``,
+  ``kitti``), else its planar ground truth; evo's nearest-stamp association within ``max_diff_s``,
+  ``align`` and ``plane`` as evo's flags. These equal ``evo_ape`` / ``evo_rpe``'s numbers.
+- **at the sequence's frames**, for the suite's own tables (ATE, RTE, the protocols): each frame takes
+  the estimate of the nearest stamp within ``max_diff_s`` (``association: nearest``, evo's rule) or
+  the estimate interpolated at its stamp (``interpolate``); a frame with none is *lost* (it keeps
+  the last pose). ``align: start`` moves the estimate rigidly so that its pose at the first matched
+  frame is the sequence's start pose, as every built-in back end starts; ``se2``/``se3``/``sim3``
+  apply evo's Umeyama alignment of the associated poses to the whole estimate; ``none`` takes the
+  file's frame as the world frame.
 """
 
 from __future__ import annotations
@@ -23,8 +30,8 @@ from pydantic import Field, field_validator
 
 from localizers.backends.base import BackEndConfig, BackEndInputs, BackEndResult
 from ragnnarok.config import PathStr
+from ragnnarok.data import trajectory_files as tf
 from ragnnarok.data.errors import DataError, MissingInput
-from ragnnarok.geometry import quaternion_to_yaw
 
 
 PLACEHOLDERS = ("sequence", "dataset")
@@ -34,15 +41,18 @@ class ExternalConfig(BackEndConfig):
     """``folder``: where the files are; ``pattern``: a file's name from the sequence's
     (``{sequence}``) and its matrix dataset's (``{dataset}``: one sequence scored under several
     datasets, such as seeds of a drift, reads one file each); ``name``: the system's name in the
-    tables (``external[<name>]``). A file must resolve (symlinks, ``..``) inside ``folder``
+    tables (``external[<name>]``); ``association``, ``max_diff_s``, ``align``, ``plane``: see the
+    module docstring (evo's defaults: nearest stamp within 0.01 s, 3D). A file must resolve (symlinks, ``..``) inside ``folder``
     unless ``allow_outside``: a pattern or link cannot bring another file into the results."""
 
     folder: PathStr = "trajectories"
     pattern: str = "{sequence}.txt"
     format: Literal["tum", "kitti", "euroc"] = "tum"
     name: str = Field("external", pattern=r"^[A-Za-z0-9._-]+$")
-    time_tolerance_s: float = Field(0.05, gt=0, le=10.0)
-    align: Literal["start", "none"] = "start"
+    association: Literal["nearest", "interpolate"] = "nearest"
+    max_diff_s: float = Field(0.01, gt=0, le=10.0)
+    align: Literal["none", "start", "se2", "se3", "sim3"] = "start"
+    plane: Literal["3d", "xy"] = "3d"
     allow_outside: bool = False
 
     @field_validator("pattern")
@@ -82,61 +92,82 @@ def read_trajectory(path: str | Path, fmt: str, n_frames: int | None = None,
                     t_frames: NDArray[np.floating] | None = None, data: bytes | None = None
                     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """``(t, poses (N, 3))``: the planar part (x, y, yaw) of a trajectory file (or of its bytes
-    ``data``, already read). KITTI has no times: its rows are the frames in order (``n_frames`` of
-    them, timed by ``t_frames``)."""
-    import io
+    ``data``), sorted by stamp. KITTI without a times file: its rows are the frames in order
+    (``n_frames`` of them, timed by ``t_frames``)."""
+    traj = _read_3d(Path(path), fmt, t_frames, data)
+    order = np.argsort(traj.t, kind="stable")
+    return traj.t[order], traj.planar()[order]
 
-    path = Path(path)
-    try:
-        src = io.BytesIO(data) if data is not None else path
-        if fmt == "euroc":
-            a = np.loadtxt(src, delimiter=",", comments="#", ndmin=2)
-        else:
-            a = np.loadtxt(src, comments="#", ndmin=2)
-    except (OSError, ValueError) as exc:
-        raise DataError(f"unreadable {fmt} trajectory ({exc})", source=path) from exc
-    if fmt == "tum":
-        if a.shape[1] != 8:
-            raise DataError(f"TUM rows need 8 columns, found {a.shape[1]}", source=path)
-        t, xy, yaw = a[:, 0], a[:, 1:3], quaternion_to_yaw(a[:, 7], a[:, 4], a[:, 5], a[:, 6])
-    elif fmt == "euroc":
-        if a.shape[1] < 8:
-            raise DataError(f"EuRoC rows need at least 8 columns, found {a.shape[1]}", source=path)
-        t, xy, yaw = a[:, 0] * 1e-9, a[:, 1:3], quaternion_to_yaw(a[:, 4], a[:, 5], a[:, 6], a[:, 7])
-    else:
-        if a.shape[1] != 12:
-            raise DataError(f"KITTI rows need 12 numbers (a 3 x 4 pose), found {a.shape[1]}", source=path)
-        if t_frames is None or len(a) != len(t_frames):
-            raise DataError(f"KITTI poses carry no timestamps: {len(a)} rows for {n_frames} frames", source=path)
-        t, xy, yaw = np.asarray(t_frames, float), a[:, [3, 7]], np.arctan2(a[:, 4], a[:, 0])
-    order = np.argsort(t, kind="stable")
-    return t[order], np.column_stack([xy, yaw])[order]
+
+def _read_3d(path: Path, fmt: str, t_frames: NDArray[np.floating] | None, data: bytes | None) -> tf.Trajectory3D:
+    times = tf.times_file_for(path) if fmt == "kitti" else None
+    if fmt == "kitti" and times is None and t_frames is not None:  # no times file: one row per frame
+        times = np.asarray(t_frames, float)
+    return tf.read(path, fmt, times=times, data=data)
 
 
 def match_to_frames(t_est: NDArray[np.floating], est: NDArray[np.floating], t: NDArray[np.floating],
-                    tolerance_s: float) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
-    """Estimates at the frame times ``t``: interpolated (x, y linearly, yaw on the unwrapped angle)
-    where the nearest estimate is within ``tolerance_s``; ``lost`` elsewhere (the last pose held)."""
+                    tolerance_s: float, association: str = "interpolate"
+                    ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Estimates at the frame times ``t`` (``t_est`` sorted): ``nearest``: the estimate of the
+    nearest stamp within ``tolerance_s`` (of two equally near, the earlier); ``interpolate``: x, y
+    linearly and yaw on the unwrapped angle, where the nearest estimate is within ``tolerance_s``.
+    ``lost`` elsewhere (the last pose held, the first matched one before it)."""
     t_est, est, t = np.asarray(t_est, float), np.asarray(est, float), np.asarray(t, float)
-    yaw = np.unwrap(est[:, 2])
-    out = np.column_stack([np.interp(t, t_est, est[:, 0]), np.interp(t, t_est, est[:, 1]), np.interp(t, t_est, yaw)])
-    j = np.clip(np.searchsorted(t_est, t), 1, len(t_est) - 1) if len(t_est) > 1 else np.zeros(len(t), int)
-    near = np.minimum(np.abs(t - t_est[j - 1]), np.abs(t - t_est[np.minimum(j, len(t_est) - 1)]))
-    ok = (near <= tolerance_s) & (t >= t_est[0] - tolerance_s) & (t <= t_est[-1] + tolerance_s)
-    last = None
-    for k in range(len(t)):  # a frame without an estimate keeps the last pose
-        if ok[k]:
-            last = out[k].copy()
-        elif last is not None:
-            out[k] = last
-    first = int(np.argmax(ok)) if ok.any() else 0
-    out[:first] = out[first]
+    n = len(t_est)
+    j = np.searchsorted(t_est, t)
+    lo, hi = np.clip(j - 1, 0, n - 1), np.clip(j, 0, n - 1)
+    d_lo, d_hi = np.abs(t - t_est[lo]), np.abs(t_est[hi] - t)
+    pick = np.where(d_hi < d_lo, hi, lo)
+    ok = np.minimum(d_lo, d_hi) <= tolerance_s
+    if association == "nearest":
+        out = est[pick].copy()
+    else:
+        yaw = np.unwrap(est[:, 2])
+        out = np.column_stack([np.interp(t, t_est, est[:, 0]), np.interp(t, t_est, est[:, 1]), np.interp(t, t_est, yaw)])
+    if ok.any():  # a frame without an estimate keeps the last matched pose (the first one before it)
+        last = np.maximum.accumulate(np.where(ok, np.arange(len(t)), -1))
+        last = np.where(last < 0, int(np.argmax(ok)), last)
+        out = out[last]
     out[:, 2] = (out[:, 2] + np.pi) % (2 * np.pi) - np.pi
     return out, ~ok
 
 
+def _reference_3d(seq) -> tf.Trajectory3D | None:
+    """The sequence's ground truth as evo sees it: every row of its trajectory file (a trajectory
+    dataset), else its planar ground truth at z = 0; None without ground truth."""
+    rows = seq.meta.extra.get("trajectory_3d")
+    if rows:
+        return tf.Trajectory3D.from_rows(rows)
+    if seq.pose_gt is None:
+        return None
+    return tf.Trajectory3D.from_planar(seq.t, seq.pose_gt)
+
+
+def _aligned(ref: tf.Trajectory3D, est: tf.Trajectory3D, align: str, max_diff_s: float) -> tf.Trajectory3D:
+    """``est`` moved by evo's Umeyama alignment (``se2``: of the xy projections) of its poses
+    associated with ``ref``'s."""
+    import copy
+
+    from evo.core import lie_algebra, sync
+    from evo.core.trajectory import Plane
+
+    from localizers.core.evo_scores import to_evo as evo
+
+    full = evo(est)
+    r, e = sync.associate_trajectories(evo(ref), copy.deepcopy(full), max_diff=max_diff_s)
+    if align == "se2":
+        for tr in (r, e, full):
+            tr.project(Plane.XY)
+    R, t, s = e.align(r, correct_scale=align == "sim3")
+    if align == "sim3":
+        full.scale(s)
+    full.transform(lie_algebra.se3(R, t))
+    return tf.Trajectory3D(full.timestamps, full.positions_xyz, full.orientations_quat_wxyz)
+
+
 class ExternalTrajectory:
-    """Another system's trajectory from a file, scored like a built-in back end's."""
+    """Another system's trajectory from a file, scored like a built-in back end's and as evo scores it."""
 
     name = "external"
 
@@ -144,25 +175,43 @@ class ExternalTrajectory:
         self.cfg = cfg
 
     def run(self, inputs: BackEndInputs) -> BackEndResult:
-        seq = inputs.seq
-        p = self.cfg.path_for(inputs.dataset, seq.meta.name)
+        from localizers.core.evo_scores import evo_scores
+
+        seq, cfg = inputs.seq, self.cfg
+        p = cfg.path_for(inputs.dataset, seq.meta.name)
         if not p.exists():
-            raise MissingInput(f"no {self.cfg.format} trajectory for {seq.meta.name} ({p} not found)")
+            raise MissingInput(f"no {cfg.format} trajectory for {seq.meta.name} ({p} not found)")
         import hashlib
 
         t = np.asarray(seq.t, float)
         data = p.read_bytes()  # read once: the digest that keys the cell is the digest of these bytes
         used = [f"{p.name}:{hashlib.sha256(data).hexdigest()}"]
-        t_est, est = read_trajectory(p, self.cfg.format, seq.n_frames, t, data=data)
-        poses, lost = match_to_frames(t_est, est, t, self.cfg.time_tolerance_s)
+        est3 = _read_3d(p, cfg.format, t, data)
+        ref3 = _reference_3d(seq)
+        metrics: dict[str, float] = {}
+        if ref3 is not None:
+            metrics.update(evo_scores(ref3, est3, cfg.align, cfg.plane, cfg.max_diff_s))
+            if metrics["evo_pairs"] < 3 and cfg.align in ("se2", "se3", "sim3"):
+                raise DataError(f"only {int(metrics['evo_pairs'])} estimate stamps within {cfg.max_diff_s} s of the "
+                                "ground truth's: too few to align", source=p)
+        elif cfg.align in ("se2", "se3", "sim3"):
+            raise MissingInput(f"align: {cfg.align} needs ground truth, and {seq.meta.name} has none")
+        if cfg.align in ("se2", "se3", "sim3"):
+            est3 = _aligned(ref3, est3, cfg.align, cfg.max_diff_s)
+        order = np.argsort(est3.t, kind="stable")
+        t_est, est = est3.t[order], est3.planar()[order]
+        poses, lost = match_to_frames(t_est, est, t, cfg.max_diff_s, cfg.association)
         if lost.all():
-            raise DataError(f"no estimate within {self.cfg.time_tolerance_s} s of any frame time "
+            raise DataError(f"no estimate within {cfg.max_diff_s} s of any frame time "
                             f"({t_est[0]:.3f}-{t_est[-1]:.3f} s against {t[0]:.3f}-{t[-1]:.3f} s)", source=p)
-        if self.cfg.align == "start":
+        if cfg.align == "start":
             k = int(np.argmax(~lost))
             poses = _rebase(poses, poses[k], inputs.start_pose() if k == 0 else _start_at(inputs, k))
-        return BackEndResult(f"external[{self.cfg.name}]", t, poses, lost,
-                             metrics={"matched_share": float((~lost).mean())}, diagnostics={"input_files": used})
+        metrics["matched_share"] = float((~lost).mean())
+        return BackEndResult(f"external[{cfg.name}]", t, poses, lost, metrics=metrics,
+                             diagnostics={"input_files": used, "file": str(p),
+                                          "scored_as": f"evo: association nearest within {cfg.max_diff_s} s, "
+                                                       f"align {cfg.align}, {cfg.plane}"})
 
 
 def _start_at(inputs: BackEndInputs, k: int) -> NDArray[np.float64]:

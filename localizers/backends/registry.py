@@ -39,7 +39,9 @@ class BackEndSpec:
     restarts) apply to it; ``reports``: the scalar metrics every result carries;
     ``label``: the family label from a config (default: the name); ``input_files``: for a back
     end that reads files of its own (another system's trajectories), ``(config, dataset, sequence)
-    -> paths`` of the files one cell reads: their content is part of that cell's cache key.
+    -> paths`` of the files one cell reads: their content is part of that cell's cache key;
+    ``row_source``: for a back end that takes no clouds, what its rows name in the front-end
+    column (default ``odometry``; ``external``: the estimate's name).
     """
 
     name: str
@@ -54,6 +56,7 @@ class BackEndSpec:
     label: Callable[[Any], str] | None = None
     input_files: Callable[[Any, str, str], list[Any]] | None = None
     source: str = "builtin"
+    row_source: Callable[[Any], str] | None = None
 
     def build(self, params: dict[str, Any] | BackEndConfig | None = None) -> BackEnd:
         """This back end, built from ``params`` (validated by its config). Building from the spec,

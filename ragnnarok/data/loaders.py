@@ -1,11 +1,12 @@
-"""The built-in dataset readers (native store, authors' layout, ROS bags, CARMEN logs) and
+"""The built-in dataset readers (native store, authors' layout, ROS bags, CARMEN logs, RadarHD
+archives, ground-truth trajectory files: TUM, EuRoC, KITTI) and
 :func:`load_any`, which opens a recording through its reader (:mod:`ragnnarok.data.readers`)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from ragnnarok.data import carmen, cpsl, radarhd_archive, rosbag, store
+from ragnnarok.data import carmen, cpsl, radarhd_archive, rosbag, store, trajectory_files
 from ragnnarok.data.errors import DataError
 from ragnnarok.data.readers import ReadOptions, available_readers, detect_reader, get_reader, register_reader
 from ragnnarok.data.sequence import Sequence
@@ -120,3 +121,56 @@ def describe(path: str | Path, calibration: str | Path | None = None) -> dict:
     if notes:
         out["notes"] = notes
     return out
+
+
+def _trajectory_sequence(path: Path, fmt: str) -> Sequence:
+    """A ground-truth-only sequence from a trajectory file: the frames are the file's stamps (of
+    equal stamps the first row; the count dropped is in ``meta.extra``), ``pose_gt`` their planar
+    part, no sensors. Every row as read (evo's view, duplicates kept) is in
+    ``meta.extra["trajectory_3d"]`` (:meth:`~ragnnarok.data.trajectory_files.Trajectory3D.rows`), so
+    external estimates can be scored in 3D exactly as evo scores them."""
+    import numpy as np
+
+    from ragnnarok.data.sequence import Ragged, SequenceMeta
+
+    tf = trajectory_files
+
+    rows = tf.read(path, fmt)
+    fr, dropped = tf.frames(rows, path)
+    stem = path.name[: -len(".csv")] if path.name.endswith(".csv") else path.stem
+    from ragnnarok.config import check_name
+
+    try:
+        name = check_name(stem.replace(" ", "_"), "sequence name")
+    except ValueError as exc:
+        raise DataError(str(exc), source=path) from exc
+    meta = SequenceMeta(name=name, environment=name, source=f"{fmt}:{path.name}",
+                        extra={"trajectory_format": fmt, "duplicate_stamps_dropped": dropped,
+                               "trajectory_3d": rows.rows()})
+    n = len(fr)
+    empty = Ragged.from_list([np.zeros((0, 2))] * n, 2, np.float32)
+    return Sequence(meta=meta, t=fr.t, odom=None, imu=Ragged.from_list([np.zeros((0, 7))] * n, 7, np.float64),
+                    lidar=empty, radars={}, pose_gt=fr.planar())
+
+
+_NO_REPAIR_TRAJECTORY = ("a trajectory file is read row for row as evo reads it; a bad row is an error naming it "
+                         "(equal stamps are handled by the rule in docs/extending.md, not repaired)")
+
+
+@register_reader("tum", options=(), no_repair=_NO_REPAIR_TRAJECTORY,
+                 description="a ground-truth trajectory in TUM format (t x y z qx qy qz qw), as evo reads it")
+def read_tum(path: Path, options: ReadOptions) -> Sequence:
+    return _trajectory_sequence(path, "tum")
+
+
+@register_reader("euroc", options=(), no_repair=_NO_REPAIR_TRAJECTORY,
+                 description="a ground-truth trajectory as EuRoC's CSV (timestamp_ns, p, q_wxyz, ...), as evo reads it")
+def read_euroc(path: Path, options: ReadOptions) -> Sequence:
+    return _trajectory_sequence(path, "euroc")
+
+
+@register_reader("kitti", options=(), no_repair=_NO_REPAIR_TRAJECTORY,
+                 companions=lambda p: [q for q in [trajectory_files.times_file_for(p)] if q is not None],
+                 description="KITTI ground-truth poses (3 x 4 rows) with their times file (<stem>_times.txt or times.txt)")
+def read_kitti(path: Path, options: ReadOptions) -> Sequence:
+    return _trajectory_sequence(path, "kitti")

@@ -44,7 +44,9 @@ class ReaderSpec:
     """A registered reader: ``read(path, options) -> Sequence``. ``detect(path)``: whether a path is
     this reader's (for opening without a kind); ``sources(path)``: the recordings a path holds (a
     folder of trials; default: the path itself); ``no_repair``: why ``repair`` is refused (None: the
-    reader can drop bad frames); ``options``: which :class:`ReadOptions` it uses."""
+    reader can drop bad frames); ``options``: which :class:`ReadOptions` it uses; ``companions(path)``:
+    other files the reader also reads for ``path`` (a KITTI times file), whose bytes key the
+    converted dataset too."""
 
     name: str
     read: Callable[[Path, ReadOptions], Any]
@@ -54,12 +56,14 @@ class ReaderSpec:
     options: tuple[str, ...] = ("repair",)
     description: str = ""
     source: str = "builtin"
+    companions: Callable[[Path], list[Path]] | None = None
 
     def check(self) -> "ReaderSpec":
         where = f"dataset reader {self.name!r} ({self.source})"
         require(bool(re.match(r"^[a-z][a-z0-9_]*$", self.name)), f"{where}: a name is lower-case letters, digits and '_'")
         require(self.name not in ("preset", "simulate"), f"{where}: {self.name!r} is a simulated dataset kind")
         require(callable(self.read), f"{where}: read is not callable")
+        require(self.companions is None or callable(self.companions), f"{where}: companions is not callable")
         require(self.detect is None or callable(self.detect), f"{where}: detect is not callable")
         require(set(self.options) <= {"calibration", "repair", "topics"},
                 f"{where}: options must be among calibration, repair, topics, got {self.options}")
@@ -74,12 +78,13 @@ _REGISTRY: dict[str, ReaderSpec] = {}
 
 def register_reader(name: str, detect: Callable[[Path], bool] | None = None,
                     sources: Callable[[Path], list[Path]] | None = None, no_repair: str | None = None,
-                    options: tuple[str, ...] = ("repair",), description: str = ""):
+                    options: tuple[str, ...] = ("repair",), description: str = "",
+                    companions: Callable[[Path], list[Path]] | None = None):
     """Decorator: register ``read(path, options)`` as the reader ``name`` (see the module docstring)."""
 
     def deco(fn):
         spec = ReaderSpec(name, fn, detect, sources, no_repair, options,
-                          description or (fn.__doc__ or "").strip().split("\n")[0]).check()
+                          description or (fn.__doc__ or "").strip().split("\n")[0], companions=companions).check()
         known = _REGISTRY.get(name)
         if known is not None and known.read is not fn:
             raise ValueError(f"dataset reader {name!r} is registered twice ({known.read.__module__}, {fn.__module__})")
