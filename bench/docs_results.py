@@ -226,12 +226,17 @@ def generalisation(root: Path) -> list[str]:
         return []
     t = pd.read_csv(g)
     t = t[t.group == "unseen"]
-    parts = [f"{r.claim}: {r.verdict} ({r.ragnnarok_better} vs {r.naive_better} environments, sign test p = "
-             f"{r.sign_test_p:.2g}; mean difference {r.mean_difference:+.3g} [{r.ci_lo:+.3g}, {r.ci_hi:+.3g}])"
+    parts = [f"{r.claim}: {r.verdict} ({r.ragnnarok_better} vs {r.naive_better} of {r.environments} environments, "
+             f"sign test p = {r.sign_test_p:.2g}; mean difference {r.mean_difference:+.3g} [{r.ci_lo:+.3g}, "
+             f"{r.ci_hi:+.3g}]" + (f"; with flagged maps: {r.verdict_with_flagged_maps}"
+                                   if isinstance(getattr(r, "verdict_with_flagged_maps", None), str)
+                                   and r.environments != getattr(r, "environments_with_flagged_maps", r.environments)
+                                   else "") + ")"
              for r in t.itertuples()]
     out = [f"- **Generalisation over {int(t.environments.max())} unseen environments** "
            "(`results/generalisation/generalisation/generalisation.csv`, `ragnnarok bench generalisation`; the "
-           "environment is the unit): " + "; ".join(parts) + "."]
+           "environment is the unit; localization verdicts without the flagged reference maps): "
+           + "; ".join(parts) + "."]
     q = d / "reference_maps.csv"
     if q.exists():
         m = pd.read_csv(q)

@@ -10,6 +10,13 @@ kidnapped starts by initial error (and pooled at 1 m or more), and perturbed sta
 Inputs are the per-trial tables the report already builds: Table II's per-sequence rows, Table
 III's :func:`bench.table3.per_sequence` and the restart windows (:func:`bench.relocalization.window_table`),
 each with a sequence-to-environment map.
+
+A reference map flagged below the stated quality (``reference_maps.csv``'s ``flag``) measures the map
+pipeline, not the front ends: its environments are left out of every verdict by default, and each
+verdict with them included is given beside it (:func:`claims_with_maps`). Each claim states its
+power: how many of its environments must favour one side for the sign test to reach 0.05, and,
+for the map-dependent claims, how the per-environment difference follows the map's mapping error
+(Spearman's rho over environments).
 """
 
 from __future__ import annotations
@@ -113,11 +120,79 @@ def environment_claims(env_of: dict[str, str], pc_per_seq: pd.DataFrame | None, 
     return out
 
 
-def claims_table(claims: list[Claim]) -> pd.DataFrame:
-    return pd.DataFrame([{"group": c.group, "claim": c.claim, "metric": c.metric, "environments": c.test.n,
-                          "ragnnarok_better": c.test.a_better, "naive_better": c.test.b_better,
-                          "mean_difference": c.test.mean_diff, "ci_lo": c.test.ci[0], "ci_hi": c.test.ci[1],
-                          "sign_test_p": c.test.p, "verdict": c.holds} for c in claims])
+def needed_for_significance(n: int, alpha: float = 0.05) -> int | None:
+    """The fewest of ``n`` environments (no ties) that must favour one side for the two-sided exact
+    sign test to reach ``alpha``; None where even all ``n`` cannot."""
+    from scipy.stats import binomtest
+
+    for k in range((n + 1) // 2, n + 1):
+        if binomtest(k, n, 0.5).pvalue <= alpha:
+            return k
+    return None
+
+
+def map_flags(out: Path) -> pd.DataFrame | None:
+    """The dataset's reference-map table (``reference_maps.csv``: environment, mapping ATE, flag)."""
+    f = Path(out) / "reference_maps.csv"
+    return pd.read_csv(f) if f.exists() else None
+
+
+@dataclass(frozen=True)
+class MapAdjusted:
+    """The claims without the flagged maps' environments (the verdicts), the same claims with them,
+    the flagged environments and why, and each environment's mapping ATE (m)."""
+
+    claims: list[Claim]
+    with_flagged: list[Claim]
+    flagged: dict[str, str]
+    mapping_ate: pd.Series
+
+
+def claims_with_maps(env_of: dict[str, str], maps: pd.DataFrame | None, pc_per_seq: pd.DataFrame | None,
+                     traj_per_seq: pd.DataFrame | None, win: pd.DataFrame | None) -> MapAdjusted:
+    """:func:`environment_claims` with the localization claims (tracking, re-acquisition: they run in
+    the reference map) over the environments whose map is not flagged, and every claim over all
+    environments. Table II's clouds do not use the map: its claim keeps every environment."""
+    flagged = {} if maps is None else {str(r.environment): str(r.flag) for r in maps.itertuples() if r.flag != "ok"
+                                       and not str(r.flag).startswith("not scored")}
+    ate = pd.Series(dtype=float) if maps is None else maps.set_index("environment").mapping_ate_m.astype(float)
+    everything = environment_claims(env_of, pc_per_seq, traj_per_seq, win)
+    if not flagged:
+        return MapAdjusted(everything, everything, {}, ate)
+    bad_seq = {s for s, e in env_of.items() if e in flagged}
+    tr = None if traj_per_seq is None else traj_per_seq[~traj_per_seq.sequence.isin(bad_seq)]
+    w = None if win is None else win[~win.environment.isin(set(flagged))]
+    return MapAdjusted(environment_claims(env_of, pc_per_seq, tr, w), everything, flagged, ate)
+
+
+def _map_dependence(c: Claim, ate: pd.Series) -> tuple[float, float]:
+    """Spearman's rho (and p) of the claim's per-environment difference against the mapping ATE."""
+    from scipy.stats import spearmanr
+
+    j = c.diff.index.intersection(ate.index)
+    if len(j) < 5 or c.claim.startswith("Table II"):  # point clouds do not use the map
+        return float("nan"), float("nan")
+    r = spearmanr(c.diff.loc[j].to_numpy(float), ate.loc[j].to_numpy(float))
+    return float(r.statistic), float(r.pvalue)
+
+
+def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd.DataFrame:
+    rows = []
+    other = {(c.group, c.claim): c for c in (adjusted.with_flagged if adjusted else [])}
+    for c in claims:
+        row = {"group": c.group, "claim": c.claim, "metric": c.metric, "environments": c.test.n,
+               "ragnnarok_better": c.test.a_better, "naive_better": c.test.b_better,
+               "needed_for_p05": needed_for_significance(c.test.n),
+               "mean_difference": c.test.mean_diff, "ci_lo": c.test.ci[0], "ci_hi": c.test.ci[1],
+               "sign_test_p": c.test.p, "verdict": c.holds}
+        if adjusted is not None:
+            o = other.get((c.group, c.claim))
+            rho, p = _map_dependence(c, adjusted.mapping_ate)
+            row.update({"environments_with_flagged_maps": o.test.n if o else float("nan"),
+                        "verdict_with_flagged_maps": o.holds if o else "",
+                        "spearman_vs_mapping_ate": rho, "spearman_p": p})
+        rows.append(row)
+    return pd.DataFrame(rows)
 
 
 def _short(claim: str) -> str:
@@ -157,21 +232,48 @@ def claims_figure(claims: list[Claim], stem: Path) -> None:
     plt.close(fig)
 
 
-def write_generalisation(claims: list[Claim], out: Path, dataset: str, figures: bool = True) -> list[str]:
-    """``generalisation.{csv,md}`` (and the figure); returns the report's lines (empty without claims)."""
+def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: str, figures: bool = True) -> list[str]:
+    """``generalisation.{csv,md}`` (and the figure); returns the report's lines (empty without claims).
+    With a :class:`MapAdjusted`, the verdicts leave the flagged maps' environments out and the table
+    gives the verdict with them beside each, and the difference's dependence on the mapping error."""
+    adjusted = claims if isinstance(claims, MapAdjusted) else None
+    claims = adjusted.claims if adjusted is not None else claims
     if not claims:
         return []
-    t = claims_table(claims)
+    t = claims_table(claims, adjusted)
     atomic_write_text(out / "generalisation.csv", t.to_csv(index=False))
     lines = ["Each environment's trials are averaged into one paired difference (RaGNNarok - Naive); the "
              "verdict is an exact sign test over environments (the unit of replication for a claim about unseen "
-             "floor plans), with a bootstrap 95 % CI of the mean difference that resamples environments.", "",
-             "| group | claim | environments | RaGNNarok / Naive better | mean difference [95 % CI] | sign test p | "
-             "verdict |", "|---|---|---|---|---|---|---|"]
-    for c in claims:
-        lines.append(f"| {c.group} | {c.claim} | {c.test.n} | {c.test.a_better} / {c.test.b_better} | "
-                     f"{c.test.mean_diff:+.3g} [{c.test.ci[0]:+.3g}, {c.test.ci[1]:+.3g}] | {c.test.p:.2g} | "
-                     f"{c.holds} |")
+             "floor plans), with a bootstrap 95 % CI of the mean difference that resamples environments. "
+             "*needs*: how many of the environments must favour one side for p < 0.05 (the test's power: a "
+             "claim with fewer environments cannot be significant).", ""]
+    if adjusted is not None and adjusted.flagged:
+        lines += [f"**Reference maps flagged below the stated quality are left out of the localization verdicts** "
+                  "(tracking, re-acquisition; Table II's clouds do not use the map): "
+                  + "; ".join(f"{e} ({why})" for e, why in sorted(adjusted.flagged.items()))
+                  + ". The verdict with them included is in the last columns.", ""]
+    with_maps = adjusted is not None and adjusted.flagged
+    head = "| group | claim | environments | RaGNNarok / Naive better | needs | mean difference [95 % CI] | sign test p | verdict |"
+    rule = "|---|---|---|---|---|---|---|---|"
+    if adjusted is not None:
+        head += " difference vs mapping ATE (Spearman rho, p) |"
+        rule += "---|"
+    if with_maps:
+        head += " with flagged maps (environments: verdict) |"
+        rule += "---|"
+    lines += [head, rule]
+    for c, r in zip(claims, t.itertuples()):
+        need = needed_for_significance(c.test.n)
+        row = (f"| {c.group} | {c.claim} | {c.test.n} | {c.test.a_better} / {c.test.b_better} | "
+               f"{need if need is not None else 'cannot'} of {c.test.n} | "
+               f"{c.test.mean_diff:+.3g} [{c.test.ci[0]:+.3g}, {c.test.ci[1]:+.3g}] | {c.test.p:.2g} | {c.holds} |")
+        if adjusted is not None:
+            row += (" - |" if not np.isfinite(r.spearman_vs_mapping_ate)
+                    else f" {r.spearman_vs_mapping_ate:+.2f}, {r.spearman_p:.2g} |")
+        if with_maps:
+            row += (f" {int(r.environments_with_flagged_maps)}: {r.verdict_with_flagged_maps} |"
+                    if r.verdict_with_flagged_maps else " - |")
+        lines.append(row)
     atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")
     if figures:
         claims_figure(claims, out / "generalisation")
@@ -196,6 +298,20 @@ def rederive_generalisation(run_dir: str | Path) -> list[Path]:
         tr = mine[(mine.protocol == "tracking") & mine.backend.str.startswith("ekf") & mine.ate_tr_mean.notna()]
         tps = tr[["frontend", "backend", "group", "sequence", "ate_tr_mean"]]
         win = pd.read_csv(out / "windows.csv.gz") if (out / "windows.csv.gz").exists() else None
-        write_generalisation(environment_claims(env_of, pc, tps, win), out, ds, figures=(out / "generalisation.png").exists())
-        written += [out / "generalisation.csv", out / "generalisation.md", out / "generalisation.png"]
-    return written
+        lines = write_generalisation(claims_with_maps(env_of, map_flags(out), pc, tps, win), out, ds,
+                                     figures=(out / "generalisation.png").exists())
+        written += [out / "generalisation.csv", out / "generalisation.md", out / "generalisation.png",
+                    out / "generalisation.svg"]
+        report = run_dir / "report.md"
+        if lines and report.exists():  # the report's section, as the report writes it
+            text = report.read_text()
+            head = f"### Generalisation across environments (the environment as the unit): [`md`]({ds}/generalisation.md)"
+            start = text.find(head)
+            if start >= 0:
+                body = text.index("\n\n", start) + 2
+                ends = [i for i in (text.find("\n### ", body), text.find("\n## ", body)) if i >= 0]
+                end = min(ends) if ends else len(text)
+                text = text[:body] + "\n".join(lines + [""]) + text[end:]
+                atomic_write_text(report, text)
+                written.append(report)
+    return [w for w in dict.fromkeys(written) if w.exists()]

@@ -693,11 +693,11 @@ def _generalisation_part(ds: Any, mine: list[SequenceRef], per_seq, trs: list[An
     env_of = {r.name: r.environment for r in mine}
     if len(set(env_of.values())) < 3:
         return []
-    from bench.generalisation import environment_claims, write_generalisation
+    from bench.generalisation import claims_with_maps, map_flags, write_generalisation
     from bench.table3 import per_sequence
 
     tps = per_sequence([r for r in trs if r.localizer and "/" not in r.backend]) if trs else None
-    gl = write_generalisation(environment_claims(env_of, per_seq, tps, win if not win.empty else None),
+    gl = write_generalisation(claims_with_maps(env_of, map_flags(out), per_seq, tps, win if not win.empty else None),
                               out, ds.name, ctx.cfg.figures)
     if not gl:
         return []

@@ -248,3 +248,34 @@ def test_the_committed_generalisation_claims_follow_from_the_committed_tables(tm
     rederive_generalisation(run)
     for f in ("generalisation.csv", "generalisation.md"):
         assert (run / "generalisation" / f).read_bytes() == (src / "generalisation" / f).read_bytes(), f
+
+
+def test_a_flagged_reference_map_is_left_out_of_the_localization_verdicts():
+    """Eight environments: RaGNNarok tracks better in the six with good maps, and far worse in two
+    whose maps are flagged (a mapping trial that missed the aisles sinks every front end there).
+    The tracking verdict uses the six (and says it cannot be significant: 6 of 6 is p = 0.031, so
+    it needs all six), the same claim with the flagged maps is given beside it, and Table II, which
+    does not use the map, keeps all eight."""
+    from bench.generalisation import claims_table, claims_with_maps, needed_for_significance
+
+    env_of, traj, pc = {}, [], []
+    for e in range(8):
+        seq = f"plan_{e:03d}_t00"
+        env_of[seq] = f"plan_{e:03d}"
+        rag, naive = (0.9, 0.3) if e >= 6 else (0.2, 0.3)
+        traj += [{"frontend": "ragnnarok", "backend": "ekf[p2p]", "group": "unseen", "sequence": seq, "ate_tr_mean": rag},
+                 {"frontend": "naive", "backend": "ekf[p2p]", "group": "unseen", "sequence": seq, "ate_tr_mean": naive}]
+        pc += [{"frontend": "ragnnarok", "group": "unseen", "sequence": seq, "chamfer_mean": 0.1},
+               {"frontend": "naive", "group": "unseen", "sequence": seq, "chamfer_mean": 0.3}]
+    maps = pd.DataFrame({"environment": [f"plan_{e:03d}" for e in range(8)],
+                         "mapping_ate_m": [0.03] * 6 + [0.28, 0.25],
+                         "flag": ["ok"] * 6 + ["occupancy F1 against the true-pose map 0.27 < 0.7"] * 2})
+    adj = claims_with_maps(env_of, maps, pd.DataFrame(pc), pd.DataFrame(traj), None)
+    assert set(adj.flagged) == {"plan_006", "plan_007"}
+    t = claims_table(adj.claims, adj).set_index("metric")
+    assert t.loc["ate_tr_mean", "environments"] == 6 and t.loc["ate_tr_mean", "verdict"] == "holds"
+    assert t.loc["ate_tr_mean", "environments_with_flagged_maps"] == 8
+    assert t.loc["ate_tr_mean", "verdict_with_flagged_maps"] == "points the paper's way, not significantly"
+    assert t.loc["ate_tr_mean", "needed_for_p05"] == 6 == needed_for_significance(6)
+    assert t.loc["chamfer_mean", "environments"] == 8
+    assert needed_for_significance(5) is None and needed_for_significance(32) == 23
