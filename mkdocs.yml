@@ -10,6 +10,8 @@ theme:
     - content.code.copy
 hooks:
   - docs/hooks.py
+exclude_docs: |
+  hooks.py
 plugins:
   - search
   - mkdocstrings:
