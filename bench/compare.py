@@ -132,15 +132,27 @@ def compare_runs(run_dir: str | Path, reference_dir: str | Path, rtol: float = 0
                       sorted(set(sa.index) - set(sb.index)), sorted(set(sb.index) - set(sa.index)), edited)
 
 
+#: The committed references an installed package carries (``bench/reference/<run>/``: the
+#: tables a two-level comparison reads, from ``results/<run>/`` when the wheel is built).
+PACKAGED_REFERENCES = ("quick",)
+
+
 def committed_reference(run_dir: str | Path) -> Path | None:
-    """The committed reference of a run (``results/<run name>/`` of a checkout), where it exists and
-    is not the run itself."""
+    """The committed reference of a run: ``results/<run name>/`` of a checkout, or, for an installed
+    package, the copy the wheel carries (``bench/reference/<run name>/``: its ``report.md``,
+    ``metrics.csv`` and ``cells.csv``); None where there is none or it is the run itself."""
+    from importlib import resources
+
     from bench.config import reference_dir
 
     root = reference_dir()
-    if root is None:
+    name = Path(run_dir).name
+    if root is not None:
+        ref = root / "results" / name
+    elif name in PACKAGED_REFERENCES:
+        ref = Path(str(resources.files("bench") / "reference" / name))
+    else:
         return None
-    ref = root / "results" / Path(run_dir).name
     if not (ref / "metrics.csv").exists() or ref.resolve() == Path(run_dir).resolve():
         return None
     return ref

@@ -115,5 +115,16 @@ def test_the_installed_wheel_runs_from_an_empty_folder_and_writes_nothing_into_s
                        timeout=600)
     assert p.returncode == 0, p.stderr
     assert (work / "results" / "tiny" / "report.md").exists() and (work / "data" / "plans").is_dir()
+    # the wheel carries the committed quick reference: a run of another machine (named quick) is
+    # compared at both levels from the installed package, with no checkout and no --reference
+    import shutil
+
+    other = ROOT.parent / "shared" / "reference_runs" / "quick_avx512"
+    if other.exists():
+        shutil.copytree(other, work / "elsewhere" / "quick")
+        p = subprocess.run(cli + ["compare", str(work / "elsewhere" / "quick"), "--across-machines"], cwd=work,
+                           env=env, capture_output=True, text=True, timeout=600)
+        assert p.returncode == 0 and "identical; numbers: all" in p.stdout and "(reproduced)" in p.stdout, p.stdout + p.stderr
+        assert "bench/reference/quick" in p.stdout
     after = sorted(p.relative_to(sp) for p in Path(sp).rglob("*") if "__pycache__" not in p.parts)
     assert after == before, "the run wrote into site-packages"
