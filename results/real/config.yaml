@@ -1128,6 +1128,8 @@ backends:
     pattern: '{sequence}.tum'
     format: tum
     name: kiss_slam
+    association: interpolate
+    max_diff_s: 0.05
   sweep: {}
   kind: external
   label: null
@@ -1140,6 +1142,8 @@ backends:
     pattern: '{dataset}.tum'
     format: tum
     name: kiss_slam_odom
+    association: interpolate
+    max_diff_s: 0.05
   sweep: {}
   kind: external
   label: null
@@ -1529,7 +1533,7 @@ expanded:
         - 0.01
         - 0.01
         - 0.003
-        bias: true
+        bias: false
         bias_prior_sigma:
         - 0.05
         - 0.05
@@ -1666,8 +1670,11 @@ expanded:
       pattern: '{sequence}.tum'
       format: tum
       name: kiss_slam
-      time_tolerance_s: 0.05
+      association: interpolate
+      max_diff_s: 0.05
       align: start
+      plane: 3d
+      allow_outside: false
   - label: external[kiss_slam_odom]
     kind: external
     sequences: null
@@ -1678,5 +1685,8 @@ expanded:
       pattern: '{dataset}.tum'
       format: tum
       name: kiss_slam_odom
-      time_tolerance_s: 0.05
+      association: interpolate
+      max_diff_s: 0.05
       align: start
+      plane: 3d
+      allow_outside: false
