@@ -35,7 +35,18 @@ def read_non_timing(run_dir: str | Path) -> pd.Series:
     p = Path(run_dir) / "metrics.csv"
     if not p.exists():
         raise FileNotFoundError(f"{run_dir}: not a run folder (no metrics.csv)")
-    return non_timing(pd.read_csv(p))
+    try:
+        m = pd.read_csv(p)
+    except (pd.errors.ParserError, UnicodeDecodeError, pd.errors.EmptyDataError) as e:
+        raise ValueError(f"{p}: not a readable metrics table ({type(e).__name__})") from None
+    missing = {"cell_id", "metric", "value"} - set(m.columns)
+    if missing:
+        raise ValueError(f"{p}: no column(s) {sorted(missing)}")
+    dup = m.duplicated(["cell_id", "metric"])
+    if dup.any():
+        r = m[dup].iloc[0]
+        raise ValueError(f"{p}: {int(dup.sum())} repeated row(s), first {r.cell_id} {r.metric} (line {int(dup.idxmax()) + 2})")
+    return non_timing(m)
 
 
 @dataclasses.dataclass

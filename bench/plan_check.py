@@ -24,6 +24,8 @@ class PlanCheck:
     missing: list[str] = field(default_factory=list)
     maps: dict[str, str] = field(default_factory=dict)  # environment -> 'current', 'to build', 'found'
     poor_maps: list[str] = field(default_factory=list)  # maps below the stated quality, with why
+    unreachable: list[str] = field(default_factory=list)  # plan regions the robot cannot reach (warnings)
+    plans_checked: set[str] = field(default_factory=set)
 
     @property
     def ok(self) -> bool:
@@ -124,6 +126,8 @@ def check_matrix(cfg: MatrixConfig) -> PlanCheck:
             continue
         if envs is None:
             continue
+        if ds.kind == DatasetKind.SIMULATE:
+            _check_reachability(out, {f for _, f in envs.values() if f})
         names = list(envs)
         if ds.sequences is not None:
             import fnmatch
@@ -138,6 +142,16 @@ def check_matrix(cfg: MatrixConfig) -> PlanCheck:
             if ds.map == "reference" and any(b.spec.needs_map for b in mine_be):
                 _check_map(cfg, out, ds.name, name, *envs[name])
     return out
+
+
+def _check_reachability(out: PlanCheck, plan_files: set[str]) -> None:
+    """Warn, per plan file, of every region the robot fits in but cannot reach (each plan once)."""
+    from ragnnarok.sim.builtin import load_environment
+    from ragnnarok.sim.reachability import reachability_warnings
+
+    for f in sorted(plan_files - out.plans_checked):
+        out.unreachable += reachability_warnings(load_environment(f), f)
+    out.plans_checked |= plan_files
 
 
 def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, env_file: str | None) -> None:
@@ -183,6 +197,7 @@ def check_plan(cfg: MatrixConfig, show_config: bool = False) -> str:
     if c.maps:
         lines.append("reference maps: " + ", ".join(f"{e} ({st})" for e, st in sorted(c.maps.items())))
     lines += [f"reference map below quality: {m}" for m in c.poor_maps]
+    lines += [f"warning: {u}" for u in c.unreachable]
     lines += [f"skipped: {s}" for s in c.skipped]
     lines += [f"missing (the run would fail): {m}" for m in c.missing]
     if show_config:

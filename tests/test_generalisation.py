@@ -279,3 +279,44 @@ def test_a_flagged_reference_map_is_left_out_of_the_localization_verdicts():
     assert t.loc["ate_tr_mean", "needed_for_p05"] == 6 == needed_for_significance(6)
     assert t.loc["chamfer_mean", "environments"] == 8
     assert needed_for_significance(5) is None and needed_for_significance(32) == 23
+
+
+def test_check_and_simulate_warn_of_a_room_the_robot_cannot_reach(tmp_path):
+    """A hand-written plan with a room whose doorway (0.5 m) is narrower than the robot: `bench
+    --check` and `simulate --env` name the region (centre and size); with a 1.2 m doorway nothing is
+    said; a plan the robot fits nowhere is said to be so."""
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+
+    def plan(door_m: float) -> Path:
+        top = 4.0 + door_m / 2
+        doc = {"name": f"two_rooms_{int(door_m * 10)}",
+               "walls": [{"points": [[0, 0], [12, 0], [12, 8], [0, 8]], "closed": True},
+                         {"points": [[6, 0], [6, 4.0 - door_m / 2]]}, {"points": [[6, top], [6, 8]]}]}
+        f = tmp_path / f"{doc['name']}.yaml"
+        f.write_text(yaml.safe_dump(doc))
+        return f
+
+    narrow, wide = plan(0.5), plan(1.2)
+    for f, warned in ((narrow, True), (wide, False)):
+        m = tmp_path / f"m_{f.stem}.yaml"
+        m.write_text(yaml.safe_dump({"name": "m", "datasets": [{"name": "d", "kind": "simulate", "environments": [str(f)],
+                                                                 "frames": 40}],
+                                     "frontends": [{"name": "naive"}], "cache_dir": str(tmp_path / "c"),
+                                     "results_dir": str(tmp_path / "r"), "data_root": str(tmp_path / "d")}))
+        res = CliRunner().invoke(app, ["bench", str(m), "--check"])
+        assert res.exit_code == 0, res.output
+        lines = [ln for ln in res.output.splitlines() if ln.startswith("warning:")]
+        assert bool(lines) == warned, res.output
+        if warned:
+            assert str(f) in lines[0] and "region around (" in lines[0] and "not reachable by the robot" in lines[0]
+    res = CliRunner().invoke(app, ["simulate", "--env", str(narrow), "--frames", "40", "--out", str(tmp_path / "sim")])
+    assert "not reachable by the robot" in res.output
+    from ragnnarok.sim.environment import Environment
+    from ragnnarok.sim.reachability import reachability_warnings
+
+    tiny = Environment.from_dict({"name": "closet", "walls": [{"points": [[0, 0], [0.5, 0], [0.5, 0.5], [0, 0.5]],
+                                                               "closed": True}]})
+    assert reachability_warnings(tiny, "closet.yaml") == ["closet.yaml: no free space 0.64 m wide anywhere: the robot "
+                                                          "cannot be placed"]

@@ -128,3 +128,59 @@ def test_the_installed_wheel_runs_from_an_empty_folder_and_writes_nothing_into_s
         assert "bench/reference/quick" in p.stdout
     after = sorted(p.relative_to(sp) for p in Path(sp).rglob("*") if "__pycache__" not in p.parts)
     assert after == before, "the run wrote into site-packages"
+
+
+def _installed(tmp_path: Path) -> tuple[Path, Path]:
+    """The wheel of this checkout installed into a fresh virtualenv (its dependencies from this
+    environment): ``(venv, its site-packages)``."""
+    import site
+    import subprocess
+    import sys
+
+    wheels = tmp_path / "wheels"
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", str(ROOT),
+                    "-w", str(wheels)], check=True, capture_output=True)
+    [whl] = wheels.glob("ragnnarok_bench-*.whl")
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    sp = Path(subprocess.run([str(venv / "bin" / "python"), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                             capture_output=True, text=True, check=True).stdout.strip())
+    (sp / "deps.pth").write_text(site.getsitepackages()[0] + "\n")
+    subprocess.run([str(venv / "bin" / "pip"), "install", "-q", "--no-deps", str(whl)], check=True, capture_output=True)
+    return venv, sp
+
+
+def _listing(folder: Path) -> list[str]:
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if "__pycache__" not in p.parts)
+
+
+def test_the_wheel_runs_bench_quick_in_an_empty_folder_and_writes_nowhere_else(tmp_path):
+    """Issue 42's acceptance case: from the wheel, in an empty folder, with a fresh $HOME and the
+    fixtures found by the documented lookup (the working folder's ``fixtures/``), ``ragnnarok bench
+    quick`` computes all 173 cells (the authors' checkpoints included) and writes nothing into $HOME or
+    site-packages: numba's and matplotlib's caches go under the working folder's ``cache/``."""
+    import os
+    import subprocess
+
+    fixtures = ROOT.parent / "shared" / "fixtures"
+    if not (fixtures / "authors_checkpoints").exists():
+        import pytest
+
+        pytest.skip("the real fixtures are not beside the checkout")
+    venv, sp = _installed(tmp_path)
+    home, work = tmp_path / "home", tmp_path / "empty"
+    home.mkdir()
+    work.mkdir()
+    (work / "fixtures").symlink_to(fixtures)  # the lookup's third place for an installed package
+    env = {k: v for k, v in os.environ.items() if k not in ("RAGNNAROK_HOME", "RAGNNAROK_FIXTURES", "NUMBA_CACHE_DIR",
+                                                            "MPLCONFIGDIR", "XDG_CACHE_HOME")}
+    env["HOME"] = str(home)
+    before_sp, before_home = _listing(sp), _listing(home)
+    p = subprocess.run([str(venv / "bin" / "ragnnarok"), "bench", "quick", "--workers", "2"], cwd=work, env=env,
+                       capture_output=True, text=True, timeout=3000)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert "173 cells: 173 computed, 0 cached, 0 failed" in p.stdout, p.stdout
+    assert "skipped" not in p.stderr, p.stderr[-2000:]
+    assert _listing(home) == before_home, "the run wrote into $HOME"
+    assert _listing(sp) == before_sp, "the run wrote into site-packages"
+    assert any((work / "cache" / "numba").iterdir())

@@ -858,3 +858,81 @@ def test_compare_and_rederive_find_an_edit_to_any_table_of_a_run(clean, tiny_dat
         assert "changed after their run" in c.line()
         res = CliRunner().invoke(app, ["rederive", str(run)])
         assert res.exit_code == 1 and f"{name}: edited after the run" in res.output, res.output
+
+
+def test_fuzz_damage_concurrent_gc_and_a_file_rewritten_mid_run(tiny_dataset, tmp_path):
+    """The fuzz test's three rounds, each with everything at once: a third of the cache damaged at
+    random, a real ``cache-gc`` process (no finished run protecting anything) and an ``external``
+    trajectory rewritten by another process between planning and the first task. In each round the
+    external cell either fails naming the change (where it had to be computed) or comes from the
+    cache with the planned file's values, and every other value equals the clean run's; once the
+    file is restored, a rerun equals the clean run exactly."""
+    from localizers.backends.dead_reckoning import dead_reckoning
+    from ragnnarok.data import store
+
+    seq = store.load(sorted(Path(tiny_dataset).glob("*_t00*"))[0])
+    p = dead_reckoning(seq)
+    h = 0.5 * p[:, 2]
+    files = tmp_path / "theirs"
+    files.mkdir()
+    est = files / f"{seq.meta.name}.txt"
+
+    def rows(dx: float) -> str:
+        a = np.column_stack([seq.t, p[:, 0] + dx, p[:, 1], np.zeros(len(h)), np.zeros(len(h)), np.zeros(len(h)),
+                             np.sin(h), np.cos(h)])
+        return "\n".join(" ".join(f"{x:.9f}" for x in r) for r in a) + "\n"
+
+    A = rows(0.0)
+    est.write_text(A)
+    doc = small(tiny_dataset, tmp_path, backends=[{"kind": "ekf"}, {"kind": "dead_reckoning"},
+                                                  {"kind": "external", "params": {"folder": str(files), "name": "x"}}])
+    assert run(doc).failed == 0
+    want = non_timing(tmp_path / "results" / "t")
+    ext_cell = next(c for c in want.index.get_level_values(0) if c.endswith("external[x]"))
+    cache, nobody = tmp_path / "cache", tmp_path / "nobody"
+    nobody.mkdir()
+
+    class Everything(LocalExecutor):
+        def map_unordered(self, fn, tasks):
+            subprocess.run([sys.executable, "-m", "bench.cli", "cache-gc", "--cache-dir", str(cache),
+                            "--results-dir", str(nobody)], cwd=ROOT, check=True, capture_output=True)
+            subprocess.run([sys.executable, "-c", f"open({str(est)!r}, 'w').write({rows(2.0)!r})"], check=True)
+            return super().map_unordered(fn, tasks)
+
+    rng = random.Random(11)
+    computed_rounds = 0
+    for _ in range(3):
+        pool = [q for st in ("cells", "frontend") for ext in ("json", "npz") for q in _entries(cache, st, ext)]
+        for q in rng.sample(pool, max(1, len(pool) // 3)):
+            rng.choice([_truncate, _garble, lambda x: x.unlink()])(q)
+        s = Runner(parse_matrix(doc), Everything(1), progress=False).run()
+        cells = pd.read_csv(tmp_path / "results" / "t" / "cells.csv")
+        mine = cells[(cells.backend == "external[x]") & (cells.sequence == seq.meta.name)].iloc[0]
+        got = non_timing(tmp_path / "results" / "t")
+        if mine.status == "failed":  # computed this round: the rewrite is caught, nothing stored
+            assert s.failed == 1 and "changed between planning and reading" in mine.error
+            pd.testing.assert_series_equal(got.loc[want.drop(ext_cell, level=0).index], want.drop(ext_cell, level=0))
+            computed_rounds += 1
+        else:  # its entry survived the damage: served under A's key, A's values
+            assert s.failed == 0 and bool(mine.cached)
+            pd.testing.assert_series_equal(got, want)
+        est.write_text(A)
+    assert computed_rounds >= 1  # the rewrite was met at least once (seeded)
+    assert run(doc).failed == 0
+    pd.testing.assert_series_equal(non_timing(tmp_path / "results" / "t"), want)
+
+
+def test_compare_names_a_repeated_row_of_a_metrics_table(clean, tmp_path):
+    """A duplicated row in metrics.csv gave a raw pandas message; it is one line with the file, the
+    cell, the metric and the line."""
+    import shutil
+
+    from bench.compare import compare_runs
+
+    run_dir = tmp_path / "t"
+    shutil.copytree(clean[1] / "results" / "t", run_dir)
+    f = run_dir / "metrics.csv"
+    lines = f.read_text().splitlines()
+    f.write_text("\n".join(lines + [lines[1]]) + "\n")
+    with pytest.raises(ValueError, match=r"metrics.csv: 1 repeated row\(s\), first .* \(line \d+\)"):
+        compare_runs(run_dir, clean[1] / "results" / "t")

@@ -90,10 +90,11 @@ def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at IN
         os.environ["RAGNNAROK_HOME"] = str(workdir.resolve())
     if fixtures is not None:
         os.environ["RAGNNAROK_FIXTURES"] = str(fixtures.resolve())
-    if not os.environ.get("NUMBA_CACHE_DIR"):  # numba's compiled kernels stay in the working folder
-        from bench.config import workdir as _workdir
+    from bench.config import workdir as _workdir
 
-        os.environ["NUMBA_CACHE_DIR"] = str(_workdir() / "cache" / "numba")
+    for var, sub in (("NUMBA_CACHE_DIR", "numba"), ("MPLCONFIGDIR", "matplotlib")):  # caches stay in the working folder
+        if not os.environ.get(var):
+            os.environ[var] = str(_workdir() / "cache" / sub)
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
 
 

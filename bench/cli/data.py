@@ -51,6 +51,12 @@ def simulate(
         from ragnnarok.config import check_name
 
         files = resolve_environments(list(env))
+        from ragnnarok.sim.builtin import load_environment
+        from ragnnarok.sim.reachability import reachability_warnings
+
+        for f in files.values():
+            for w in reachability_warnings(load_environment(f), str(f)):
+                typer.echo(f"warning: {w}", err=True)
         root = out / check_name(name, "--name")
         typer.echo(f"{name}: {len(files)} floor plans x {trials} trials x {frames} frames\n-> {root}")
         summary = simulate_environments(name, files, trials, frames, root, seed, workers=workers)
