@@ -320,3 +320,11 @@ def test_check_and_simulate_warn_of_a_room_the_robot_cannot_reach(tmp_path):
                                                                "closed": True}]})
     assert reachability_warnings(tiny, "closet.yaml") == ["closet.yaml: no free space 0.64 m wide anywhere: the robot "
                                                           "cannot be placed"]
+    # simulating it is that one line naming the plan, not numpy's "argmax of an empty sequence"
+    from ragnnarok.data.errors import DataError
+    from ragnnarok.sim.dataset import simulate_environments
+
+    closet = tmp_path / "closet.yaml"
+    closet.write_text(yaml.safe_dump(tiny.to_dict()))
+    with pytest.raises(DataError, match=r"closet.yaml: no free space 0.64 m wide anywhere"):
+        simulate_environments("c", {"closet": str(closet)}, 1, 40, tmp_path / "c", workers=1, progress=False)

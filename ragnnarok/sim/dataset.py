@@ -47,7 +47,16 @@ def _is_complete(path: Path, spec: TrialSpec) -> bool:
 def _run_one(spec: TrialSpec, out: str, env_file: str | None = None) -> tuple[str, dict[str, float], float]:
     timing: dict[str, float] = {}
     t0 = time.perf_counter()
-    seq = simulate_trial(load_environment(env_file or spec.environment), spec, SimConfig(), timing)
+    env = load_environment(env_file or spec.environment)
+    try:
+        seq = simulate_trial(env, spec, SimConfig(), timing)
+    except ValueError as exc:  # numpy's message for a plan with no room for the robot ("argmax of an empty sequence")
+        from ragnnarok.sim.reachability import reachability_warnings
+
+        why = reachability_warnings(env, str(env_file or spec.environment))
+        if why and "cannot be placed" in why[0]:
+            raise DataError(why[0].split(": ", 1)[1], source=env_file or spec.environment) from exc
+        raise
     store.save(seq, Path(out) / trial_name(spec))
     return trial_name(spec), timing, time.perf_counter() - t0
 
