@@ -48,3 +48,15 @@ def test_the_build_hook_is_not_published_and_the_decisions_have_one_entry(site):
     nav = (site / "index.html").read_text()
     assert nav.count("decisions/00") == 0  # the records are reached through their index page
     assert (site / "decisions" / "index.html").exists()
+
+
+def test_every_script_is_cited_by_the_docs():
+    """scripts/ holds the benchmarks people run and the commands that reproduce a documented
+    finding: each is named by a docs page (or the README), so none is a leftover of a finished
+    investigation. Helpers of the folder (imported by the scripts) and the setup/lock scripts are
+    named by the pages about them too."""
+    docs = "\\n".join(p.read_text() for p in [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))])
+    helpers = {"settings.py", "worktree.py"}  # imported by other scripts, documented in their docstrings
+    uncited = [p.name for p in sorted((ROOT / "scripts").iterdir())
+               if p.is_file() and p.name not in helpers and p.name not in docs]
+    assert not uncited, uncited

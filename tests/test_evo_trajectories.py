@@ -71,7 +71,7 @@ def test_the_external_back_end_scores_evos_test_data_as_evo_does(case):
 def test_a_three_line_matrix_scores_fr2_desks_orb_estimate_as_evo_ape_align(tmp_path):
     """The issue's acceptance case: a ground-truth dataset, an external estimate, ``align: se3``; no
     plugin, no front end, no map. fr2_desk's ground truth repeats one stamp: evo keeps both rows
-    (the 3D score uses every row), the sequence's frames keep the first. The report's evo table
+    (the 3D score uses every row), the sequence's frames keep the last. The report's evo table
     and the row label name the estimate; the cell record names its file."""
     from bench.config import parse_matrix
     from bench.executors import LocalExecutor
@@ -129,9 +129,9 @@ def test_trajectory_files_refuse_bad_rows_naming_file_and_row(tmp_path):
     f.write_text(good + "2.5 3 0 0 0 0 0 1\n")
     with pytest.raises(DataError, match="stamps go back at row 4"):
         tf.frames(tf.read(f, "tum"), f)
-    f.write_text(good + "3.0 9 0 0 0 0 0 1\n")  # a repeated stamp: the frames keep the first row
+    f.write_text(good + "3.0 9 0 0 0 0 0 1\n")  # a repeated stamp: the frames keep the last row, as evo matches it
     fr, dropped = tf.frames(tf.read(f, "tum"), f)
-    assert dropped == 1 and len(fr) == 3 and fr.xyz[-1, 0] == 2.0
+    assert dropped == 1 and len(fr) == 3 and fr.xyz[-1, 0] == 9.0
     (tmp_path / "k.txt").write_text("1 0 0 0 0 1 0 0 0 0 1 0\n")
     with pytest.raises(DataError, match="times file"):
         tf.read(tmp_path / "k.txt", "kitti")
@@ -161,3 +161,22 @@ def test_kitti_ground_truth_keys_its_times_file(tmp_path):
     np.savetxt(tmp_path / "KITTI_00_gt_times.txt", times * 2)
     (b,) = prepare_dataset(cfg.datasets[0], cfg, cache, progress=False)
     assert a.digest != b.digest
+
+
+def test_a_repeated_stamp_in_an_estimate_is_counted_not_scored_silently(tmp_path):
+    """An estimate that repeats a stamp with a 5 m jump: evo keeps both rows and its nearest-stamp
+    association takes the later one (the 5 m error is scored); the suite does the same, at its
+    frames too, and reports the repeat."""
+    from localizers.backends.base import BackEndInputs
+    from localizers.backends.external import ExternalConfig, ExternalTrajectory
+    from ragnnarok.data.loaders import load_any
+
+    gt = tmp_path / "gt.txt"
+    rows = [f"{0.1 * i:.2f} {0.1 * i:.3f} 0 0 0 0 0 1" for i in range(50)]
+    gt.write_text("\n".join(rows) + "\n")
+    est = tmp_path / "est.txt"
+    est.write_text("\n".join(rows[:25] + [rows[24].replace(" 2.400 ", " 7.400 ")] + rows[25:]) + "\n")
+    seq = load_any(gt, kind="tum")
+    res = ExternalTrajectory(ExternalConfig(folder=str(tmp_path), pattern="est.txt", align="none")).run(BackEndInputs(seq))
+    assert res.metrics["duplicate_stamps"] == 1 and res.metrics["evo_ape_max_m"] == pytest.approx(5.0, abs=1e-9)
+    assert res.poses[24, 0] == pytest.approx(7.4) and res.poses[25, 0] == pytest.approx(2.5)

@@ -92,7 +92,8 @@ def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at IN
         os.environ["RAGNNAROK_FIXTURES"] = str(fixtures.resolve())
     from bench.config import workdir as _workdir
 
-    for var, sub in (("NUMBA_CACHE_DIR", "numba"), ("MPLCONFIGDIR", "matplotlib")):  # caches stay in the working folder
+    # the libraries' caches stay in the working folder (ONNX Runtime writes under XDG_CACHE_HOME, else ~/.cache)
+    for var, sub in (("NUMBA_CACHE_DIR", "numba"), ("MPLCONFIGDIR", "matplotlib"), ("XDG_CACHE_HOME", "xdg")):
         if not os.environ.get(var):
             os.environ[var] = str(_workdir() / "cache" / sub)
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")

@@ -110,12 +110,13 @@ def match_to_frames(t_est: NDArray[np.floating], est: NDArray[np.floating], t: N
                     tolerance_s: float, association: str = "interpolate"
                     ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Estimates at the frame times ``t`` (``t_est`` sorted): ``nearest``: the estimate of the
-    nearest stamp within ``tolerance_s`` (of two equally near, the earlier); ``interpolate``: x, y
+    nearest stamp within ``tolerance_s`` (evo's search: of equal stamps the last row, of two equally
+    near stamps the earlier); ``interpolate``: x, y
     linearly and yaw on the unwrapped angle, where the nearest estimate is within ``tolerance_s``.
     ``lost`` elsewhere (the last pose held, the first matched one before it)."""
     t_est, est, t = np.asarray(t_est, float), np.asarray(est, float), np.asarray(t, float)
     n = len(t_est)
-    j = np.searchsorted(t_est, t)
+    j = np.searchsorted(t_est, t, side="right")
     lo, hi = np.clip(j - 1, 0, n - 1), np.clip(j, 0, n - 1)
     d_lo, d_hi = np.abs(t - t_est[lo]), np.abs(t_est[hi] - t)
     pick = np.where(d_hi < d_lo, hi, lo)
@@ -208,6 +209,9 @@ class ExternalTrajectory:
             k = int(np.argmax(~lost))
             poses = _rebase(poses, poses[k], inputs.start_pose() if k == 0 else _start_at(inputs, k))
         metrics["matched_share"] = float((~lost).mean())
+        # equal stamps in the estimate: kept, as evo keeps them (its nearest-stamp search takes the last
+        # of them); counted, so a jump hidden in a repeated stamp is named, not only scored
+        metrics["duplicate_stamps"] = float((np.diff(t_est) == 0).sum())
         return BackEndResult(f"external[{cfg.name}]", t, poses, lost, metrics=metrics,
                              diagnostics={"input_files": used, "file": str(p),
                                           "scored_as": f"evo: association nearest within {cfg.max_diff_s} s, "

@@ -15,8 +15,8 @@ The conventions are evo's defaults (``evo_ape`` / ``evo_rpe`` with ``--t_max_dif
 - **APE**: translation part (m): RMSE, mean, median, max; **RPE**: translation part between poses
   ``rpe_delta`` frames apart (evo_rpe's default: 1 frame), RMSE and mean.
 
-Duplicate stamps are kept as evo keeps them (its nearest-stamp search takes the earlier of two
-equal stamps).
+Duplicate stamps are kept as evo keeps them (its nearest-stamp search takes the last row of equal
+stamps).
 """
 
 from __future__ import annotations

@@ -125,7 +125,7 @@ def describe(path: str | Path, calibration: str | Path | None = None) -> dict:
 
 def _trajectory_sequence(path: Path, fmt: str) -> Sequence:
     """A ground-truth-only sequence from a trajectory file: the frames are the file's stamps (of
-    equal stamps the first row; the count dropped is in ``meta.extra``), ``pose_gt`` their planar
+    equal stamps the last row, as evo's association takes it; the count dropped is in ``meta.extra``), ``pose_gt`` their planar
     part, no sensors. Every row as read (evo's view, duplicates kept) is in
     ``meta.extra["trajectory_3d"]`` (:meth:`~ragnnarok.data.trajectory_files.Trajectory3D.rows`), so
     external estimates can be scored in 3D exactly as evo scores them."""

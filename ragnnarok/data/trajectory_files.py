@@ -160,14 +160,14 @@ def read(path: str | Path, fmt: str, times: str | Path | NDArray[np.floating] | 
 
 
 def frames(traj: Trajectory3D, source: str | Path) -> tuple[Trajectory3D, int]:
-    """The rows as frames of a sequence: sorted by stamp (stable), and of each run of equal stamps
-    the first row only (a sequence's frames have strictly increasing stamps). Returns the frames
+    """The rows as frames of a sequence: of each run of equal stamps the last row only, the row
+    evo's nearest-stamp search takes (a sequence's frames have strictly increasing stamps). Returns the frames
     and how many rows were dropped; rows out of order are a :class:`DataError` naming the row."""
     t = traj.t
     back = np.flatnonzero(np.diff(t) < 0)
     if len(back):
         i = int(back[0]) + 1
         raise DataError(f"stamps go back at row {i + 1} ({t[i - 1]:.6f} then {t[i]:.6f})", source=source)
-    keep = np.r_[True, np.diff(t) > 0]
+    keep = np.r_[np.diff(t) > 0, True]
     return (Trajectory3D(t[keep], traj.xyz[keep], traj.quat_wxyz[keep], None if traj.se3 is None else traj.se3[keep]),
             int((~keep).sum()))
