@@ -75,24 +75,10 @@ def test_the_installed_wheel_runs_from_an_empty_folder_and_writes_nothing_into_s
     fresh virtualenv, run from an empty folder: a shipped matrix plans to write under that folder and
     finds the fixtures where RAGNNAROK_FIXTURES says; a small matrix runs; site-packages is unchanged."""
     import os
-    import site
     import subprocess
-    import sys
 
-    wheels = tmp_path / "wheels"
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", str(ROOT),
-                    "-w", str(wheels)], check=True, capture_output=True)
-    [whl] = wheels.glob("ragnnarok_bench-*.whl")
-    venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    venv, sp = _installed(tmp_path)
     vpy = venv / "bin" / "python"
-    sp = subprocess.run([str(vpy), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                        capture_output=True, text=True, check=True).stdout.strip()
-    # this environment's packages, but not its editable checkout (a .pth path is no site dir: the
-    # editable finder's own .pth inside it is not read)
-    (Path(sp) / "deps.pth").write_text(site.getsitepackages()[0] + "\n")
-    subprocess.run([str(venv / "bin" / "pip"), "install", "-q", "--no-deps", str(whl)], check=True,
-                   capture_output=True)
     before = sorted(p.relative_to(sp) for p in Path(sp).rglob("*") if "__pycache__" not in p.parts)
     work = tmp_path / "empty"
     work.mkdir()
@@ -105,7 +91,7 @@ def test_the_installed_wheel_runs_from_an_empty_folder_and_writes_nothing_into_s
     assert f"results: {work}/results/generalisation_quick; cache: {work}/cache" in p.stdout
     where = subprocess.run([str(vpy), "-c", "import bench, sys; print(bench.__file__)"], cwd=work,
                            capture_output=True, text=True).stdout
-    assert where.startswith(sp), where  # the installed package, not the checkout
+    assert where.startswith(str(sp)), where  # the installed package, not the checkout
     m = work / "m.yaml"
     m.write_text(yaml_text := (
         "name: tiny\ndatasets:\n  - {name: plans, kind: simulate, environments: [env1_office], trials: 1, frames: 40}\n"

@@ -334,12 +334,17 @@ def test_the_cli_says_so_for_an_unreachable_ray_cluster(tiny_dataset, tmp_path):
 
 # ------------------------------------------------------------------------------------------ disk full
 
+def _mount_tmpfs(mnt: Path, size: str, what: str) -> None:
+    """A real tmpfs of ``size`` at ``mnt`` (the test skips where this process cannot mount one)."""
+    mnt.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(mnt)],
+                                           capture_output=True).returncode != 0:
+        pytest.skip(f"needs root and tmpfs to make {what} (CI runs as root)")
+
+
 def test_a_full_disk_names_the_folder_and_its_free_space_once(tiny_dataset, tmp_path):
     mnt = tmp_path / "small"
-    mnt.mkdir()
-    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(mnt)],
-                                           capture_output=True).returncode != 0:
-        pytest.skip("needs root and tmpfs to make a real full disk (CI runs as root)")
+    _mount_tmpfs(mnt, "2m", "a real full disk")
     try:
         (mnt / "filler").write_bytes(b"\0" * (2 * 1024 * 1024 - 64 * 1024))  # leave 64 kB
         doc = small(tiny_dataset, tmp_path, results_dir=str(mnt / "results"))
@@ -760,10 +765,7 @@ def test_a_read_only_cache_with_a_bad_entry_neither_stops_a_run_nor_cache_verify
     from bench.cli import app
 
     mnt = tmp_path / "ro"
-    mnt.mkdir()
-    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=200m", "tmpfs", str(mnt)],
-                                           capture_output=True).returncode != 0:
-        pytest.skip("needs root and tmpfs to make a real read-only mount (CI runs as root)")
+    _mount_tmpfs(mnt, "200m", "a real read-only mount")
     try:
         doc, src, want = clean
         shutil.copytree(src / "cache", mnt / "cache")
