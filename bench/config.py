@@ -256,6 +256,10 @@ class MatrixConfig(StrictConfig):
     latency: LatencyConfig = Field(default_factory=lambda: LatencyConfig(enabled=False))
     figures: bool = True
     map_tolerance_m: float = Field(0.2, gt=0, le=10.0)  # occupied cells within this distance count as matched
+    # how the reference maps of simulated environments are built from their mapping trial: lidar SLAM
+    # (``slam``, the paper's procedure) or the same scans at the true poses (``ground_truth``: a control
+    # that shows how much of a localization verdict is the map pipeline's)
+    map_source: Literal["slam", "ground_truth"] = "slam"
     # shipped components (their paths are in this repository or ../shared): a missing one is an
     # error unless the entry is optional; an optional one is skipped with a loud note
     base_dir: str | None = None

@@ -355,7 +355,8 @@ class Runner:
             env_files = {r.environment: r.environment_file for r in refs
                          if r.map_mode == "reference" and r.environment_file}
             build_reference_maps(cfg.maps_dir, cfg.seed, envs=tuple(sorted(env_files)), progress=bool(self.progress),
-                                 env_files=env_files, workers=getattr(self.executor, "workers", None))
+                                 env_files=env_files, workers=getattr(self.executor, "workers", None),
+                                 source=cfg.map_source)
             for env in ref_envs:
                 if (Path(cfg.maps_dir) / f"{env}.yaml").exists():
                     map_digest[env] = _map_digest(cfg.maps_dir, env)
