@@ -328,3 +328,24 @@ def test_check_and_simulate_warn_of_a_room_the_robot_cannot_reach(tmp_path):
     closet.write_text(yaml.safe_dump(tiny.to_dict()))
     with pytest.raises(DataError, match=r"closet.yaml: no free space 0.64 m wide anywhere"):
         simulate_environments("c", {"closet": str(closet)}, 1, 40, tmp_path / "c", workers=1, progress=False)
+
+
+def test_map_source_ground_truth_builds_true_pose_reference_maps(tmp_path):
+    """``map_source: ground_truth`` builds each simulated environment's reference map from its
+    mapping trial's scans at the true poses (its side file says so), keyed apart from the SLAM map, so
+    a true-pose control never reuses the committed SLAM map or the other way round."""
+    from bench.executors import LocalExecutor
+    from bench.runner import Runner
+
+    doc = {"name": "tm", "map_source": "ground_truth", "cache_dir": str(tmp_path / "c"),
+           "results_dir": str(tmp_path / "r"), "data_root": str(tmp_path / "d"), "maps_dir": str(tmp_path / "m"),
+           "datasets": [{"name": "d", "kind": "simulate", "environments": ["env3_hall"], "frames": 40}],
+           "frontends": [{"name": "naive"}], "backends": [{"kind": "ekf"}]}
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    assert s.failed == 0
+    info = json.loads((tmp_path / "m" / "env3_hall.json").read_text())
+    assert info["source"] == "ground_truth"
+    committed = json.loads((ROOT / "maps" / "env3_hall.json").read_text())
+    assert committed["source"] == "slam" and info["key"] != committed["key"]  # never the SLAM map, nor seeded from it
+    cells = pd.read_csv(tmp_path / "r" / "tm" / "cells.csv")
+    assert (cells.status == "ok").all()
