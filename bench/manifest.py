@@ -25,8 +25,18 @@ def _sha(p: Path) -> str:
     return h.hexdigest()
 
 
+#: Folders of a run that a committed copy does not carry (git-ignored: the per-cell records and the
+#: trajectory exports, rebuilt by every run): the manifest leaves them out.
+NOT_COMMITTED = ("cells", "trajectories")
+
+
+def _tracked(rel: str) -> bool:
+    parts = rel.split("/")
+    return parts[-1] != MANIFEST and not (parts[0] == "cells" or "trajectories" in parts[:-1])
+
+
 def _files(run_dir: Path) -> list[Path]:
-    return sorted(p for p in run_dir.rglob("*") if p.is_file() and p.name != MANIFEST)
+    return sorted(p for p in run_dir.rglob("*") if p.is_file() and _tracked(p.relative_to(run_dir).as_posix()))
 
 
 def write_manifest(run_dir: str | Path) -> Path:
@@ -48,8 +58,8 @@ def check_manifest(run_dir: str | Path) -> tuple[bool, list[str]]:
     if not p.exists():
         return False, []
     try:
-        want = json.loads(p.read_text())["files"]
-    except (ValueError, KeyError, TypeError):
+        want = {k: v for k, v in json.loads(p.read_text())["files"].items() if _tracked(k)}
+    except (ValueError, KeyError, TypeError, AttributeError):
         return True, [f"{MANIFEST}: damaged"]
     have = {q.relative_to(run_dir).as_posix(): q for q in _files(run_dir)}
     problems = [f"{name}: edited after the run" for name, digest in sorted(want.items())

@@ -938,3 +938,17 @@ def test_compare_names_a_repeated_row_of_a_metrics_table(clean, tmp_path):
     f.write_text("\n".join(lines + [lines[1]]) + "\n")
     with pytest.raises(ValueError, match=r"metrics.csv: 1 repeated row\(s\), first .* \(line \d+\)"):
         compare_runs(run_dir, clean[1] / "results" / "t")
+
+
+def test_a_committed_copy_of_a_run_without_its_ignored_folders_still_matches(clean, tmp_path):
+    """A clean clone holds a committed run without its git-ignored per-cell records (``cells/``) and
+    trajectory exports: the manifest leaves those out, so the copy still matches the run."""
+    import shutil
+
+    from bench.compare import compare_runs
+    from bench.manifest import check_manifest
+
+    ref = clean[1] / "results" / "t"
+    copy = tmp_path / "t"
+    shutil.copytree(ref, copy, ignore=shutil.ignore_patterns("cells", "trajectories"))
+    assert check_manifest(copy) == (True, []) and compare_runs(copy, ref).same
