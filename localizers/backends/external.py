@@ -88,17 +88,6 @@ def input_files(cfg: ExternalConfig, dataset: str, sequence: str) -> list[Path]:
     return [cfg.path_for(dataset, sequence)]
 
 
-def read_trajectory(path: str | Path, fmt: str, n_frames: int | None = None,
-                    t_frames: NDArray[np.floating] | None = None, data: bytes | None = None
-                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``(t, poses (N, 3))``: the planar part (x, y, yaw) of a trajectory file (or of its bytes
-    ``data``), sorted by stamp. KITTI without a times file: its rows are the frames in order
-    (``n_frames`` of them, timed by ``t_frames``)."""
-    traj = _read_3d(Path(path), fmt, t_frames, data)
-    order = np.argsort(traj.t, kind="stable")
-    return traj.t[order], traj.planar()[order]
-
-
 def _read_3d(path: Path, fmt: str, t_frames: NDArray[np.floating] | None, data: bytes | None) -> tf.Trajectory3D:
     times = tf.times_file_for(path) if fmt == "kitti" else None
     if fmt == "kitti" and times is None and t_frames is not None:  # no times file: one row per frame
@@ -145,28 +134,6 @@ def _reference_3d(seq) -> tf.Trajectory3D | None:
     return tf.Trajectory3D.from_planar(seq.t, seq.pose_gt)
 
 
-def _aligned(ref: tf.Trajectory3D, est: tf.Trajectory3D, align: str, max_diff_s: float) -> tf.Trajectory3D:
-    """``est`` moved by evo's Umeyama alignment (``se2``: of the xy projections) of its poses
-    associated with ``ref``'s."""
-    import copy
-
-    from evo.core import lie_algebra, sync
-    from evo.core.trajectory import Plane
-
-    from localizers.core.evo_scores import to_evo as evo
-
-    full = evo(est)
-    r, e = sync.associate_trajectories(evo(ref), copy.deepcopy(full), max_diff=max_diff_s)
-    if align == "se2":
-        for tr in (r, e, full):
-            tr.project(Plane.XY)
-    R, t, s = e.align(r, correct_scale=align == "sim3")
-    if align == "sim3":
-        full.scale(s)
-    full.transform(lie_algebra.se3(R, t))
-    return tf.Trajectory3D(full.timestamps, full.positions_xyz, full.orientations_quat_wxyz)
-
-
 class ExternalTrajectory:
     """Another system's trajectory from a file, scored like a built-in back end's and as evo scores it."""
 
@@ -176,7 +143,7 @@ class ExternalTrajectory:
         self.cfg = cfg
 
     def run(self, inputs: BackEndInputs) -> BackEndResult:
-        from localizers.core.evo_scores import evo_scores
+        from localizers.core.evo_scores import apply_alignment, evo_scores
 
         seq, cfg = inputs.seq, self.cfg
         p = cfg.path_for(inputs.dataset, seq.meta.name)
@@ -189,16 +156,18 @@ class ExternalTrajectory:
         used = [f"{p.name}:{hashlib.sha256(data).hexdigest()}"]
         est3 = _read_3d(p, cfg.format, t, data)
         ref3 = _reference_3d(seq)
+        umeyama = cfg.align in ("se2", "se3", "sim3")
         metrics: dict[str, float] = {}
+        if ref3 is None and umeyama:
+            raise MissingInput(f"align: {cfg.align} needs ground truth, and {seq.meta.name} has none")
         if ref3 is not None:
-            metrics.update(evo_scores(ref3, est3, cfg.align, cfg.plane, cfg.max_diff_s))
-            if metrics["evo_pairs"] < 3 and cfg.align in ("se2", "se3", "sim3"):
+            scores, fit = evo_scores(ref3, est3, cfg.align, cfg.plane, cfg.max_diff_s)
+            metrics.update(scores)
+            if umeyama and metrics["evo_pairs"] < 3:
                 raise DataError(f"only {int(metrics['evo_pairs'])} estimate stamps within {cfg.max_diff_s} s of the "
                                 "ground truth's: too few to align", source=p)
-        elif cfg.align in ("se2", "se3", "sim3"):
-            raise MissingInput(f"align: {cfg.align} needs ground truth, and {seq.meta.name} has none")
-        if cfg.align in ("se2", "se3", "sim3"):
-            est3 = _aligned(ref3, est3, cfg.align, cfg.max_diff_s)
+            if umeyama:
+                est3 = apply_alignment(est3, cfg.align, fit)
         order = np.argsort(est3.t, kind="stable")
         t_est, est = est3.t[order], est3.planar()[order]
         poses, lost = match_to_frames(t_est, est, t, cfg.max_diff_s, cfg.association)

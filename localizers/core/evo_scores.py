@@ -49,9 +49,12 @@ def to_evo(traj: Trajectory3D, name: str = ""):
 
 
 def evo_scores(ref: Trajectory3D, est: Trajectory3D, align: Alignment | str = Alignment.SE3,
-               plane: str = "3d", max_diff_s: float = 0.01, rpe_delta: int = 1) -> dict[str, float]:
+               plane: str = "3d", max_diff_s: float = 0.01, rpe_delta: int = 1
+               ) -> tuple[dict[str, float], tuple | None]:
     """``evo_ape_{rmse,mean,median,max}_m``, ``evo_rpe_{rmse,mean}_m``, the matched pairs and the
-    Sim(3) scale (1 unless ``sim3``) of ``est`` against ``ref`` (see the module docstring)."""
+    Sim(3) scale (1 unless ``sim3``) of ``est`` against ``ref`` (see the module docstring), and for
+    ``se2``/``se3``/``sim3`` the Umeyama fit ``(R, t, s)`` of the associated poses (None otherwise),
+    for :func:`apply_alignment`."""
     from evo.core import metrics, sync
     from evo.core.trajectory import Plane
     from evo.main_ape import ape
@@ -74,8 +77,23 @@ def evo_scores(ref: Trajectory3D, est: Trajectory3D, align: Alignment | str = Al
                 delta_unit=metrics.Unit.frames, **flags)
         out.update({f"evo_rpe_{k}_m": float(p.stats[k]) for k in ("rmse", "mean")})
     out["evo_pairs"] = float(r.num_poses)
-    scale = 1.0
+    fit = tuple(copy.deepcopy(e).align(r, correct_scale=align == Alignment.SIM3)) if flags["align"] else None
+    out["evo_scale"] = float(fit[2]) if align == Alignment.SIM3 else 1.0
+    return out, fit
+
+
+def apply_alignment(est: Trajectory3D, align: Alignment | str, fit: tuple) -> Trajectory3D:
+    """``est`` moved by the Umeyama ``fit`` of :func:`evo_scores` as evo moves a trajectory it
+    aligns (``se2``: projected to the xy plane first, as the fit was made; ``sim3``: scaled first)."""
+    from evo.core import lie_algebra
+    from evo.core.trajectory import Plane
+
+    align = Alignment(align)
+    R, t, s = fit
+    full = to_evo(est)
+    if align == Alignment.SE2:
+        full.project(Plane.XY)
     if align == Alignment.SIM3:
-        scale = float(copy.deepcopy(e).align(r, correct_scale=True)[2])
-    out["evo_scale"] = scale
-    return out
+        full.scale(s)
+    full.transform(lie_algebra.se3(R, t))
+    return Trajectory3D(full.timestamps, full.positions_xyz, full.orientations_quat_wxyz)

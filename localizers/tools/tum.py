@@ -8,8 +8,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.data.errors import DataError
-from ragnnarok.geometry import quaternion_to_yaw
 
 
 def write_tum(path: str | Path, t: NDArray[np.floating], poses: NDArray[np.floating]) -> Path:
@@ -24,11 +22,9 @@ def write_tum(path: str | Path, t: NDArray[np.floating], poses: NDArray[np.float
 
 
 def read_tum(path: str | Path) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``(t, poses (N, 3))`` from a TUM file (planar part; yaw from the quaternion)."""
-    try:
-        a = np.loadtxt(path, comments="#", ndmin=2)
-    except (OSError, ValueError) as exc:
-        raise DataError(f"unreadable TUM file ({exc})", source=path) from exc
-    if a.shape[1] != 8:
-        raise DataError(f"TUM rows need 8 columns, found {a.shape[1]}", source=path)
-    return a[:, 0], np.column_stack([a[:, 1], a[:, 2], quaternion_to_yaw(a[:, 7], a[:, 4], a[:, 5], a[:, 6])])
+    """``(t, poses (N, 3))`` from a TUM file (planar part; yaw from the quaternion), read by
+    :func:`ragnnarok.data.trajectory_files.read`."""
+    from ragnnarok.data.trajectory_files import read
+
+    traj = read(path, "tum")
+    return traj.t, traj.planar()

@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ragnnarok.data.errors import DataError
+from ragnnarok.geometry import quaternion_to_yaw
 
 FORMATS = ("tum", "euroc", "kitti")
 
@@ -63,8 +64,7 @@ class Trajectory3D:
 
     def yaw(self) -> NDArray[np.float64]:
         """Heading about the world z axis (rad) of each row."""
-        w, x, y, z = self.quat_wxyz.T
-        return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        return quaternion_to_yaw(*self.quat_wxyz.T)
 
     def planar(self) -> NDArray[np.float64]:
         """``(N, 3)`` x, y, yaw: the part a planar ``T_world_base`` keeps."""

@@ -35,7 +35,7 @@ class Region:
 def unreachable_regions(env, min_area_m2: float = 2.0) -> tuple[list[Region], int]:
     """The plan's free regions the robot fits in but its roadmap does not reach (largest first),
     and the roadmap's node count (0: no free space wide enough for the robot anywhere)."""
-    from ragnnarok.sim.motion import build_roadmap, clearance_map
+    from ragnnarok.sim.motion import build_roadmap, clearance_lookup, clearance_map
 
     layout = env.realise()
     res = 0.05
@@ -49,10 +49,7 @@ def unreachable_regions(env, min_area_m2: float = 2.0) -> tuple[list[Region], in
         nodes = rm.nodes
     except ValueError:  # no node at all: numpy's argmax of an empty count
         nodes = np.zeros((0, 2))
-    h, w = dist.shape
-    ix = np.clip(np.round((nodes[:, 0] - origin[0]) / res).astype(int), 0, w - 1)
-    iy = np.clip(np.round((nodes[:, 1] - origin[1]) / res).astype(int), 0, h - 1)
-    reached = set(np.unique(lab[iy, ix]).tolist()) - {0}
+    reached = set(np.unique(clearance_lookup(lab, origin, res, nodes)).tolist()) - {0}  # any raster
     out = []
     for k, sl in enumerate(ndimage.find_objects(lab), start=1):
         if k in reached or sl is None:
