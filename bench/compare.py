@@ -246,6 +246,11 @@ class Reproduction:
 
     verdicts: VerdictComparison
     numbers: Comparison
+    #: Metrics one run records for no cell at all (code of another version: a metric added or
+    #: removed), with their value counts; not compared, always reported. A metric both runs record
+    #: but one lacks for some cell still fails (a lost value).
+    metrics_only_run: dict[str, int] = dataclasses.field(default_factory=dict)
+    metrics_only_reference: dict[str, int] = dataclasses.field(default_factory=dict)
 
     @property
     def same(self) -> bool:
@@ -260,10 +265,15 @@ class Reproduction:
                + (f", {len(n.status)} cells' status differs" if not n.status.empty else "")
                + (f", {len(n.only_run) + len(n.only_reference):,} values in one run only"
                   if n.only_run or n.only_reference else ""))
-        return f"{n.run} against {n.reference}: {v}; {num} ({'reproduced' if self.same else 'NOT reproduced'})"
+        extra = "".join(f"; {len(d)} metric(s) only the {who} records, not compared ({', '.join(sorted(d))})"
+                        for who, d in (("run", self.metrics_only_run), ("reference", self.metrics_only_reference)) if d)
+        return (f"{n.run} against {n.reference}: {v}; {num}{extra} "
+                f"({'reproduced' if self.same else 'NOT reproduced'})")
 
     def lines(self, limit: int = 30) -> list[str]:
         out = [self.line()]
+        for who, d in (("run", self.metrics_only_run), ("reference", self.metrics_only_reference)):
+            out += [f"  metric only the {who} records: {k} ({n:,} values)" for k, n in sorted(d.items())]
         out += [f"  verdict only in the run: {x}" for x in self.verdicts.only_run[:limit]]
         out += [f"  verdict only in the reference: {x}" for x in self.verdicts.only_reference[:limit]]
         out += self.numbers.lines(limit)[1:]
@@ -284,5 +294,14 @@ def reproduce_across_machines(run_dir: str | Path, reference_dir: str | Path, sh
     bad = both[~equal]
     differ = pd.DataFrame({"cell_id": [i[0] for i in bad], "metric": [i[1] for i in bad],
                            "run": a.loc[bad].to_numpy(), "reference": b.loc[bad].to_numpy()})
-    numbers = dataclasses.replace(exact, differ=differ)
-    return Reproduction(compare_verdicts(run, ref), numbers)
+    # values of a metric the other run records nowhere: another code version's metric set, set apart
+    names_a, names_b = set(a.index.get_level_values(1)), set(b.index.get_level_values(1))
+    new_a = [k for k in exact.only_run if k[1] not in names_b]
+    new_b = [k for k in exact.only_reference if k[1] not in names_a]
+    numbers = dataclasses.replace(exact, differ=differ,
+                                  only_run=[k for k in exact.only_run if k[1] in names_b],
+                                  only_reference=[k for k in exact.only_reference if k[1] in names_a])
+    from collections import Counter
+
+    return Reproduction(compare_verdicts(run, ref), numbers, dict(Counter(m for _, m in new_a)),
+                        dict(Counter(m for _, m in new_b)))

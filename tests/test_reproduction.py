@@ -67,3 +67,19 @@ def test_verdict_lines_keep_direction_and_significance_and_drop_digits():
     c = a.replace("not significant", "significant")
     assert verdict_lines(a) == verdict_lines(b) != verdict_lines(c)
     assert verdict_lines("| table | row 0.5 |\nplain text significant") == []
+
+
+def test_a_metric_one_run_never_records_is_reported_apart_and_a_lost_value_fails(other, tmp_path):
+    run = _copy(other, tmp_path / "run")
+    m = pd.read_csv(run / "metrics.csv")
+    extra = m[m.metric == "ate_tr_mean"].assign(metric="a_metric_of_a_newer_version")
+    pd.concat([m, extra]).to_csv(run / "metrics.csv", index=False)
+    r = reproduce_across_machines(run, QUICK)
+    assert r.metrics_only_run == {"a_metric_of_a_newer_version": len(extra)}
+    assert "a_metric_of_a_newer_version" in r.line() and "not compared" in r.line()
+    assert r.same == reproduce_across_machines(other, QUICK).same
+    # one value of a metric both runs record, lost from one cell: a failure, not a version difference
+    m.drop(index=m.index[m.metric == "ate_tr_mean"][0]).to_csv(run / "metrics.csv", index=False)
+    lost = reproduce_across_machines(run, QUICK)
+    assert not lost.same and "ate_tr_mean" not in lost.metrics_only_reference
+    assert [k[1] for k in lost.numbers.only_reference] == ["ate_tr_mean"]
