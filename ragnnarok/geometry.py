@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ragnnarok import stable_math as sm
+
 FloatArray = NDArray[np.float64]
 
 
@@ -27,7 +29,7 @@ def transform_points(T_a_b: ArrayLike, points_b: ArrayLike) -> FloatArray:
     out = pts.copy()
     if pts.size == 0:
         return out.reshape(pts.shape)
-    c, s = np.cos(T[2]), np.sin(T[2])
+    c, s = sm.cos(T[2]), sm.sin(T[2])
     out[:, 0] = c * pts[:, 0] - s * pts[:, 1] + T[0]
     out[:, 1] = s * pts[:, 0] + c * pts[:, 1] + T[1]
     return out
@@ -37,7 +39,7 @@ def compose(T_a_b: ArrayLike, T_b_c: ArrayLike) -> FloatArray:
     """``T_a_c = T_a_b * T_b_c``; broadcasts over leading dimensions."""
     A = np.asarray(T_a_b, dtype=float)
     B = np.asarray(T_b_c, dtype=float)
-    c, s = np.cos(A[..., 2]), np.sin(A[..., 2])
+    c, s = sm.cos(A[..., 2]), sm.sin(A[..., 2])
     x = A[..., 0] + c * B[..., 0] - s * B[..., 1]
     y = A[..., 1] + s * B[..., 0] + c * B[..., 1]
     return np.stack([x, y, wrap_angle(A[..., 2] + B[..., 2])], -1)
@@ -46,7 +48,7 @@ def compose(T_a_b: ArrayLike, T_b_c: ArrayLike) -> FloatArray:
 def invert(T_a_b: ArrayLike) -> FloatArray:
     """``T_b_a`` from ``T_a_b``; broadcasts over leading dimensions."""
     T = np.asarray(T_a_b, dtype=float)
-    c, s = np.cos(T[..., 2]), np.sin(T[..., 2])
+    c, s = sm.cos(T[..., 2]), sm.sin(T[..., 2])
     x = -(c * T[..., 0] + s * T[..., 1])
     y = -(-s * T[..., 0] + c * T[..., 1])
     return np.stack([x, y, wrap_angle(-T[..., 2])], -1)
@@ -70,13 +72,13 @@ def integrate_unicycle(T_w_b0: ArrayLike, v: ArrayLike, omega: ArrayLike, dt: Ar
     small = np.abs(dth) < 1e-9
     safe = np.where(small, 1.0, dth)
     # body-frame displacement of an arc
-    fx = np.where(small, 1.0 - dth**2 / 6.0, np.sin(safe) / safe)
-    fy = np.where(small, dth / 2.0, (1.0 - np.cos(safe)) / safe)
+    fx = np.where(small, 1.0 - dth**2 / 6.0, sm.sin(safe) / safe)
+    fy = np.where(small, dth / 2.0, (1.0 - sm.cos(safe)) / safe)
     dx_b = v * dt * fx
     dy_b = v * dt * fy
     T0 = np.asarray(T_w_b0, dtype=float)
     yaw = T0[2] + np.concatenate([[0.0], np.cumsum(dth)])
-    c, s = np.cos(yaw[:-1]), np.sin(yaw[:-1])
+    c, s = sm.cos(yaw[:-1]), sm.sin(yaw[:-1])
     x = T0[0] + np.concatenate([[0.0], np.cumsum(c * dx_b - s * dy_b)])
     y = T0[1] + np.concatenate([[0.0], np.cumsum(s * dx_b + c * dy_b)])
     return np.stack([x, y, wrap_angle(yaw)], -1)
@@ -86,10 +88,10 @@ def yaw_to_quaternion(yaw: ArrayLike) -> FloatArray:
     """Quaternion ``(qw, qx, qy, qz)`` of a rotation by ``yaw`` about z."""
     h = 0.5 * np.asarray(yaw, dtype=float)
     z = np.zeros_like(h)
-    return np.stack([np.cos(h), z, z, np.sin(h)], -1)
+    return np.stack([sm.cos(h), z, z, sm.sin(h)], -1)
 
 
 def quaternion_to_yaw(qw: ArrayLike, qx: ArrayLike, qy: ArrayLike, qz: ArrayLike) -> FloatArray:
     """Yaw (rotation about z, radians) of quaternions in (w, x, y, z) order."""
     qw, qx, qy, qz = (np.asarray(a, dtype=float) for a in (qw, qx, qy, qz))
-    return np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+    return sm.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))

@@ -27,6 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
+
 #: Standard gravity (m/s^2); the measured magnitude at rest is used where there is a rest.
 GRAVITY = 9.80665
 
@@ -36,7 +38,7 @@ def _rotvec_to_matrix(w: NDArray[np.float64]) -> NDArray[np.float64]:
     K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
     if th < 1e-12:
         return np.eye(3) + K
-    return np.eye(3) + np.sin(th) / th * K + (1 - np.cos(th)) / th ** 2 * (K @ K)
+    return np.eye(3) + sm.sin(th) / th * K + (1 - sm.cos(th)) / th ** 2 * (K @ K)
 
 
 def stationary_frames(seq, gyro_max_radps: float = 0.05, accel_std_max_mps2: float = 0.1) -> NDArray[np.bool_]:
@@ -96,7 +98,7 @@ def gravity_attitude(accel_mean: NDArray[np.float64]) -> NDArray[np.float64]:
     s, c = float(np.linalg.norm(ax)), float(z[2])
     if s < 1e-12:
         return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    return _rotvec_to_matrix(ax / s * np.arctan2(s, c))
+    return _rotvec_to_matrix(ax / s * sm.arctan2(s, c))
 
 
 def integrate_attitude(t_imu: NDArray[np.float64], gyro: NDArray[np.float64], bias: NDArray[np.float64],
@@ -115,7 +117,7 @@ def integrate_attitude(t_imu: NDArray[np.float64], gyro: NDArray[np.float64], bi
 def heading(R_world_body: NDArray[np.float64]) -> NDArray[np.float64]:
     """The yaw (rad) of the body's x axis projected onto the world's x-y plane."""
     R = np.asarray(R_world_body, float)
-    return np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    return sm.arctan2(R[..., 1, 0], R[..., 0, 0])
 
 
 @dataclass(frozen=True)
@@ -233,7 +235,7 @@ def velocity_errors(v_body_est: NDArray[np.floating], ref: ImuReference, frames:
     vec = np.linalg.norm(e - r, axis=1)
     sp = np.abs(np.linalg.norm(e, axis=1) - np.linalg.norm(r, axis=1))
     fast = np.linalg.norm(r, axis=1) >= min_speed_mps
-    ang = np.abs(np.angle(np.exp(1j * (np.arctan2(e[fast, 1], e[fast, 0]) - np.arctan2(r[fast, 1], r[fast, 0])))))
+    ang = np.abs(sm.angle(np.exp(1j * (sm.arctan2(e[fast, 1], e[fast, 0]) - sm.arctan2(r[fast, 1], r[fast, 0])))))
     return {"velocity_error_mps_median": float(np.median(vec)), "velocity_error_mps_p90": float(np.percentile(vec, 90)),
             "speed_error_mps_median": float(np.median(sp)), "speed_error_mps_p90": float(np.percentile(sp, 90)),
             "direction_error_deg_median": float(np.degrees(np.median(ang))) if len(ang) else float("nan"),
@@ -270,7 +272,7 @@ def tilt_tracker(t_imu: NDArray[np.float64], gyro: NDArray[np.float64], accel: N
             axis = np.cross(u, ez)
             s = float(np.linalg.norm(axis))
             if s > 1e-12:
-                Rk = _rotvec_to_matrix(axis / s * gain * np.arcsin(min(s, 1.0))) @ Rk
+                Rk = _rotvec_to_matrix(axis / s * gain * sm.arcsin(min(s, 1.0))) @ Rk
         R[k] = Rk
     return R
 
@@ -280,7 +282,7 @@ def level(R_world_body: NDArray[np.float64]) -> NDArray[np.float64]:
     frame that turns with the body's heading (``x`` its heading, ``z`` up)."""
     R = np.asarray(R_world_body, float)
     h = heading(R)
-    c, s = np.cos(h), np.sin(h)
+    c, s = sm.cos(h), sm.sin(h)
     Rz_inv = np.zeros(R.shape)
     Rz_inv[..., 0, 0], Rz_inv[..., 0, 1], Rz_inv[..., 1, 0], Rz_inv[..., 1, 1] = c, s, -s, c
     Rz_inv[..., 2, 2] = 1.0

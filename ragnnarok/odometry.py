@@ -14,6 +14,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
 from ragnnarok.data.errors import MissingInput
 from ragnnarok.data.sequence import Frame
 from ragnnarok.geometry import compose, invert
@@ -137,10 +138,10 @@ def undo_motion(points_base: NDArray[np.floating], v: float, omega: float,
     th = omega * tau
     small = np.abs(th) < 1e-9
     w = np.where(small, 1.0, omega)
-    dx = np.where(small, v * tau, v / w * np.sin(th))
-    dy = np.where(small, 0.5 * v * tau * th, v / w * (1.0 - np.cos(th)))
+    dx = np.where(small, v * tau, v / w * sm.sin(th))
+    dy = np.where(small, 0.5 * v * tau * th, v / w * (1.0 - sm.cos(th)))
     qx, qy = p[:, 0] - dx, p[:, 1] - dy
-    c, s = np.cos(th), np.sin(th)
+    c, s = sm.cos(th), sm.sin(th)
     return np.column_stack([c * qx + s * qy, -s * qx + c * qy])
 
 

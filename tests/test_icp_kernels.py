@@ -51,21 +51,14 @@ def test_batched_windows_are_bit_identical_with_the_compiled_kernels():
     for kernel in ("compiled", "numpy"):
         cfg = EKFConfig(icp=ICPConfig(nn="grid", nn_kernel=kernel))
         out[kernel] = run_batch(cfg, BackEndInputs(seq, seq.lidar, mp), wins)
-    # bit for bit where numpy's ufuncs run their AVX2 loops (the compiled kernels' libm arctan2 gives
-    # the same bits); where numpy dispatches AVX-512 its arctan2 differs by one unit in the last place
-    # on some inputs, so the poses agree to 1e-12 there (measured: at most 1.8e-15, issue 40)
-    from ragnnarok.hardware import numpy_dispatch
-
-    avx512 = any(k.startswith("AVX512") for k in numpy_dispatch() or ())
+    # bit for bit on every CPU kind: both paths take their arctan2 from the C library (the compiled
+    # kernels, and ragnnarok.stable_math in the numpy path; numpy's own AVX-512 arctan2 differed by one
+    # unit in the last place on some inputs, issue 40)
     for a, b in zip(out["compiled"], out["numpy"]):
         assert np.array_equal(a.lost, b.lost)
         ma = {k: v for k, v in a.metrics.items() if not k.endswith("_ms_per_frame")}
         mb = {k: v for k, v in b.metrics.items() if not k.endswith("_ms_per_frame")}
-        if avx512:
-            assert np.allclose(a.poses, b.poses, rtol=0, atol=1e-12)
-            assert ma.keys() == mb.keys() and all(np.isclose(ma[k], mb[k], rtol=1e-12, atol=1e-12) for k in ma)
-        else:
-            assert np.array_equal(a.poses, b.poses) and ma == mb
+        assert np.array_equal(a.poses, b.poses) and ma == mb
 
 
 def test_compiled_pairwise_sum_is_numpys_to_the_last_bit(rng):

@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 from localizers.backends.base import BackEndInputs, BackEndResult
 from localizers.backends.motion_inputs import yaw_rates
 from localizers.icp.p2p import PointToPointICP
+from ragnnarok import stable_math as sm
 from ragnnarok.data.errors import MissingInput
 from ragnnarok.geometry import wrap_angle
 
@@ -58,7 +59,7 @@ class BatchPointToPoint(PointToPointICP):
             r = np.flatnonzero(running)
             if len(r) == 0:
                 break
-            c, s = np.cos(T[r, 2]), np.sin(T[r, 2])
+            c, s = sm.cos(T[r, 2]), sm.sin(T[r, 2])
             px = c[:, None] * p[None, :, 0] - s[:, None] * p[None, :, 1] + T[r, 0, None]
             py = s[:, None] * p[None, :, 0] + c[:, None] * p[None, :, 1] + T[r, 1, None]
             d, idx = self._nn_xy(px.ravel(), py.ravel())
@@ -85,13 +86,13 @@ class BatchPointToPoint(PointToPointICP):
             cdx, cdy = (W * dx).sum(1) / nn_, (W * dy).sum(1) / nn_
             ax, ay = sx - csx[:, None], sy - csy[:, None]
             bx, by = dx - cdx[:, None], dy - cdy[:, None]
-            th = np.arctan2((W * (ax * by - ay * bx)).sum(1), (W * (ax * bx + ay * by)).sum(1))
-            cth, sth = np.cos(th), np.sin(th)
+            th = sm.arctan2((W * (ax * by - ay * bx)).sum(1), (W * (ax * bx + ay * by)).sum(1))
+            cth, sth = sm.cos(th), sm.sin(th)
             tx = cdx - (cth * csx - sth * csy)
             ty = cdy - (sth * csx + cth * csy)
             x, y = T[rr, 0], T[rr, 1]
             T[rr, 0], T[rr, 1] = cth * x - sth * y + tx, sth * x + cth * y + ty
-            T[rr, 2] = np.arctan2(np.sin(T[rr, 2] + th), np.cos(T[rr, 2] + th))
+            T[rr, 2] = sm.arctan2(sm.sin(T[rr, 2] + th), sm.cos(T[rr, 2] + th))
             conv = (np.hypot(tx, ty) < cfg.convergence_m) & (np.abs(th) < cfg.convergence_rad)
             running[rr[conv]] = False
         ok = ~failed
@@ -205,14 +206,14 @@ def _predict(X: NDArray[np.float64], P: NDArray[np.float64], pred: NDArray[np.in
     yaw, bg, k_ = X[pred, 2], X[pred, 3], X[pred, 4]
     wc = w - bg
     mid = yaw + 0.5 * wc * dt
-    cm, sm = np.cos(mid), np.sin(mid)
+    cm, sn = sm.cos(mid), sm.sin(mid)
     F = np.broadcast_to(np.eye(5), (len(pred), 5, 5)).copy()
-    F[:, 0, 2] = -k_ * v * dt * sm
+    F[:, 0, 2] = -k_ * v * dt * sn
     F[:, 1, 2] = k_ * v * dt * cm
-    F[:, 0, 3] = 0.5 * k_ * v * dt * dt * sm
+    F[:, 0, 3] = 0.5 * k_ * v * dt * dt * sn
     F[:, 1, 3] = -0.5 * k_ * v * dt * dt * cm
     F[:, 0, 4] = v * dt * cm
-    F[:, 1, 4] = v * dt * sm
+    F[:, 1, 4] = v * dt * sn
     F[:, 2, 3] = -dt
     Qd = np.asarray(cfg.q_diag_per_s) * dt
     if cfg.q_motion != (0.0, 0.0):
@@ -220,7 +221,7 @@ def _predict(X: NDArray[np.float64], P: NDArray[np.float64], pred: NDArray[np.in
         Qd[:2] += (cfg.q_motion[0] * abs(v) * dt) ** 2
         Qd[2] += (cfg.q_motion[1] * abs(w) * dt) ** 2
     X[pred, 0] += k_ * v * dt * cm
-    X[pred, 1] += k_ * v * dt * sm
+    X[pred, 1] += k_ * v * dt * sn
     X[pred, 2] = wrap_angle(yaw + wc * dt)
     P[pred] = np.einsum("kij,kjl,kml->kim", F, P[pred], F) + np.diag(Qd)
 

@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 from pydantic import Field
 
+from ragnnarok import stable_math as sm
 from ragnnarok.config import StrictConfig
 
 
@@ -96,7 +97,7 @@ def make_matcher(cfg: ICPConfig, map_points_world: NDArray[np.floating]) -> Scan
 
 
 def _se2_to_mat(T: NDArray[np.floating]) -> NDArray[np.float64]:
-    c, s = np.cos(T[2]), np.sin(T[2])
+    c, s = sm.cos(T[2]), sm.sin(T[2])
     M = np.eye(4)
     M[:2, :2] = [[c, -s], [s, c]]
     M[:2, 3] = T[:2]
@@ -104,14 +105,14 @@ def _se2_to_mat(T: NDArray[np.floating]) -> NDArray[np.float64]:
 
 
 def _mat_to_se2(M: NDArray[np.floating]) -> NDArray[np.float64]:
-    return np.array([M[0, 3], M[1, 3], np.arctan2(M[1, 0], M[0, 0])])
+    return np.array([M[0, 3], M[1, 3], sm.arctan2(M[1, 0], M[0, 0])])
 
 
 def score(points_base: NDArray[np.float64], T_world_base: NDArray[np.float64], tree,
           max_corr: float) -> tuple[int, float, float]:
     """Pairs within ``max_corr`` of the scan placed at ``T_world_base``, their share, and RMSE
     (for engines that do not report them)."""
-    c, s = np.cos(T_world_base[2]), np.sin(T_world_base[2])
+    c, s = sm.cos(T_world_base[2]), sm.sin(T_world_base[2])
     p = points_base
     points_world = np.column_stack([c * p[:, 0] - s * p[:, 1] + T_world_base[0],
                                     s * p[:, 0] + c * p[:, 1] + T_world_base[1]])

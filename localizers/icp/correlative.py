@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
+
 try:  # the compiled branch and bound (localizers/icp/correlative_kernel.py); else the numpy loop
     from localizers.icp import correlative_kernel as _kernel
 except ImportError:  # pragma: no cover - numba is a dependency; kept for a stripped install
@@ -95,7 +97,7 @@ class CorrelativeGrid:
 
     def _cells(self, p: NDArray[np.float64], cx: float, cy: float, yaws: NDArray[np.float64]) -> NDArray[np.int64]:
         """The grid cell (i, j) of each scan point at each heading, translated to (cx, cy): (n_yaw, N, 2)."""
-        c, s = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
+        c, s = sm.cos(yaws)[:, None], sm.sin(yaws)[:, None]
         w = np.stack([c * p[None, :, 0] - s * p[None, :, 1] + cx, s * p[None, :, 0] + c * p[None, :, 1] + cy], -1)
         return np.floor((w - self.origin) / self.res).astype(np.int64)
 

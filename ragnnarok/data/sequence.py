@@ -281,6 +281,39 @@ class Sequence:
         return float(np.linalg.norm(np.diff(self.pose_gt[:, :2], axis=0), axis=1).sum())
 
 
+def sequence_digest(seq: Sequence) -> str:
+    """SHA-256 of every array of a sequence (name, dtype, shape and bytes, in a fixed order): two
+    sequences with the same digest hold the same values to the last bit. Metadata is left out."""
+    import hashlib
+
+    h = hashlib.sha256()
+
+    def add(name: str, a: NDArray[Any] | None) -> None:
+        if a is not None:
+            a = np.ascontiguousarray(a)
+            h.update(f"{name}\0{a.dtype.str}\0{a.shape}\0".encode())
+            h.update(a.tobytes())
+
+    for name in ("t", "odom", "pose_gt", "odom_pose"):
+        add(name, getattr(seq, name))
+    for name in ("imu", "lidar", "people"):
+        r = getattr(seq, name)
+        if r is not None:
+            add(f"{name}.values", r.values)
+            add(f"{name}.offsets", r.offsets)
+    for k in sorted(seq.radars):
+        s = seq.radars[k]
+        add(f"{k}.T_base_radar", s.T_base_radar)
+        add(f"{k}.detections.values", s.detections.values)
+        add(f"{k}.detections.offsets", s.detections.offsets)
+        for name in ("labels", "bounces", "t_capture"):
+            add(f"{k}.{name}", getattr(s, name))
+        if s.paths is not None:
+            add(f"{k}.paths.values", s.paths.values)
+            add(f"{k}.paths.offsets", s.paths.offsets)
+    return h.hexdigest()
+
+
 # --------------------------------------------------------------------------- validation
 
 def _check_finite(name: str, values: NDArray[Any], source: str, ragged: Ragged | None = None) -> None:

@@ -31,6 +31,7 @@ from numpy.typing import NDArray
 
 from pydantic import Field
 
+from ragnnarok import stable_math as sm
 from ragnnarok.config import NonNeg2, StrictConfig
 from ragnnarok.data.errors import DataError
 
@@ -127,7 +128,7 @@ class Box:
     def corners(self) -> NDArray[np.float64]:
         hx, hy = 0.5 * self.size
         local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
-        c, s = np.cos(self.yaw), np.sin(self.yaw)
+        c, s = sm.cos(self.yaw), sm.sin(self.yaw)
         return local @ np.array([[c, s], [-s, c]]) + self.center
 
 
@@ -191,7 +192,7 @@ class Environment:
 
         def step() -> NDArray[np.float64]:
             a = rng.uniform(0, 2 * np.pi)
-            return rng.uniform(*changes.relocate_m) * np.array([np.cos(a), np.sin(a)])
+            return rng.uniform(*changes.relocate_m) * np.array([sm.cos(a), sm.sin(a)])
 
         def fate(jitter_m: float, jitter_rad: float) -> tuple[str, NDArray[np.float64], float]:
             """``(kind, offset, dyaw)``: 'absent', 'relocate' or 'jitter'."""

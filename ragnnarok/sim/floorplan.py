@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
 from ragnnarok.sim.environment import Box, Environment, Material, PointObject
 
 Rect = tuple[float, float, float, float]  # x0, y0, x1, y1
@@ -220,7 +221,7 @@ def _furnish(rng: np.random.Generator, plan: _Plan, cfg: FloorPlanConfig, style:
             for _try in range(30):
                 against = rng.random() < 0.6
                 yaw = 0.0 if rng.random() < 0.5 else np.pi / 2
-                half = np.abs(np.array([[np.cos(yaw), np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]]) @ size) / 2
+                half = np.abs(np.array([[sm.cos(yaw), sm.sin(yaw)], [sm.sin(yaw), sm.cos(yaw)]]) @ size) / 2
                 if against:  # along one of the room's walls, 5 cm off it
                     side = int(rng.integers(4))
                     cx = rng.uniform(x0 + half[0] + 0.05, max(x0 + half[0] + 0.06, x1 - half[0] - 0.05))
@@ -254,7 +255,7 @@ def _furnish(rng: np.random.Generator, plan: _Plan, cfg: FloorPlanConfig, style:
                     continue
                 plan.boxes.append(box)
                 if name == "desk":  # a chair: a metal point scatterer in front of the desk
-                    off = np.array([-np.sin(yaw), np.cos(yaw)]) * (size[1] / 2 + 0.35)
+                    off = np.array([-sm.sin(yaw), sm.cos(yaw)]) * (size[1] / 2 + 0.35)
                     chair = box.center + off * (1 if rng.random() < 0.5 else -1)
                     if x0 < chair[0] < x1 and y0 < chair[1] < y1:
                         plan.points.append(PointObject(Material.METAL, chair, float(rng.uniform(-7, -4)), True, 0.3))

@@ -17,6 +17,7 @@ from scipy import ndimage
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
+from ragnnarok import stable_math as sm
 from ragnnarok.geometry import wrap_angle
 from ragnnarok.sim.environment import Layout
 
@@ -185,7 +186,7 @@ def drive_route(route: NDArray[np.float64], n_steps: int, dt: float, rng: np.ran
     ws = np.zeros(n_steps)
     x, y = route[0]
     d0 = route[1] - route[0] if len(route) > 1 else np.array([1.0, 0.0])
-    yaw = float(np.arctan2(d0[1], d0[0]))
+    yaw = float(sm.arctan2(d0[1], d0[0]))
     v = w = 0.0
     seg = 0
     cruise = rng.uniform(limits.v_min_cruise, limits.v_max)
@@ -208,7 +209,7 @@ def drive_route(route: NDArray[np.float64], n_steps: int, dt: float, rng: np.ran
         if t >= next_stop:
             stop_until = t + rng.uniform(0.5, 3.0)
             next_stop = t + rng.exponential(60.0)
-        alpha = float(wrap_angle(np.arctan2(target[1] - y, target[0] - x) - yaw))
+        alpha = float(wrap_angle(sm.arctan2(target[1] - y, target[0] - x) - yaw))
         if abs(alpha) > np.deg2rad(70):
             turning = True
         elif abs(alpha) < np.deg2rad(15):
@@ -219,8 +220,8 @@ def drive_route(route: NDArray[np.float64], n_steps: int, dt: float, rng: np.ran
             v_cmd = 0.0
             w_cmd = np.sign(alpha) * min(limits.omega_max, 0.6 + 1.2 * abs(alpha))
         else:
-            v_cmd = cruise * max(0.3, np.cos(alpha))
-            w_cmd = 2.0 * max(v_cmd, 0.05) * np.sin(alpha) / lookahead
+            v_cmd = cruise * max(0.3, sm.cos(alpha))
+            w_cmd = 2.0 * max(v_cmd, 0.05) * sm.sin(alpha) / lookahead
             w_cmd = float(np.clip(w_cmd, -limits.omega_max, limits.omega_max))
             # slow down where curvature is high (wheel speed limit)
             v_cmd = min(v_cmd, limits.v_max - abs(w_cmd) * limits.wheel_separation / 2)
@@ -228,11 +229,11 @@ def drive_route(route: NDArray[np.float64], n_steps: int, dt: float, rng: np.ran
         w += float(np.clip(w_cmd - w, -limits.alpha * dt, limits.alpha * dt))
         # exact unicycle step
         if abs(w) > 1e-9:
-            x += v / w * (np.sin(yaw + w * dt) - np.sin(yaw))
-            y -= v / w * (np.cos(yaw + w * dt) - np.cos(yaw))
+            x += v / w * (sm.sin(yaw + w * dt) - sm.sin(yaw))
+            y -= v / w * (sm.cos(yaw + w * dt) - sm.cos(yaw))
         else:
-            x += v * dt * np.cos(yaw)
-            y += v * dt * np.sin(yaw)
+            x += v * dt * sm.cos(yaw)
+            y += v * dt * sm.sin(yaw)
         yaw = float(wrap_angle(yaw + w * dt))
     t = np.arange(n_steps) * dt
     accel = np.gradient(vs, dt)

@@ -29,11 +29,13 @@ processing, so ``20 log10 |A|`` is a per-element SNR (dB).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
 from ragnnarok.data.sequence import DetectionLabel
 from ragnnarok.geometry import wrap_angle
 from ragnnarok.sim.environment import MATERIALS, Layout, Material
@@ -127,7 +129,7 @@ def build_static_scatterers(layout: Layout, rng: np.random.Generator, spacing_m:
         nrm.append(np.repeat(normal[None], n, 0))
         seg.append(np.full(n, i))
         spec.append(np.full(n, mp.spec_dbsm))
-        diff.append(np.full(n, mp.diff_dbsm_per_m + 10 * np.log10(L / n)))
+        diff.append(np.full(n, mp.diff_dbsm_per_m + 10 * sm.log10(L / n)))
         kind.append(np.full(n, SOURCE_WALL))
     # corners: unique segment end points
     ends = layout.seg.reshape(-1, 2)
@@ -177,9 +179,9 @@ def _bistatic_rcs_db(spec_db, diff_db, normal, a, b, lobe_rad: float = np.deg2ra
     h = a + b
     hn = norm2(h)
     cos_beta = np.abs(dot2(normal, h)) / np.maximum(hn, 1e-9)
-    beta = np.arccos(np.clip(cos_beta, -1, 1))
-    lin = 10 ** (spec_db / 10) * np.exp(-((beta / lobe_rad) ** 2)) + 10 ** (diff_db / 10) * ca * cb
-    wall_db = np.where(same_side & (sgn != 0), 10 * np.log10(np.maximum(lin, 1e-30)), -300.0)
+    beta = sm.arccos(np.clip(cos_beta, -1, 1))
+    lin = sm.power(10.0, spec_db / 10) * sm.exp(-((beta / lobe_rad) ** 2)) + sm.power(10.0, diff_db / 10) * ca * cb
+    wall_db = np.where(same_side & (sgn != 0), 10 * sm.log10(np.maximum(lin, 1e-30)), -300.0)
     return np.where(iso, diff_db, wall_db)
 
 
@@ -208,8 +210,8 @@ class RadarModel:
         return np.where(seg_idx >= 0, self._remap[np.maximum(seg_idx, 0)], -1)
 
     def _gain(self, theta: NDArray[np.float64]) -> NDArray[np.float64]:
-        c = np.cos(theta)
-        return np.where(c > 0, np.maximum(c, 0) ** self.cfg.antenna_exponent, 0.0)
+        c = sm.cos(theta)
+        return np.where(c > 0, sm.power(np.maximum(c, 0), self.cfg.antenna_exponent), 0.0)
 
     def sensor_state(self, T_world_base: NDArray[np.float64], v: float, omega: float) -> tuple[NDArray, float, NDArray]:
         """Radar position (world), boresight yaw (world), and velocity (world, m/s).
@@ -217,7 +219,7 @@ class RadarModel:
         The sensor velocity includes the rotation term: ``v_s = v_base + omega x r_s``.
         """
         x, y, yaw = T_world_base
-        c, s = np.cos(yaw), np.sin(yaw)
+        c, s = sm.cos(yaw), sm.sin(yaw)
         mx, my, myaw = self.mount
         pos = np.array([x + c * mx - s * my, y + s * mx + c * my])
         vb = np.array([v - omega * my, omega * mx])  # base frame
@@ -236,7 +238,7 @@ class RadarModel:
         d_static = norm2(sc.pos - R)
         cand = np.flatnonzero(d_static < cfg.max_range_m)
         rel = sc.pos[cand] - R
-        ang = wrap_angle(np.arctan2(rel[:, 1], rel[:, 0]) - yaw_r)
+        ang = wrap_angle(sm.arctan2(rel[:, 1], rel[:, 0]) - yaw_r)
         cand = cand[np.abs(ang) < np.deg2rad(90)]
         P = sc.pos[cand]
         Vp = np.zeros_like(P)
@@ -251,19 +253,19 @@ class RadarModel:
         n_people = len(people_pos)
         circles = np.zeros((0, 3))
         if n_people:
-            heading = np.arctan2(people_vel[:, 1], people_vel[:, 0])
+            heading = sm.arctan2(people_vel[:, 1], people_vel[:, 0])
             speed = norm2(people_vel)
-            perp = np.column_stack([-np.sin(heading), np.cos(heading)])
-            fwd = np.column_stack([np.cos(heading), np.sin(heading)])
+            perp = np.column_stack([-sm.sin(heading), sm.cos(heading)])
+            fwd = np.column_stack([sm.cos(heading), sm.sin(heading)])
             torso = people_pos
-            legs = [people_pos + 0.12 * perp + 0.15 * np.sin(people_phase + k * np.pi)[:, None] * fwd
+            legs = [people_pos + 0.12 * perp + 0.15 * sm.sin(people_phase + k * np.pi)[:, None] * fwd
                     for k in (0, 1)]
-            leg_v = [people_vel * (1.0 + 0.9 * np.cos(people_phase + k * np.pi))[:, None] for k in (0, 1)]
+            leg_v = [people_vel * (1.0 + 0.9 * sm.cos(people_phase + k * np.pi))[:, None] for k in (0, 1)]
             pp = np.concatenate([torso, legs[0], legs[1]])
             pv = np.concatenate([people_vel, leg_v[0], leg_v[1]])
             prcs = np.concatenate([np.full(n_people, -4.0), np.full(2 * n_people, -12.0)])
             # Swerling-1 fluctuation of people
-            pfl = 10 * np.log10(rng.exponential(1.0, len(pp)) + 1e-6)
+            pfl = 10 * sm.log10(rng.exponential(1.0, len(pp)) + 1e-6)
             P = np.concatenate([P, pp])
             Vp = np.concatenate([Vp, pv])
             nrm = np.concatenate([nrm, np.zeros((len(pp), 2))])
@@ -297,14 +299,14 @@ class RadarModel:
             # a person's own scatterers are not blocked by their own body circle
             blocked |= circles_blocked(np.repeat(R[None], K, 0), P, circles,
                                        exclude=np.where(person_id >= 0, person_id, -1))
-        th_d = wrap_angle(np.arctan2(u_d[:, 1], u_d[:, 0]) - yaw_r)
+        th_d = wrap_angle(sm.arctan2(u_d[:, 1], u_d[:, 0]) - yaw_r)
         g_d = self._gain(th_d)
         rate_d = dot2(u_d, (Vp - vR))
         a_d = -u_d  # direction from scatterer towards the radar
         # ---------------- reflected legs (image method, one wall) for strong scatterers
         rcs_max = np.maximum(spec, diff) + fluct
-        pot = cfg.link_db + rcs_max - 40 * np.log10(np.maximum(l_d, 0.1))
-        best_gamma_db = 20 * np.log10(self.seg_gamma.max())
+        pot = cfg.link_db + rcs_max - 40 * sm.log10(np.maximum(l_d, 0.1))
+        best_gamma_db = 20 * sm.log10(self.seg_gamma.max())
         strong = np.flatnonzero(pot + best_gamma_db > cfg.cfar_db - cfg.multipath_margin_db)
         if len(strong) > cfg.max_multipath_sources:
             strong = strong[np.argsort(-pot[strong])[: cfg.max_multipath_sources]]
@@ -316,7 +318,7 @@ class RadarModel:
         idx = np.flatnonzero(ok)
         if len(idx):
             rcs = _bistatic_rcs_db(spec[idx], diff[idx], nrm[idx], a_d[idx], a_d[idx]) + fluct[idx]
-            amp_db = cfg.link_db + rcs - 20 * np.log10(l_d[idx] ** 2) + 20 * np.log10(g_d[idx] ** 2)
+            amp_db = cfg.link_db + rcs - 20 * sm.log10(l_d[idx] ** 2) + 20 * sm.log10(g_d[idx] ** 2)
             rows.append(self._rows(l_d[idx], l_d[idx], rate_d[idx], rate_d[idx], th_d[idx], th_d[idx], amp_db,
                                    phase0[idx], kind[idx], np.zeros(len(idx)), idx))
         if legs is not None:
@@ -330,8 +332,8 @@ class RadarModel:
                 for first_direct in (True, False):
                     a_in, a_out = (a_d[s], a_r[m]) if first_direct else (a_r[m], a_d[s])
                     rcs = _bistatic_rcs_db(spec[s], diff[s], nrm[s], a_in, a_out) + fluct[s]
-                    amp_db = (cfg.link_db + rcs - 20 * np.log10(l_d[s] * l_r[m]) + 20 * np.log10(g_d[s] * g_r[m])
-                              + 20 * np.log10(gam_r[m]))
+                    amp_db = (cfg.link_db + rcs - 20 * sm.log10(l_d[s] * l_r[m]) + 20 * sm.log10(g_d[s] * g_r[m])
+                              + 20 * sm.log10(gam_r[m]))
                     if first_direct:
                         rows.append(self._rows(l_d[s], l_r[m], rate_d[s], rate_r[m], th_d[s], th_r[m], amp_db,
                                                phase0[s], kind[s], np.ones(len(m)), s))
@@ -343,8 +345,8 @@ class RadarModel:
                 i1, i2 = np.nonzero(src[:, None] == src[None, :])
                 s = src[i1]
                 rcs = _bistatic_rcs_db(spec[s], diff[s], nrm[s], a_r[i1], a_r[i2]) + fluct[s]
-                amp_db = (cfg.link_db + rcs - 20 * np.log10(l_r[i1] * l_r[i2]) + 20 * np.log10(g_r[i1] * g_r[i2])
-                          + 20 * np.log10(gam_r[i1] * gam_r[i2]))
+                amp_db = (cfg.link_db + rcs - 20 * sm.log10(l_r[i1] * l_r[i2]) + 20 * sm.log10(g_r[i1] * g_r[i2])
+                          + 20 * sm.log10(gam_r[i1] * gam_r[i2]))
                 rows.append(self._rows(l_r[i1], l_r[i2], rate_r[i1], rate_r[i2], th_r[i1], th_r[i2], amp_db,
                                        phase0[s], kind[s], np.full(len(i1), 2.0), s))
         paths = np.concatenate(rows) if rows else np.zeros((0, 9))
@@ -361,8 +363,8 @@ class RadarModel:
         rng_m = 0.5 * (lp + lq)
         vr = 0.5 * (rp + rq)
         ph = phase0 - 2 * np.pi * (lp + lq) / self.cfg.wavelength_m
-        amp = 10 ** (amp_db / 20)
-        return np.column_stack([rng_m, vr, thp, thq, amp * np.cos(ph), amp * np.sin(ph), kind, bounces, src])
+        amp = sm.power(10.0, amp_db / 20)
+        return np.column_stack([rng_m, vr, thp, thq, amp * sm.cos(ph), amp * sm.sin(ph), kind, bounces, src])
 
     def _reflected_legs(self, R, vR, yaw_r, P, Vp, pseg, strong, circles, person_id):
         cfg = self.cfg
@@ -418,7 +420,7 @@ class RadarModel:
         n = self.seg_n[wi]
         Jv = Vp[si] - 2 * dot2(Vp[si], n)[:, None] * n
         rate = dot2(u, (Jv - vR))
-        th = wrap_angle(np.arctan2(u[:, 1], u[:, 0]) - yaw_r)
+        th = wrap_angle(sm.arctan2(u[:, 1], u[:, 0]) - yaw_r)
         a_at_P = S - P[si]
         a_at_P = a_at_P / np.maximum(norm2(a_at_P), 1e-9)[:, None]
         g = self._gain(th)
@@ -434,14 +436,14 @@ class RadarModel:
         if n_fc:
             r = rng.uniform(*cfg.floor_clutter_range_m, n_fc)
             th = rng.uniform(-np.deg2rad(cfg.fov_deg), np.deg2rad(cfg.fov_deg), n_fc)
-            u = np.column_stack([np.cos(th + yaw_r), np.sin(th + yaw_r)])
+            u = np.column_stack([sm.cos(th + yaw_r), sm.sin(th + yaw_r)])
             vr = -dot2(u, vR)
-            amp = 10 ** ((cfg.cfar_db + rng.exponential(6.0, n_fc) + 3.0) / 20)
+            amp = sm.power(10.0, (cfg.cfar_db + rng.exponential(6.0, n_fc) + 3.0) / 20)
             ph = rng.uniform(0, 2 * np.pi, n_fc)
-            fc = np.column_stack([r, vr, th, th, amp * np.cos(ph), amp * np.sin(ph), np.full(n_fc, SOURCE_CLUTTER),
+            fc = np.column_stack([r, vr, th, th, amp * sm.cos(ph), amp * sm.sin(ph), np.full(n_fc, SOURCE_CLUTTER),
                                   np.zeros(n_fc), np.zeros(n_fc)])
             paths = np.concatenate([paths, fc]) if len(paths) else fc
-        keep_amp = 10 ** ((cfg.cfar_db - cfg.keep_path_margin_db) / 20)
+        keep_amp = math.pow(10.0, (cfg.cfar_db - cfg.keep_path_margin_db) / 20)  # floats: the C library
         if len(paths):
             amp = np.hypot(paths[:, 4], paths[:, 5])
             paths = paths[(amp > keep_amp) & (paths[:, 0] < cfg.max_range_m) & (paths[:, 0] > 0.05)]
@@ -458,7 +460,7 @@ class RadarModel:
             paths, cell, rbin, dbin = paths[order], cell[order], rbin[order], dbin[order]
             ucell, start = np.unique(cell, return_index=True)
             A = paths[:, 4] + 1j * paths[:, 5]
-            ph = np.pi * (self.v_tx[None, :] * np.sin(paths[:, 2:3]) + self.v_rx[None, :] * np.sin(paths[:, 3:4]))
+            ph = np.pi * (self.v_tx[None, :] * sm.sin(paths[:, 2:3]) + self.v_rx[None, :] * sm.sin(paths[:, 3:4]))
             contrib = A[:, None] * np.exp(1j * ph)  # (Q, 8)
             snap = np.add.reduceat(contrib, start, axis=0)
             C = len(ucell)
@@ -469,7 +471,7 @@ class RadarModel:
             # CA-CFAR along range within the same Doppler bin, averaging log power as the
             # TI SDK does (noise-only cells are 0 dB, so only occupied cells raise the mean)
             # dense (Doppler, range) grid of log power; window sums from cumulative sums
-            p_db = 10 * np.log10(np.maximum(power, 1.0))
+            p_db = 10 * sm.log10(np.maximum(power, 1.0))
             g, tr = cfg.cfar_guard, cfg.cfar_train
             pad = g + tr + 1
             grid = np.zeros((cfg.n_doppler_bins, int(cr.max()) + 2 * pad + 1))
@@ -480,7 +482,7 @@ class RadarModel:
             right = cs[cd, x + g + tr + 1] - cs[cd, x + g + 1]
             left = cs[cd, x - g] - cs[cd, x - g - tr]
             noise_db = (left + right) / (2 * tr)
-            noise = 10 ** (noise_db / 10)
+            noise = sm.power(10.0, noise_db / 10)
             det_cell = p_db - noise_db > cfg.cfar_db
             if det_cell.any():
                 ci = np.flatnonzero(det_cell)
@@ -497,7 +499,7 @@ class RadarModel:
                 det_mag = mag[np.concatenate([np.arange(len(ci)), np.flatnonzero(has2)]), det_k]
                 ks = np.where(det_k >= cfg.angle_fft // 2, det_k - cfg.angle_fft, det_k)
                 sin_th = ks / (cfg.angle_fft / 2)
-                th = np.arcsin(np.clip(sin_th, -1, 1))
+                th = sm.arcsin(np.clip(sin_th, -1, 1))
                 infov = np.abs(th) <= np.deg2rad(cfg.fov_deg)
                 det_c, det_k, det_mag, th = det_c[infov], det_k[infov], det_mag[infov], th[infov]
                 # label: dominant path at that FFT bin
@@ -517,8 +519,8 @@ class RadarModel:
                 lab = lab.astype(np.int64)
                 r = cr[det_c] * cfg.range_res_m
                 v = (cd[det_c] - cfg.n_doppler_bins // 2) * cfg.doppler_res_mps
-                snr = 10 * np.log10(det_mag**2 / nv / noise[det_c])
-                dets.append(np.column_stack([r * np.cos(th), r * np.sin(th), np.zeros(len(r)), v, snr]))
+                snr = 10 * sm.log10(det_mag**2 / nv / noise[det_c])
+                dets.append(np.column_stack([r * sm.cos(th), r * sm.sin(th), np.zeros(len(r)), v, snr]))
                 labels.append(lab)
                 bounces.append(bnc)
         # CFAR false alarms (noise), uniformly in range, Doppler bin and angle bin
@@ -526,12 +528,12 @@ class RadarModel:
         if n_fa:
             r = rng.integers(1, int(cfg.max_range_m / cfg.range_res_m), n_fa) * cfg.range_res_m
             ks = rng.integers(-cfg.angle_fft // 2, cfg.angle_fft // 2, n_fa)
-            th = np.arcsin(ks / (cfg.angle_fft / 2))
+            th = sm.arcsin(ks / (cfg.angle_fft / 2))
             ok = np.abs(th) <= np.deg2rad(cfg.fov_deg)
             r, th = r[ok], th[ok]
             v = (rng.integers(0, cfg.n_doppler_bins, len(r)) - cfg.n_doppler_bins // 2) * cfg.doppler_res_mps
             snr = cfg.cfar_db + rng.exponential(1.5, len(r))
-            dets.append(np.column_stack([r * np.cos(th), r * np.sin(th), np.zeros(len(r)), v, snr]))
+            dets.append(np.column_stack([r * sm.cos(th), r * sm.sin(th), np.zeros(len(r)), v, snr]))
             labels.append(np.full(len(r), DetectionLabel.CLUTTER))
             bounces.append(np.zeros(len(r), np.int64))
         D = np.concatenate(dets) if dets else np.zeros((0, 5))

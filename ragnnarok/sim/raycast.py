@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
+
 _EPS = 1e-9
 
 
@@ -16,7 +18,7 @@ def cast_rays(origin: NDArray[np.float64], angles: NDArray[np.float64], seg: NDA
     Returns ``(ranges, hit)``: ``ranges`` (inf where nothing within ``max_range``) and the
     index of the hit segment (``-1`` none, ``-2 - c`` circle ``c``).
     """
-    d = np.stack([np.cos(angles), np.sin(angles)], -1)  # (R, 2)
+    d = np.stack([sm.cos(angles), sm.sin(angles)], -1)  # (R, 2)
     a = seg[:, 0] - origin  # (S, 2)
     e = seg[:, 1] - seg[:, 0]  # (S, 2)
     denom = d[:, None, 0] * e[None, :, 1] - d[:, None, 1] * e[None, :, 0]  # (R, S)

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from ragnnarok import stable_math as sm
 from ragnnarok.geometry import integrate_unicycle
 from ragnnarok.sim.environment import MATERIALS, Layout, Material
 from ragnnarok.sim.raycast import cast_rays
@@ -71,7 +72,7 @@ class Lidar:
         r = r + rng.normal(0, self.cfg.range_noise_m, len(r))
         ok = np.isfinite(r) & (r > self.cfg.min_range_m) & (rng.random(len(r)) > self.cfg.dropout)
         a = self.angles_base[ok]
-        return np.column_stack([r[ok] * np.cos(a), r[ok] * np.sin(a)]).astype(np.float32)
+        return np.column_stack([r[ok] * sm.cos(a), r[ok] * sm.sin(a)]).astype(np.float32)
 
 
 @dataclass
