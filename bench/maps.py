@@ -14,7 +14,7 @@ import json
 import os
 from pathlib import Path
 
-from bench.reference_map import (BUILTIN, MapSource, build_reference_map, map_key)
+from bench.reference_map import BUILTIN, MapRoute, MapSource, build_reference_map, map_key
 from localizers.mapping.occupancy import OccupancyMap
 from localizers.tools.map_server import load_map, save_map
 from ragnnarok.data.atomic import atomic_write_text
@@ -23,12 +23,14 @@ from ragnnarok.data.atomic import atomic_write_text
 def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: float = 0.05,
                          envs: tuple[str, ...] = BUILTIN, force: bool = False,
                          source: MapSource = "slam", progress: bool = False,
-                         env_files: dict[str, str] | None = None, workers: int | None = 1) -> dict[str, Path]:
+                         env_files: dict[str, str] | None = None, workers: int | None = 1,
+                         route: MapRoute = "random") -> dict[str, Path]:
     """Build (or reuse, where its key is current) the reference map of every environment in ``envs``
     (built-in names, or names with their floor-plan file in ``env_files``).
 
     With ``progress``, one bar (a plain line outside a terminal) counts the maps that have to be
-    built: each is a 2,400-frame simulation and a lidar SLAM run, about 3 minutes on one core.
+    built: each is a 2,400-frame simulation and a lidar SLAM run, about 3 minutes on one core (a
+    ``coverage`` route takes as many frames as its tour, up to five times that).
     """
     from bench.progress import progress as bar
 
@@ -36,13 +38,13 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     paths = {env: out / f"{env}.yaml" for env in envs}
     stale = []
     for env in envs:
-        key = map_key(env, seed, resolution, source, (env_files or {}).get(env))
+        key = map_key(env, seed, resolution, source, (env_files or {}).get(env), route)
         if force or not (map_is_current(out, env, key) or _seed_from_reference(out, env, key)):
             stale.append((env, key))
     if not stale:
         return paths
     pb = bar(len(stale), f"reference maps ({', '.join(e for e, _ in stale)})", enabled=progress)
-    jobs = [(env, seed, resolution, source, (env_files or {}).get(env)) for env, _ in stale]
+    jobs = [(env, seed, resolution, source, (env_files or {}).get(env), route) for env, _ in stale]
     workers = min(len(jobs), workers or os.cpu_count() or 1)
     if workers > 1:  # one map per process, one native thread each (as the benchmark workers)
         from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -106,8 +108,9 @@ def _seed_from_reference(out: Path, env: str, key: str) -> bool:
     return True
 
 
-def _build_one(env: str, seed: int, resolution: float, source: MapSource, env_file: str | None):
-    return build_reference_map(env, seed, resolution, source, env_file)
+def _build_one(env: str, seed: int, resolution: float, source: MapSource, env_file: str | None,
+               route: MapRoute = "random"):
+    return build_reference_map(env, seed, resolution, source, env_file, route)
 
 
 def reference_map(env: str, maps_dir: str | Path = "maps", env_file: str | None = None) -> OccupancyMap:

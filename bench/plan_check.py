@@ -167,7 +167,7 @@ def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, e
     have = (Path(cfg.maps_dir) / f"{env}.yaml").exists()
     info = json.loads(side.read_text()) if side.exists() else {}
     if env_file:
-        key = map_key(env, cfg.seed, 0.05, cfg.map_source, env_file)
+        key = map_key(env, cfg.seed, 0.05, cfg.map_source, env_file, cfg.map_route)
         here = map_is_current(Path(cfg.maps_dir), env, key)
         seed = None if here else reference_seed(env, key)
         if seed is not None:  # the committed map is this computation: copied, not rebuilt

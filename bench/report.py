@@ -374,7 +374,7 @@ def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = N
     several maps, their distribution."""
     import json
 
-    from bench.reference_map import MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_MAP_F1, map_quality
+    from bench.reference_map import COVERAGE_M, MAX_CELL_RATIO, MAX_MAP_HEADING_DEG, MIN_COVERAGE, MIN_MAP_F1, map_quality
 
     rows = []
     for env in envs:
@@ -387,6 +387,7 @@ def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = N
                      "heading": info.get("slam_heading_mean_deg", float("nan")),
                      "f1": q.get("f1_vs_true_poses", float("nan")), "chamfer": q.get("chamfer_vs_true_poses_m", float("nan")),
                      "ratio": q.get("occupied_cells", np.nan) / max(q.get("occupied_cells_true_poses", 0), 1) if q else np.nan,
+                     "coverage": info.get("coverage_share", np.nan), "route": info.get("route", "random"),
                      "flag": "; ".join(map_quality(info)) or ("ok" if q else "not scored (built before map scoring)")})
     if not rows:
         return []
@@ -394,23 +395,28 @@ def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = N
     if out_csv is not None:
         atomic_write_text(out_csv, df.rename(columns={"ate": "mapping_ate_m", "heading": "heading_deg",
                                                       "chamfer": "chamfer_m", "ratio": "cell_ratio"}).to_csv(index=False))
-    out = [f"Reference maps (lidar SLAM on each environment's mapping trial; quality against the map of the same "
-           f"scans at the true poses; flagged below F1 {MIN_MAP_F1}, above {MAX_CELL_RATIO}x the occupied cells or "
-           f"{MAX_MAP_HEADING_DEG} deg mean heading error):", ""]
+    routes = ", ".join(sorted(set(df.route)))
+    out = [f"Reference maps (lidar SLAM on each environment's mapping trial, {routes} route; quality against the map of "
+           f"the same scans at the true poses; coverage: the share of the plan within {COVERAGE_M:g} m of the mapping run; "
+           f"flagged below F1 {MIN_MAP_F1}, above {MAX_CELL_RATIO}x the occupied cells, "
+           f"{MAX_MAP_HEADING_DEG} deg mean heading error or below {MIN_COVERAGE:.0%} coverage):", ""]
     if len(df) > 6:
         f = df[np.isfinite(df.f1)]
         flagged = df[~df.flag.isin(["ok"])]
         out += [f"- {len(df)} maps: F1 median {f.f1.median():.2f} (range {f.f1.min():.2f}-{f.f1.max():.2f}), occupied "
                 f"cells median {f.ratio.median():.2f}x the true-pose map (max {f.ratio.max():.2f}x), heading error median "
-                f"{df.heading.median():.2f} deg (max {df.heading.max():.2f}); {len(flagged)} flagged"
+                f"{df.heading.median():.2f} deg (max {df.heading.max():.2f})"
+                + (f", coverage median {df.coverage.median():.0%} (min {df.coverage.min():.0%})"
+                   if df.coverage.notna().any() else "") + f"; {len(flagged)} flagged"
                 + (": " + ", ".join(f"{r.environment} ({r.flag})" for r in flagged.itertuples()) if len(flagged) else "")
                 + ".", ""]
         return out
     out += ["| environment | mapping ATE m | heading error deg | F1 vs true-pose map | Chamfer m | occupied cells ratio | "
-            "quality |", "|---|---|---|---|---|---|---|"]
+            "coverage | quality |", "|---|---|---|---|---|---|---|---|"]
     for r in df.itertuples():
+        cov = f"{r.coverage:.0%}" if np.isfinite(r.coverage) else "-"
         out.append(f"| {r.environment} | {fmt_number(r.ate, 3)} | {fmt_number(r.heading, 2)} | {fmt_number(r.f1, 2)} | "
-                   f"{fmt_number(r.chamfer, 3)} | {fmt_number(r.ratio, 2)} | {r.flag} |")
+                   f"{fmt_number(r.chamfer, 3)} | {fmt_number(r.ratio, 2)} | {cov} | {r.flag} |")
     return out + [""]
 
 

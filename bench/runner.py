@@ -356,7 +356,7 @@ class Runner:
                          if r.map_mode == "reference" and r.environment_file}
             build_reference_maps(cfg.maps_dir, cfg.seed, envs=tuple(sorted(env_files)), progress=bool(self.progress),
                                  env_files=env_files, workers=getattr(self.executor, "workers", None),
-                                 source=cfg.map_source)
+                                 source=cfg.map_source, route=cfg.map_route)
             for env in ref_envs:
                 if (Path(cfg.maps_dir) / f"{env}.yaml").exists():
                     map_digest[env] = _map_digest(cfg.maps_dir, env)

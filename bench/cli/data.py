@@ -172,6 +172,15 @@ def info(path: Path = typer.Argument(..., help="Any readable sequence source (se
     typer.echo(json.dumps(describe(path, calibration), indent=1, default=str))
 
 
+class PlanStyle(str, Enum):
+    """A floor plan style of :mod:`ragnnarok.sim.floorplan`."""
+
+    OFFICES = "offices"
+    ROOMS = "rooms"
+    HALL = "hall"
+    WAREHOUSE = "warehouse"
+
+
 @app.command("generate-plans")
 def generate_plans_cmd(
     n: int = typer.Option(30, min=1, max=10_000, help="How many floor plans."),
@@ -180,8 +189,10 @@ def generate_plans_cmd(
     prefix: str = typer.Option("plan", help="Name prefix of the plans."),
     figures: bool = typer.Option(True, help="Also draw each plan as a PNG."),
     force: bool = typer.Option(False, help="Replace the plans already in --out (the files its index.csv lists)."),
+    style: Optional[PlanStyle] = typer.Option(None, help="Only this style (default: offices, rooms and halls "
+                                              "in the generator's shares; warehouses only when named)."),
 ) -> None:
-    """Generate seeded procedural floor plans (offices, rooms, halls) in the simulator's format: files
+    """Generate seeded procedural floor plans (offices, rooms, halls, warehouses) in the simulator's format: files
     you can open, plot, edit and simulate (`simulate --env`, a matrix's `kind: simulate`)."""
     import pandas as pd
 
@@ -205,7 +216,10 @@ def generate_plans_cmd(
         (out / "index.csv").unlink(missing_ok=True)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for env in generate_plans(n, seed, prefix):
+    from ragnnarok.sim.floorplan import FloorPlanConfig
+
+    cfg = FloorPlanConfig(styles=(style.value,), style_shares=(1.0,)) if style is not None else None
+    for env in generate_plans(n, seed, prefix, cfg):
         env.save(out / f"{env.name}.yaml")
         if figures:
             plot_environment(env, out / f"{env.name}.png", title=f"{env.name}: {env.description}")

@@ -168,6 +168,13 @@ def compare(
         raise typer.Exit(1)
 
 
+class MapRouteKind(str, Enum):
+    """The route of a reference map's mapping run (bench.reference_map.MapRoute)."""
+
+    RANDOM = "random"
+    COVERAGE = "coverage"
+
+
 @app.command("build-maps")
 def build_maps(
     out: Path = typer.Option(wd("maps"), help="Folder for <env>.yaml + <env>.pgm (ROS map_server)."),
@@ -175,9 +182,12 @@ def build_maps(
     force: bool = typer.Option(False, help="Rebuild maps that exist."),
     env: Optional[list[str]] = typer.Option(None, "--env", help="Floor plans to map (YAML files, globs or built-in "
                                             "names; repeatable). Default: the built-in environments."),
+    route: MapRouteKind = typer.Option(MapRouteKind.RANDOM, help="The mapping run's route: 'random' (a two-minute "
+                                       "drive) or 'coverage' (a tour through every part of the plan; decision 0026)."),
 ) -> None:
     """Reference lidar maps per environment from a dedicated mapping trial (the paper's hector maps),
-    each scored against the map of the same scans at the true poses."""
+    each scored against the map of the same scans at the true poses, with the share of the plan its
+    mapping run covered."""
     import json
 
     from bench.maps import build_reference_maps
@@ -187,12 +197,13 @@ def build_maps(
     files = resolve_environments(list(env)) if env else None
     envs = tuple(files) if files else None
     kw = {"envs": envs, "env_files": files} if files else {}
-    for name, p in build_reference_maps(out, seed, force=force, progress=True, **kw).items():
+    for name, p in build_reference_maps(out, seed, force=force, progress=True, route=route.value, **kw).items():
         info = json.loads(p.with_suffix(".json").read_text())
         q = info.get("quality") or {}
         flag = "; ".join(map_quality(info))
         typer.echo(f"{name}: {p} (F1 against the true-pose map {q.get('f1_vs_true_poses', float('nan')):.2f}, "
-                   f"heading error {info.get('slam_heading_mean_deg', float('nan')):.2f} deg"
+                   f"heading error {info.get('slam_heading_mean_deg', float('nan')):.2f} deg, "
+                   f"coverage {info.get('coverage_share', float('nan')):.0%}"
                    + (f"; BELOW QUALITY: {flag})" if flag else ")"))
 
 

@@ -1,12 +1,14 @@
 """Procedural indoor floor plans in the simulator's environment format.
 
-:func:`generate_plan` builds a seeded, connected floor plan of one of three styles:
+:func:`generate_plan` builds a seeded, connected floor plan of one of four styles:
 
 - ``offices``: a corridor along the long side with rooms on one or both sides, a door per room
   (the recipe of office and basement floors);
 - ``rooms``: recursive binary space partitioning of the rectangle into rooms, each split wall cut by
   one or two doorways (so every room is reachable);
-- ``hall``: an open hall with a grid of pillars and a few free-standing partitions.
+- ``hall``: an open hall with a grid of pillars and a few free-standing partitions;
+- ``warehouse``: metal rack rows with aisles and cross aisles, and a glass office in a corner
+  (drawn only when asked for: its share is 0 by default).
 
 Sizes span the built-in plans (16 x 11, 22 x 12, 18 x 12 m) and beyond: outer walls 10-32 m by
 8-20 m, rooms from 3 m, corridors 1.6-3 m, doorways 1.0-1.4 m (wide enough for the robot's 0.45 m
@@ -40,8 +42,10 @@ class FloorPlanConfig:
 
     width_m: tuple[float, float] = (10.0, 32.0)
     depth_m: tuple[float, float] = (8.0, 20.0)
-    styles: tuple[str, ...] = ("offices", "rooms", "hall")
-    style_shares: tuple[float, ...] = (0.4, 0.4, 0.2)
+    styles: tuple[str, ...] = ("offices", "rooms", "hall", "warehouse")
+    #: warehouses only on request (``--style warehouse``): a share of 0 keeps the draws of the
+    #: committed plans, generated before the style existed
+    style_shares: tuple[float, ...] = (0.4, 0.4, 0.2, 0.0)
     min_room_m: float = 3.0
     corridor_m: tuple[float, float] = (1.6, 3.0)
     door_m: tuple[float, float] = (1.0, 1.4)
@@ -53,6 +57,8 @@ class FloorPlanConfig:
     door_keepout_m: float = 1.3  # no furniture this close to a doorway's centre
     passage_m: float = 0.95  # free gap kept between free-standing furniture and anything else
     min_reachable_rooms: float = 0.9  # share of rooms the robot's roadmap must reach
+    rack_depth_m: tuple[float, float] = (0.8, 1.2)  # warehouse rack rows (metal)
+    aisle_m: tuple[float, float] = (1.8, 2.6)  # between rack rows, and the cross aisles at their ends
 
 
 @dataclass
@@ -167,6 +173,34 @@ def _hall(rng: np.random.Generator, plan: _Plan, W: float, H: float, cfg: FloorP
         d = np.array([length / 2, 0.0]) if horiz else np.array([0.0, length / 2])
         plan.walls.append((_material(rng, cfg.wall_materials), np.array([c - d, c + d])))
     plan.rooms.append((0.0, 0.0, W, H))
+
+
+def _warehouse(rng: np.random.Generator, plan: _Plan, W: float, H: float, cfg: FloorPlanConfig) -> None:
+    """Metal rack rows along the long side with aisles between them and cross aisles at both ends
+    (a row longer than 14 m gets a middle cross aisle), and a glass-walled office in the far corner,
+    its door on the cross aisle. Every aisle is a room for the reachability check."""
+    ow, oh = float(rng.uniform(3.0, 4.5)), float(rng.uniform(3.0, 4.0))
+    door = _door_positions(rng, oh, cfg)
+    _wall_with_doors(plan, np.array([W - ow, H]), np.array([W - ow, H - oh]), Material.GLASS, door)
+    plan.walls.append((Material.GLASS, np.array([[W - ow, H - oh], [W, H - oh]])))
+    plan.rooms.append((W - ow, H - oh, W, H))
+    cross = float(rng.uniform(*cfg.aisle_m))
+    x0, x1 = cross, W - ow - cross
+    plan.rooms += [(0.0, 0.0, x0, H), (x1, 0.0, W - ow, H)]
+    if x1 - x0 < 4.0:
+        return
+    splits = [(x0, x1)] if x1 - x0 <= 14.0 else [(x0, (x0 + x1) / 2 - cross / 2), ((x0 + x1) / 2 + cross / 2, x1)]
+    y = float(rng.uniform(*cfg.aisle_m))
+    plan.rooms += [(a, 0.0, b, y) for a, b in splits]
+    while True:
+        depth = float(rng.uniform(*cfg.rack_depth_m))
+        if y + depth > H - cfg.aisle_m[0]:
+            break
+        aisle = float(rng.uniform(*cfg.aisle_m))
+        for a, b in splits:
+            plan.boxes.append(Box(Material.METAL, np.array([(a + b) / 2, y + depth / 2]), np.array([b - a, depth])))
+            plan.rooms.append((a, y + depth, b, min(y + depth + aisle, H)))
+        y += depth + aisle
 
 
 def _outer(rng: np.random.Generator, plan: _Plan, W: float, H: float, cfg: FloorPlanConfig) -> None:
@@ -291,6 +325,8 @@ def generate_plan(seed: int, name: str | None = None, cfg: FloorPlanConfig | Non
             _offices(rng, plan, W, H, cfg)
         elif style == "rooms":
             _bsp(rng, plan, (0.0, 0.0, W, H), cfg)
+        elif style == "warehouse":
+            _warehouse(rng, plan, W, H, cfg)
         else:
             _hall(rng, plan, W, H, cfg)
         _furnish(rng, plan, cfg, style)

@@ -167,6 +167,79 @@ def random_route(rm: Roadmap, rng: np.random.Generator, length_m: float, start: 
     return np.array(pts)
 
 
+def coverage_viewpoints(rm: Roadmap, start: int, cover_m: float = 1.5) -> list[int]:
+    """Roadmap nodes whose ``cover_m`` geodesic neighbourhoods cover every node (greedy set cover,
+    ties to the lowest index), ordered as a nearest-neighbour tour from ``start`` by geodesic
+    distance. Geodesic, so a node behind a rack row or a wall is not covered from the other side."""
+    near = rm.dist <= cover_m  # (N, N): node j within cover_m of node i along the roadmap
+    left = np.ones(len(rm.nodes), bool)
+    chosen: list[int] = []
+    while left.any():
+        gain = (near & left[None, :]).sum(1)
+        best = int(np.argmax(gain))
+        chosen.append(best)
+        left &= ~near[best]
+    tour, cur, todo = [], start, set(chosen) - {start}
+    while todo:
+        nxt = min(todo, key=lambda k: (rm.dist[cur, k], k))
+        tour.append(nxt)
+        todo.discard(nxt)
+        cur = nxt
+    return _two_opt(rm.dist, [start, *tour, start])[1:-1]
+
+
+def _two_opt(d: NDArray[np.float64], loop: list[int]) -> list[int]:
+    """Reverse segments of a closed tour (first = last node) while that shortens it (2-opt)."""
+    t = np.array(loop)
+    improved = True
+    while improved:
+        improved = False
+        for i in range(1, len(t) - 2):
+            a, b = t[i - 1], t[i]
+            c, e = t[i + 1:-1], t[i + 2:]
+            gain = d[a, b] + d[c, e] - d[a, c] - d[b, e]
+            if len(gain) and gain.max() > 1e-9:
+                j = i + 1 + int(np.argmax(gain))
+                t[i:j + 1] = t[i:j + 1][::-1].copy()
+                improved = True
+    return [int(k) for k in t]
+
+
+def coverage_route(rm: Roadmap, rng: np.random.Generator, cover_m: float = 1.5, start: int | None = None
+                   ) -> tuple[NDArray[np.float64], float]:
+    """A polyline from ``start`` through :func:`coverage_viewpoints` and back to ``start`` (the
+    mapping run closes its loop), waypoints jittered as in :func:`random_route`; and its length (m)."""
+    cur = int(rng.integers(len(rm.nodes))) if start is None else start
+    first = cur
+    pts = [rm.nodes[cur]]
+    total = 0.0
+    for goal in [*coverage_viewpoints(rm, cur, cover_m), first]:
+        if goal == cur:
+            continue
+        leg = [pts[-1]]
+        for k in rm.path(cur, goal)[1:]:
+            jitter = rng.uniform(-1, 1, 2) * max(0.0, min(0.15, rm.clearance[k] - 0.45))
+            leg.append(rm.nodes[k] + jitter)
+        pulled = string_pull(np.array(leg), rm)
+        pts.extend(pulled[1:])
+        total += float(np.linalg.norm(np.diff(pulled, axis=0), axis=1).sum())
+        cur = goal
+    return np.array(pts), total
+
+
+def coverage_share(rm: Roadmap, positions: NDArray[np.float64], cover_m: float = 1.5) -> float:
+    """Share of the roadmap's nodes within ``cover_m`` (geodesic, along the roadmap) of a node the
+    robot passed (the node nearest each of ``positions``, world m): how much of the reachable floor
+    a run saw up close."""
+    from scipy.spatial import cKDTree
+
+    if len(positions) == 0 or len(rm.nodes) == 0:
+        return 0.0
+    _, idx = cKDTree(rm.nodes).query(np.asarray(positions, float)[:, :2])
+    visited = np.unique(idx)
+    return float((rm.dist[visited] <= cover_m).any(0).mean())
+
+
 @dataclass
 class RobotTrajectory:
     """Robot states on the internal clock: ``t, x, y, yaw, v, omega, a_long``."""

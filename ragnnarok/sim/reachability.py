@@ -10,6 +10,7 @@ least ``min_area_m2``, where the robot would fit but that the roadmap does not r
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,6 +31,17 @@ class Region:
     def describe(self) -> str:
         return (f"a {self.size[0]:.1f} x {self.size[1]:.1f} m region around ({self.center[0]:.1f}, "
                 f"{self.center[1]:.1f}) ({self.area_m2:.1f} m^2)")
+
+
+def _inside_a_box(env, x: float, y: float) -> bool:
+    """Whether ``(x, y)`` (world m) lies inside one of the plan's boxes (their outlines are what the
+    clearance raster draws, so a large box's inside looks like an enclosed free region)."""
+    for b in getattr(env, "boxes", ()):
+        c, s = math.cos(b.yaw), math.sin(b.yaw)
+        dx, dy = x - b.center[0], y - b.center[1]
+        if abs(c * dx + s * dy) <= b.size[0] / 2 and abs(-s * dx + c * dy) <= b.size[1] / 2:
+            return True
+    return False
 
 
 def unreachable_regions(env, min_area_m2: float = 2.0) -> tuple[list[Region], int]:
@@ -61,6 +73,8 @@ def unreachable_regions(env, min_area_m2: float = 2.0) -> tuple[list[Region], in
         ys, xs = np.nonzero(cells)
         x = origin[0] + (xs + sl[1].start) * res
         y = origin[1] + (ys + sl[0].start) * res
+        if _inside_a_box(env, float(x.mean()), float(y.mean())):  # a solid box's inside (a rack), not a room
+            continue
         # the region the robot's centre can take, grown by its clearance: the room as a reader sees it
         size = (float(x.max() - x.min()) + 2 * ROBOT_CLEARANCE_M, float(y.max() - y.min()) + 2 * ROBOT_CLEARANCE_M)
         out.append(Region((float(x.mean()), float(y.mean())), size, area))

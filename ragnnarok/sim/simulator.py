@@ -20,7 +20,7 @@ from pydantic import Field
 from ragnnarok.config import StrictConfig
 from ragnnarok.data.sequence import Ragged, RadarStream, Sequence, SequenceMeta
 from ragnnarok.sim.environment import Environment, LayoutChanges
-from ragnnarok.sim.motion import RobotLimits, build_roadmap, drive_route, random_route, walk_people
+from ragnnarok.sim.motion import RobotLimits, build_roadmap, coverage_route, drive_route, random_route, walk_people
 from ragnnarok.sim.radar import RadarConfig, RadarModel, build_static_scatterers
 from ragnnarok.sim.sensors import Lidar, LidarConfig, OdometryConfig, measure_odometry
 
@@ -70,6 +70,15 @@ class SimConfig:
     keep_paths: tuple[str, ...] = ("front",)
     radar_latency: RadarLatency = field(default_factory=RadarLatency)
     layout_changes: LayoutChanges = field(default_factory=LayoutChanges)
+    #: the robot's route: ``random`` (legs to random goals: the localization trials) or ``coverage``
+    #: (through viewpoints within ``coverage_m`` of every roadmap node and back to the start: a mapping
+    #: run that enters every room and aisle; :func:`ragnnarok.sim.motion.coverage_route`)
+    route: str = "random"
+    coverage_m: float = 3.0
+
+    def __post_init__(self) -> None:
+        if self.route not in ("random", "coverage"):
+            raise ValueError(f"SimConfig.route: {self.route!r} is not 'random' or 'coverage'")
 
     @classmethod
     def ideal(cls) -> "SimConfig":
@@ -116,6 +125,32 @@ def realise_layout(env: Environment, seed: int, cfg: "SimConfig | None" = None):
     return env.realise(trial_rngs(seed)[3], (cfg or SimConfig()).layout_changes)
 
 
+def trial_route(roadmap, rng_motion: np.random.Generator, cfg: SimConfig, length_m: float
+                ) -> tuple[np.ndarray, float]:
+    """The trial's route (world m, at least ``length_m`` long: it never runs out) and the length of
+    its planned part (the coverage tour; for a random route, the whole route)."""
+    if cfg.route == "random":
+        route = random_route(roadmap, rng_motion, length_m=length_m)
+        return route, float(np.linalg.norm(np.diff(route, axis=0), axis=1).sum())
+    tour, tour_m = coverage_route(roadmap, rng_motion, cfg.coverage_m)
+    if tour_m >= length_m:
+        return tour, tour_m
+    start = int(np.argmin(np.linalg.norm(roadmap.nodes - tour[-1], axis=1)))
+    rest = random_route(roadmap, rng_motion, length_m=length_m - tour_m, start=start)
+    return np.vstack([tour, rest[1:]]), tour_m
+
+
+def trial_roadmap(env: Environment, spec: TrialSpec, cfg: SimConfig):
+    """The roadmap the robot of ``spec``'s trial drives on (its realised furniture layout)."""
+    return build_roadmap(env.realise(trial_rngs(spec.seed)[3], cfg.layout_changes))
+
+
+def planned_route_m(env: Environment, spec: TrialSpec, cfg: SimConfig) -> float:
+    """The length of the route :func:`simulate_trial` plans for ``spec`` (m): for a coverage route,
+    its tour, so a caller can give the trial the frames to drive it."""
+    return trial_route(trial_roadmap(env, spec, cfg), trial_rngs(spec.seed)[0], cfg, length_m=0.0)[1]
+
+
 def simulate_trial(env: Environment, spec: TrialSpec, cfg: SimConfig | None = None,
                    timing: dict[str, float] | None = None) -> Sequence:
     """Simulate one trial; deterministic for a given ``(env, spec, cfg)``."""
@@ -129,7 +164,7 @@ def simulate_trial(env: Environment, spec: TrialSpec, cfg: SimConfig | None = No
     dt = 1.0 / cfg.internal_rate_hz
     n_steps = spec.n_frames * step
     duration = n_steps * dt
-    route = random_route(roadmap, rng_motion, length_m=cfg.robot.v_max * duration + 5.0)  # never runs out
+    route = trial_route(roadmap, rng_motion, cfg, length_m=cfg.robot.v_max * duration + 5.0)[0]
     robot = drive_route(route, n_steps, dt, rng_motion, cfg.robot)
     people = walk_people(roadmap, spec.n_people, robot, dt, rng_motion)
     odo = measure_odometry(cfg.odometry, robot.t, robot.v, robot.omega, robot.accel, robot.pose[0], rng_sensor)
