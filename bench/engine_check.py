@@ -29,12 +29,14 @@ class EngineCheck:
     torch_checked: int  # torch fp32 values also in the reference run (its validation cells)
     torch_equal: int  # of those, the ones equal to the reference run's (the same computation)
     verdict: dict[tuple[str, str], bool]  # (front end, engine) -> every difference within the spread
+    machine: str = ""  # the CPU the run ran on (its environment.json)
+    latency: pd.DataFrame | None = None  # frontend, engine, median ms per frame in the run
 
     def markdown(self, run: str, reference: str) -> str:
         lines = ["# Inference engines against torch fp32 (validation trial)", "",
-                 f"Run `{run}` (`ragnnarok bench engines`), spread from `{reference}`: the standard "
-                 "deviation of each metric over that run's evaluated trials (the same front end and back end). "
-                 "`scripts/compare_engines.py` writes this file.", "",
+                 f"Run `{run}` (`ragnnarok bench engines`) on {self.machine or 'an unrecorded CPU'}, spread from "
+                 f"`{reference}`: the standard deviation of each metric over that run's evaluated trials (the same "
+                 "front end and back end). `scripts/compare_engines.py` writes this file.", "",
                  "| front end | engine | cell | metric | torch fp32 | engine | difference | trial sd | within |",
                  "|---|---|---|---|---|---|---|---|---|"]
         for r in self.table.itertuples():
@@ -45,6 +47,14 @@ class EngineCheck:
                   for (fe, eng), ok in sorted(self.verdict.items())]
         lines += ["", f"Torch fp32 values equal to the reference run's own cells of this trial: "
                   f"{self.torch_equal} of {self.torch_checked}.", ""]
+        if self.latency is not None and not self.latency.empty:
+            lines += ["Front end time per inferred frame in this run (median ms, render and encode included, one "
+                      "thread per worker beside another worker: the run's own timing, not a benchmark):", "",
+                      "| front end | " + " | ".join(self.latency.columns) + " |",
+                      "|---|" + "---|" * len(self.latency.columns)]
+            for fe, row in self.latency.iterrows():
+                lines.append(f"| {fe} | " + " | ".join(f"{v:.1f}" for v in row) + " |")
+            lines.append("")
         return "\n".join(lines)
 
 
@@ -81,4 +91,19 @@ def check_engines(run_dir: str | Path, reference_dir: str | Path) -> EngineCheck
     if table.empty:
         raise ValueError(f"{run_dir}: no engine other than torch to compare")
     verdict = {k: bool(g.within.all()) for k, g in table.groupby(["frontend", "engine"])}
-    return EngineCheck(table, checked, equal, verdict)
+    lat = run[(run.backend == "pointcloud")].merge(pd.read_csv(Path(run_dir) / "metrics.csv")[
+        lambda m: m.metric == "latency_median_ms"][["sequence", "frontend", "value"]].rename(columns={"value": "ms"}),
+        on=["sequence", "frontend"]).drop_duplicates(["fe", "engine"]).pivot(index="fe", columns="engine", values="ms")
+    return EngineCheck(table, checked, equal, verdict, _machine(Path(run_dir)), lat)
+
+
+def _machine(run_dir: Path) -> str:
+    """The CPU model and kind of a run (``environment.json``), in words."""
+    import json
+
+    try:
+        m = json.loads((run_dir / "environment.json").read_text()).get("machine", {})
+    except (OSError, ValueError):
+        return ""
+    ext = ", ".join(m.get("vector_extensions") or [])
+    return f"{m.get('cpu_model', '?')} ({m.get('cpus', '?')} cores; {ext or 'no vector extensions recorded'})"

@@ -127,3 +127,43 @@ def test_the_engine_a_cell_runs_on_is_part_of_its_key(monkeypatch, tmp_path):
     monkeypatch.setattr(hardware, "cpu_flags", lambda: AMX)
     on_amx = runner._frontend_artifacts(fe)
     assert on_amx != on_avx2 and on_amx[0] == on_avx2[0]  # same weights, another engine
+
+
+def test_int8_is_calibrated_once_on_training_frames_and_keeps_radclouds_decisions(one_thread, tmp_path, monkeypatch):
+    """onnx_int8 on the shipped RadCloud weights: built from calibration inputs of the training
+    environment only, kept on disk and not recalibrated, its decisions close to fp32's on frames of
+    the validation trial; another calibration recipe is another model."""
+    from ragnnarok.frontends import baselines as b
+    from ragnnarok.models.engine import int8_model
+    from ragnnarok.models.radcloud import RadCloudUNet
+    from ragnnarok.sim.builtin import load_environment, make_preset
+    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert b.calibration_trial().meta.environment == next(s for s in make_preset("paper").trials
+                                                          if s.split == "train").environment
+    model = b._load(RadCloudUNet(), b.default_radcloud_checkpoint(), "radcloud")
+    calls = []
+    cal = b._render("radcloud", "front", 0)
+
+    def calibration():
+        calls.append(1)
+        return cal
+
+    shape = (40, 64, 48)
+    eng = LazyEngine(model, "onnx_int8", shape, calibration, "test recipe")
+    val = next(s for s in make_preset("paper").trials if s.split == "val")
+    seq = simulate_trial(load_environment(val.environment), TrialSpec(val.environment, val.trial, 40, val.seed, 1))
+    x = _inputs(seq, "radcloud", 40)
+    got, ref = eng(x), LazyEngine(model, "onnx", shape)(x)
+    assert calls == [1] and len(list((tmp_path / "ragnnarok" / "int8").glob("*.onnx"))) == 1
+    assert got.shape == ref.shape and not np.array_equal(got, ref)  # quantised, not the fp32 graph
+    flips = (got > 0) != (ref > 0)
+    n_got, n_ref = int((got > 0).sum()), int((ref > 0).sum())
+    assert flips.mean() < 0.01 and abs(n_got - n_ref) <= max(0.1 * n_ref, 5), (flips.mean(), n_got, n_ref)
+    LazyEngine(model, "onnx_int8", shape, calibration, "test recipe")(x[:1])
+    assert calls == [1]  # read from its file, not calibrated again
+    int8_model(model, x[:1], calibration, "another recipe")
+    assert calls == [1, 1] and len(list((tmp_path / "ragnnarok" / "int8").glob("*.onnx"))) == 2
+    with pytest.raises(ValueError, match="no calibration"):
+        LazyEngine(model, "onnx_int8", shape)

@@ -8,6 +8,7 @@ image is thresholded (RadarHD's own evaluation: value >= 2) and decoded into poi
 
 from __future__ import annotations
 
+import functools
 from collections import deque
 from importlib import resources
 from pathlib import Path
@@ -29,7 +30,7 @@ from ragnnarok.models.radcloud import N_ANGLE, N_CHIRPS, N_RANGE, RadCloudUNet, 
 
 #: How the network runs (ragnnarok.models.engine): torch fp32 is the reference; onnx, the default, gave its
 #: metrics exactly on the validation trial (docs/decisions/0018).
-EngineChoice = Literal["torch", "onnx", "torch_bf16", "auto"]
+EngineChoice = Literal["torch", "onnx", "torch_bf16", "onnx_int8", "auto"]
 
 
 def _shipped(folder: str) -> Path:
@@ -69,6 +70,52 @@ def _load(model, path: Path, who: str):
     return load_into(model, path)
 
 
+#: onnx_int8's calibration: frames of a trial in the training environment only (the paper preset's
+#: training trial's environment and seed, CALIBRATION_FRAMES long), every CALIBRATION_STRIDE-th.
+CALIBRATION_FRAMES = 200
+CALIBRATION_STRIDE = {"radcloud": 4, "radarhd": 5}
+
+
+def calibration_trial():
+    """The calibration trial of ``onnx_int8`` (docs/decisions/0027): simulated, deterministic."""
+    from ragnnarok.sim.builtin import load_environment, make_preset
+    from ragnnarok.sim.simulator import TrialSpec, simulate_trial
+
+    train = next(s for s in make_preset("paper").trials if s.split == "train")
+    spec = TrialSpec(train.environment, train.trial, CALIBRATION_FRAMES, train.seed, train.n_people, "train")
+    return simulate_trial(load_environment(train.environment), spec)
+
+
+def calibration_recipe(who: str, radar: str, seed: int) -> str:
+    """The name of a baseline's calibration inputs (part of its int8 model's key)."""
+    from ragnnarok.codehash import code_digest
+    from ragnnarok.sim.simulator import generator_version
+
+    return (f"{who} {radar} seed {seed}: frames 0-{CALIBRATION_FRAMES - 1} step {CALIBRATION_STRIDE[who]} of the paper "
+            f"preset's training trial; {generator_version()}; code {code_digest(calibration_trial, _render)[:16]}")
+
+
+def _render(who: str, radar: str, seed: int) -> list[np.ndarray]:
+    """The network inputs of every CALIBRATION_STRIDE-th frame of the calibration trial, rendered as
+    the front end renders them (its noise stream seeded as its ``reset`` seeds it)."""
+    from ragnnarok.models.radarhd import HISTORY, encode_frame
+
+    seq = calibration_trial()
+    rng = np.random.default_rng([seed, seq.meta.trial, seq.meta.seed or 0])
+    step, out, history = CALIBRATION_STRIDE[who], [], deque(maxlen=HISTORY + 1)
+    for i in range(seq.n_frames):
+        r = _paths(seq.frame(i), radar, who)
+        if who == "radcloud":
+            x = encode_cube(render_cube(r.paths, RADCLOUD, rng)).transpose(2, 0, 1)[None]
+        else:
+            history.append(encode_frame(render_cube(r.paths, RADARHD, rng), RADARHD.range_res_m))
+            frames = [history[0]] * (history.maxlen - len(history)) + list(history)
+            x = np.stack(frames).astype(np.float32)[None] / 255.0
+        if i % step == 0:
+            out.append(np.asarray(x, np.float32))
+    return out
+
+
 def _paths(frame: Frame, radar: str, who: str):
     r = frame.radars.get(radar)
     if r is None or r.paths is None:
@@ -94,7 +141,9 @@ class RadCloudFrontEnd:
         self.cfg = cfg
         self.checkpoint_path = Path(cfg.checkpoint) if cfg.checkpoint else default_radcloud_checkpoint()
         self.model = _load(RadCloudUNet(), self.checkpoint_path, "radcloud")
-        self.net = LazyEngine(self.model, cfg.engine, (N_CHIRPS, N_RANGE, N_ANGLE))
+        self.net = LazyEngine(self.model, cfg.engine, (N_CHIRPS, N_RANGE, N_ANGLE),
+                              functools.partial(_render, "radcloud", cfg.radar, cfg.seed),
+                              calibration_recipe("radcloud", cfg.radar, cfg.seed) if cfg.engine == "onnx_int8" else "")
         self.rng = np.random.default_rng(cfg.seed)
 
     def artifact_paths(self) -> list[Path]:
@@ -138,7 +187,9 @@ class RadarHDFrontEnd:
         self.cfg = cfg
         self.checkpoint_path = Path(cfg.checkpoint) if cfg.checkpoint else default_radarhd_checkpoint()
         self.model = _load(RadarHDUNet(), self.checkpoint_path, "radarhd")
-        self.net = LazyEngine(self.model, cfg.engine, (HISTORY + 1, N_R, N_AZ))
+        self.net = LazyEngine(self.model, cfg.engine, (HISTORY + 1, N_R, N_AZ),
+                              functools.partial(_render, "radarhd", cfg.radar, cfg.seed),
+                              calibration_recipe("radarhd", cfg.radar, cfg.seed) if cfg.engine == "onnx_int8" else "")
         self.history: deque = deque(maxlen=HISTORY + 1)
         self.rng = np.random.default_rng(cfg.seed)
 
