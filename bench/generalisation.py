@@ -148,13 +148,19 @@ class MapAdjusted:
     mapping_ate: pd.Series
 
 
+def flagged_maps(maps: pd.DataFrame | None) -> dict[str, str]:
+    """The environments whose reference map is flagged below the stated quality, and why (a map
+    built before map scoring is not flagged)."""
+    return {} if maps is None else {str(r.environment): str(r.flag) for r in maps.itertuples() if r.flag != "ok"
+                                    and not str(r.flag).startswith("not scored")}
+
+
 def claims_with_maps(env_of: dict[str, str], maps: pd.DataFrame | None, pc_per_seq: pd.DataFrame | None,
                      traj_per_seq: pd.DataFrame | None, win: pd.DataFrame | None) -> MapAdjusted:
     """:func:`environment_claims` with the localization claims (tracking, re-acquisition: they run in
     the reference map) over the environments whose map is not flagged, and every claim over all
     environments. Table II's clouds do not use the map: its claim keeps every environment."""
-    flagged = {} if maps is None else {str(r.environment): str(r.flag) for r in maps.itertuples() if r.flag != "ok"
-                                       and not str(r.flag).startswith("not scored")}
+    flagged = flagged_maps(maps)
     ate = pd.Series(dtype=float) if maps is None else maps.set_index("environment").mapping_ate_m.astype(float)
     everything = environment_claims(env_of, pc_per_seq, traj_per_seq, win)
     if not flagged:

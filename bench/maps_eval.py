@@ -16,6 +16,7 @@ import pandas as pd
 
 from bench.config import DatasetConfig, FrontEndVariant
 from bench.maps import reference_map
+from bench.palette import map_panels_figure
 from bench.reference_map import SIMULATOR_SLAM
 from bench.single import backend, run_small
 from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
@@ -71,28 +72,3 @@ def evaluate_maps(dataset: str | Path, sequence: SequenceMeta, frontends: list[s
     atomic_write_text(out / "map_comparison.md", "\n".join(lines) + "\n")
     map_panels_figure(ref, panels, out / "maps.png")
     return df
-
-
-def map_panels_figure(ref, panels, path: Path) -> None:
-    """The reference map, then one panel per ``(title, OccupancyMap)``, as a PNG."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from bench.palette import draw_occupancy, save_figure
-
-    n = len(panels) + 1
-    cols = 3
-    rows = int(np.ceil(n / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows))
-    axes = np.atleast_1d(axes).ravel()
-    for ax, (title, m) in zip(axes, [("lidar reference", ref)] + panels):
-        draw_occupancy(ax, m, unknown=0.8)
-        ax.set_title(title, fontsize=9)
-        ax.set_xticks([])
-        ax.set_yticks([])
-    for ax in axes[n:]:
-        ax.axis("off")
-    save_figure(fig, Path(path).with_suffix(""), dpi=110)
-    plt.close(fig)

@@ -44,3 +44,34 @@ def draw_occupancy(ax, m, unknown: float) -> None:
     x0, y0 = m.origin
     ax.imshow(np.where(m.known(), 1.0 - m.probability(), unknown), origin="lower", cmap="gray", vmin=0, vmax=1,
               extent=(x0, x0 + w * m.resolution, y0, y0 + h * m.resolution))
+
+
+def map_panels_figure(ref, panels, path: Path) -> None:
+    """The reference map, then one panel per ``(title, OccupancyMap)``, as a PNG and SVG: every
+    panel on the reference map's extent and scale (world metres), so the maps compare by eye."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    n = len(panels) + 1
+    cols = 3
+    rows = int(np.ceil(n / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows))
+    axes = np.atleast_1d(axes).ravel()
+    h, w = ref.shape
+    x0, y0 = ref.origin
+    box = (x0, x0 + w * ref.resolution, y0, y0 + h * ref.resolution)
+    for ax, (title, m) in zip(axes, [("lidar reference", ref)] + panels):
+        draw_occupancy(ax, m, unknown=0.8)
+        ax.set_xlim(box[0], box[1])
+        ax.set_ylim(box[2], box[3])
+        ax.set_aspect("equal")
+        ax.set_title(title, fontsize=9)
+        ax.set_xticks([])
+        ax.set_yticks([])
+    for ax in axes[n:]:
+        ax.axis("off")
+    save_figure(fig, Path(path).with_suffix(""), dpi=110)
+    plt.close(fig)

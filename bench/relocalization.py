@@ -175,9 +175,12 @@ def verdict(win: pd.DataFrame, ref: str = "ragnnarok", base: str = "naive") -> l
 
 
 def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figures: bool = True,
-                         per_trial_ate: pd.DataFrame | None = None, weak: dict[str, str] | None = None) -> list[str]:
+                         per_trial_ate: pd.DataFrame | None = None, weak: dict[str, str] | None = None,
+                         verdict_win: pd.DataFrame | None = None) -> list[str]:
     """``relocalization.{md,csv,tex}``, ``basin.csv``, ``windows.csv.gz`` and the figures; returns the
-    report's lines for this section (empty when there are no protocol cells)."""
+    report's lines for this section (empty when there are no protocol cells). The tables describe
+    every restart of ``win``; the verdicts test ``verdict_win`` where given (the restarts in maps not
+    flagged below quality)."""
     if win.empty:
         return []
     out.mkdir(parents=True, exist_ok=True)
@@ -209,8 +212,9 @@ def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figure
         bl.append(f"| {fe} | {be} | {g} | " + " | ".join(cells) + " |")
     from bench.baseline_strength import mark
 
-    checks = [mark(c, weak or {})[0] for c in paired_checks(win)]
-    answer = verdict(win)
+    vw = win if verdict_win is None else verdict_win  # the verdicts' restarts (flagged maps left out)
+    checks = [mark(c, weak or {})[0] for c in paired_checks(vw)] if not vw.empty else []
+    answer = verdict(vw) if not vw.empty else []
     md = ["# Re-acquisition (Table III under a discriminating protocol)", "", f"Protocols: {protos}.", "",
           CONVENTIONS, ""]
     if answer:

@@ -108,7 +108,7 @@ def map_rows(rows: list) -> pd.DataFrame:
 def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg: MatrixConfig, cache: Cache,
                   out: Path, figures: bool) -> list[str]:
     """Radar maps (slam poses / ground-truth poses) vs the reference map: table and figure."""
-    from bench.maps_eval import map_panels_figure
+    from bench.palette import map_panels_figure
     from localizers.tools.map_server import save_map
 
     rows = [r for r in recs if r.ok and r.backend != POINTCLOUD and _spec(r).builds_map and "map_f1" in r.metrics]
@@ -128,7 +128,8 @@ def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg:
         if r.sequence == seq:
             m = occupancy_from_arrays(cache.get_arrays("cells", r.key))
             save_map(m, out / "maps" / f"{seq}_{r.frontend}_{r.backend}.yaml".replace("/", "_"))
-            panels.append((f"{r.frontend} / {r.backend}", m))
+            f1, ch = r.metrics.get("map_f1", float("nan")), r.metrics.get("map_chamfer_m", float("nan"))
+            panels.append((f"{r.frontend} / {r.backend}: F1 {f1:.2f}, Chamfer {ch:.2f} m", m))
     if figures and panels:
         map_panels_figure(_reference_map(refs[seq], cfg.maps_dir), panels, out / "maps.png")
     return lines + ["", f"Figure (`{seq}`: the reference map, then each front end's map): ![maps](maps.png). "
@@ -148,13 +149,21 @@ def _pointcloud_figure(recs: list[dict[str, Any]], refs: dict[str, SequenceRef],
     seq_name = sorted({(refs[r.sequence].group != "unseen", r.sequence) for r in pcs})[0][1]
     mine = [r for r in pcs if r.sequence == seq_name]
     seq = store.load(refs[seq_name].path)
-    i = seq.n_frames // 2
+    arrays = [cache.get_arrays("frontend", r.frontend_key) for r in mine]
+    # the frame nearest the middle that every front end produced (one inferring every n-th frame
+    # outputs nothing between: a panel of "0 points" there would misstate it)
+    every = np.ones(seq.n_frames, bool)
+    for a in arrays:
+        ev = a.get("evaluated")
+        if ev is not None and len(ev) == seq.n_frames:
+            every &= ev.astype(bool)
+    cand = np.flatnonzero(every) if every.any() else np.arange(seq.n_frames)
+    i = int(cand[np.argmin(np.abs(cand - seq.n_frames // 2))])
     lidar = np.asarray(seq.lidar[i])
     cols = min(len(mine), 4)
     rows = int(np.ceil(len(mine) / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)
-    for ax, r in zip(axes.ravel(), mine):
-        a = cache.get_arrays("frontend", r.frontend_key)
+    for ax, r, a in zip(axes.ravel(), mine, arrays):
         pts = a["values"][a["offsets"][i]:a["offsets"][i + 1]]
         ax.scatter(lidar[:, 0], lidar[:, 1], s=1, c="0.6", label="lidar")
         ax.scatter(pts[:, 0], pts[:, 1], s=5, c="tab:red", label=r.frontend)
@@ -307,7 +316,7 @@ def latency_table(cfg: MatrixConfig, cache: Cache, out: Path) -> list[str]:
     import platform
 
     from bench.latency import measure, report
-    from bench.runner import environment_info
+    from bench.provenance import environment_info
 
     env = environment_info()
     from ragnnarok.codehash import code_digest
@@ -526,15 +535,27 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
              f"{': ' + _rel(ds.path) if ds.path else ''})", "",
              "Evaluated groups: " + "; ".join(f"**{g}** = {', '.join(sorted(e))} ({sum(r.group == g for r in mine)} "
                                               "sequences)" for g, e in groups.items()) + ".", ""]
+    flagged: dict[str, str] = {}
     if ds.map == "reference":
+        from bench.generalisation import flagged_maps, map_flags
+
         lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.cfg.maps_dir, out / "reference_maps.csv")
+        flagged = flagged_maps(map_flags(out))
     simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
     t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)
     t3_lines, trs, t3 = _table3_part(ds, recs, out, ctx, simulated_radar)
     lines += (t2_lines + t3_lines + evo_lines(recs, ctx.cfg, out) + cpu_sensitivity_lines(recs)
               + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache, ctx.cfg.figures))
     win = window_table(recs, ctx.cache)
-    lines += _reacquisition_part(ds, win, trs, out, ctx, weak)
+    # the trial-level verdicts of localization leave out the trials in flagged reference maps (the
+    # tables keep them); Table II's clouds do not use the map
+    trs_v = [r for r in trs if r.environment not in flagged]
+    win_v = win[~win.environment.isin(set(flagged))] if flagged and not win.empty else win
+    if flagged and (len(trs_v) < len(trs) or len(win_v) < len(win)):
+        n_seq = len({r.name for r in mine if r.environment in flagged})
+        lines += [f"**Localization verdicts below leave out the {n_seq} sequence(s) in reference maps flagged below "
+                  f"the stated quality** ({', '.join(sorted(flagged))}); the tables include them.", ""]
+    lines += _reacquisition_part(ds, win, trs, out, ctx, weak, win_v)
     lines += _generalisation_part(ds, mine, per_seq, trs, win, out, ctx)
     ml = _maps_section(recs, ctx.by_name, ctx.cfg, ctx.cache, out, ctx.cfg.figures)
     if ml:
@@ -544,7 +565,8 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
                   "within 0.2 m; Chamfer = mean of both one-way means between occupied cell centres.", ""]
         lines += [x.replace("(maps.png)", f"({ds.name}/maps.png)").replace("`maps/`", f"`{ds.name}/maps/`")
                   for x in ml] + [""]
-    _collect_verdicts(ds.name, t2, per_seq, t3, trs, win, weak, out, ctx, verdicts)
+    t3_v = t3 if len(trs_v) == len(trs) or t3 is None else (aggregate_trajectories(trs_v) if trs_v else None)
+    _collect_verdicts(ds.name, t2, per_seq, t3_v, trs_v, win_v, weak, out, ctx, verdicts)
     return lines
 
 
@@ -676,14 +698,14 @@ def _table3_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_r
 
 
 def _reacquisition_part(ds: Any, win: pd.DataFrame, trs: list[Any], out: Path, ctx: _Context,
-                        weak: dict[str, str]) -> list[str]:
+                        weak: dict[str, str], verdict_win: pd.DataFrame | None = None) -> list[str]:
     """The kidnapped and perturbed-start restarts: tables, trial-level tests, basin and per-trial figures."""
     if win.empty:
         return []
     from bench.table3 import per_sequence
 
     rl = write_relocalization(win, out, _labels(ctx.cfg), ctx.cfg.figures,
-                              per_sequence([r for r in trs if r.localizer]) if trs else None, weak)
+                              per_sequence([r for r in trs if r.localizer]) if trs else None, weak, verdict_win)
     lines = [f"### Re-acquisition from wrong starts (Table III, discriminating protocol): "
              f"[`md`]({ds.name}/relocalization.md), [`csv`]({ds.name}/relocalization.csv), "
              f"[`tex`]({ds.name}/relocalization.tex); one row per restart: `{ds.name}/windows.csv.gz`", ""] + rl + [""]

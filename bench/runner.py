@@ -11,18 +11,15 @@ that front end's key and so reruns only its cells.
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import io
 import json
 import logging
 import os
 import platform
 import re
-import subprocess
 import sys
 import time
 from dataclasses import asdict, dataclass, field
-from importlib import metadata
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -35,6 +32,7 @@ from bench.cells import CellSpec, Task, cached_result, run_task
 from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
 from bench.datasets import SequenceRef, prepare_dataset
 from bench.executors import Executor, LocalExecutor, sigterm_as_interrupt
+from bench.provenance import environment_info
 from ragnnarok.config import check_name
 from ragnnarok.data.errors import DataError
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
@@ -44,9 +42,6 @@ from ragnnarok.data.atomic import atomic_write_bytes, atomic_write_text
 from ragnnarok.metrics import MetricKind, available_metrics, metric_code_roots
 
 log = logging.getLogger(__name__)
-
-VERSIONED_PACKAGES = ("numpy", "scipy", "pandas", "torch", "torch-geometric", "gtsam", "kiss-icp", "filterpy",
-                      "open3d", "ray", "pydantic", "matplotlib")
 
 
 @dataclass
@@ -69,36 +64,6 @@ class RunSummary:
         na = f", {self.not_applicable} not applicable" if self.not_applicable else ""
         return (f"{self.cells} cells: {self.computed} computed, {self.cached} cached, {self.failed} failed{na}{skipped}; "
                 f"{self.wall_s:.1f} s on {self.executor}; report: {self.report}")
-
-
-def environment_info() -> dict[str, Any]:
-    """Versions, git commit and machine (CPU model, vector extensions, BLAS, ONNX Runtime:
-    :func:`ragnnarok.hardware.machine_record`), written next to every run's results."""
-    from ragnnarok.hardware import machine_record
-
-    vers = {}
-    for p in VERSIONED_PACKAGES:
-        try:
-            vers[p] = metadata.version(p)
-        except metadata.PackageNotFoundError:
-            vers[p] = None
-    git: dict[str, Any] = {}
-    try:
-        root = Path(__file__).resolve().parents[1]
-        git["commit"] = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
-                                       check=True).stdout.strip()
-        # changed tracked files outside results/ (a rerun rewrites committed reports; that is not code)
-        git["dirty"] = bool(subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
-                                            ":(exclude)results"], cwd=root, capture_output=True, text=True,
-                                           check=True).stdout.strip())
-    except (OSError, subprocess.CalledProcessError):
-        git = {"commit": None, "dirty": None}
-    lock = Path(__file__).resolve().parents[1] / "requirements.lock"
-    lock_sha = hashlib.sha256(lock.read_bytes()).hexdigest() if lock.exists() else None
-    return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
-            "requirements_lock_sha256": lock_sha,
-            "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
-                        "cpus": os.cpu_count(), **machine_record()}}
 
 
 def _safe(s: str) -> str:

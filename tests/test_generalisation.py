@@ -222,13 +222,22 @@ def test_the_generalisation_quick_slice_runs_from_the_cli_and_reports_each_claim
     assert p.returncode == 0, p.stderr
     out = tmp_path / "results-dir" / "generalisation_quick"
     claims = pd.read_csv(out / "generalisation" / "generalisation.csv")
-    assert set(claims.environments) == {3}
+    # plan_000's committed map comes from a two-minute random mapping run that covered 60 % of the plan:
+    # flagged (decision 0026), so the localization claims use the other two environments and give the
+    # three beside them; Table II's clouds do not use the map
+    loc = ~claims.claim.str.contains("Table II")
+    assert set(claims.environments[~loc]) == {3} and set(claims.environments[loc]) == {2}
+    assert set(claims.environments_with_flagged_maps[loc]) == {3}
     kinds = " ".join(claims.claim)
     assert "Table II" in kinds and "tracking" in kinds and "kidnapped" in kinds and "perturbed_start" in kinds
     assert "1 m or more" in kinds
     assert (claims.sign_test_p >= 0.25 - 1e-9).all()  # three environments cannot give a significant sign test
     report = (out / "report.md").read_text()
     assert "Generalisation across environments" in report and "| plan_002 |" in report
+    # the trial-level verdicts leave out plan_000's trial too, and say so
+    assert ("Localization verdicts below leave out the 1 sequence(s) in reference maps flagged below the stated "
+            "quality** (plan_000)") in report
+    assert "| plan_000 | " in report and "covered 60% of the plan" in report
     assert (out / "generalisation" / "generalisation.png").exists()
 
 

@@ -205,13 +205,17 @@ def test_matrix_entries_are_strict(tiny_dataset, tmp_path, backend, expected):
 #: back end -> metrics -> report). Unlisted project modules are not allowed at all.
 LAYERS = {
     "ragnnarok": set(),  # the package's own __init__ (its version)
-    "ragnnarok.config": set(), "ragnnarok.geometry": set(), "ragnnarok.codehash": set(), "ragnnarok.stats": set(),
-    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(), "ragnnarok.hardware": set(), "ragnnarok.inertial": set(),
+    "ragnnarok.config": set(), "ragnnarok.geometry": {"ragnnarok.stable_math"}, "ragnnarok.codehash": set(), "ragnnarok.stats": set(),
+    "ragnnarok.plugins": set(), "ragnnarok.ego_velocity": set(), "ragnnarok.hardware": set(), "ragnnarok.inertial": {"ragnnarok.stable_math"},
     "ragnnarok.selection": {"ragnnarok.numba_cache"}, "ragnnarok.numba_cache": set(),
+    # the C library's transcendental functions as ufuncs (decision 0025), under everything that must
+    # give the same bits on every CPU
+    "ragnnarok.stable_math": {"ragnnarok._stable_math_kernels"}, "ragnnarok._stable_math_kernels": {"ragnnarok.numba_cache"},
     "ragnnarok.data": {"ragnnarok.config", "ragnnarok.geometry", "ragnnarok.plugins"},
     "ragnnarok.metrics": {"ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.inertial"},  # the registry and label-free metrics
-    "ragnnarok.odometry": {"ragnnarok.data", "ragnnarok.geometry"},
-    "ragnnarok.sim": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.codehash"},
+    "ragnnarok.odometry": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.stable_math"},
+    "ragnnarok.sim": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.codehash",
+                      "ragnnarok.stable_math"},
     "ragnnarok.adc": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
     "ragnnarok.pipeline": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.selection",
                            "ragnnarok.numba_cache"},
@@ -219,15 +223,20 @@ LAYERS = {
                          "ragnnarok.pipeline", "ragnnarok.adc", "ragnnarok.codehash", "ragnnarok.hardware"},
     "ragnnarok.frontends": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry",
                             "ragnnarok.pipeline", "ragnnarok.models", "ragnnarok.adc", "ragnnarok.plugins",
-                            "ragnnarok.ego_velocity"},
+                            "ragnnarok.ego_velocity",
+                            # the baselines' int8 calibration frames: a simulated training-environment trial
+                            "ragnnarok.sim", "ragnnarok.codehash"},
     "ragnnarok.eval": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.frontends", "ragnnarok.models", "ragnnarok.pipeline",
                        "ragnnarok.stats"},
     "ragnnarok.plot": {"ragnnarok.data", "ragnnarok.geometry", "ragnnarok.sim"},
     "localizers": {"ragnnarok.config", "ragnnarok.data", "ragnnarok.geometry", "ragnnarok.odometry", "ragnnarok.stats",
                    "ragnnarok.plugins", "ragnnarok.ego_velocity", "ragnnarok.inertial", "ragnnarok.selection",
-                   "ragnnarok.numba_cache"},
+                   "ragnnarok.numba_cache", "ragnnarok.stable_math"},
     "bench": {"ragnnarok", "localizers"},
 }
+
+
+PROJECT_PACKAGES = ("ragnnarok", "localizers", "bench")
 
 
 def _part(mod: str) -> str:
@@ -248,6 +257,8 @@ def test_layering_is_one_way():
                 names = []
                 if isinstance(node, ast.Import):
                     names = [a.name for a in node.names]
+                elif isinstance(node, ast.ImportFrom) and node.module in PROJECT_PACKAGES and not node.level:
+                    names = [f"{node.module}.{a.name}" for a in node.names]  # from ragnnarok import stable_math
                 elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
                     names = [node.module]
                 for n in names:
@@ -333,3 +344,39 @@ def test_named_settings_are_defined_once_and_matrices_name_them():
     with pytest.raises(ConfigError, match=r"backends\.0\.preset: unknown slam preset 'nope'; allowed: \["):
         parse_matrix({"name": "x", "datasets": [{"name": "d", "kind": "preset", "preset": "quick"}],
                       "frontends": [{"name": "naive"}], "backends": [{"kind": "slam", "preset": "nope"}]}, "m.yaml")
+
+
+def _bench_imports() -> dict[str, set[str]]:
+    """Each ``bench`` module's imports of other ``bench`` modules (top level and inside functions)."""
+    graph: dict[str, set[str]] = {}
+    mods = {".".join(f.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__"): f
+            for f in (ROOT / "bench").rglob("*.py")}
+    for mod, f in mods.items():
+        deps = set()
+        for node in ast.walk(ast.parse(f.read_text())):
+            names = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+                names = [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+            deps |= {n for n in names if n in mods and n != mod and n != "bench"}
+        graph[mod] = deps
+    return graph
+
+
+def test_no_import_circle_inside_bench():
+    """Execution and presentation one way: no module of ``bench`` reaches itself through its imports
+    (a package's ``__init__`` that only names its commands excepted: ``bench.cli``)."""
+    graph = _bench_imports()
+    circles = []
+    for start in sorted(graph):
+        stack, seen = [(start, (start,))], set()
+        while stack:
+            node, path = stack.pop()
+            for d in sorted(graph.get(node, ())):
+                if d == start:
+                    circles.append(" -> ".join(path + (d,)))
+                elif d not in seen and not d.startswith("bench.cli"):
+                    seen.add(d)
+                    stack.append((d, path + (d,)))
+    assert not circles, "\n".join(sorted(set(circles))[:20])
