@@ -156,21 +156,15 @@ def random_route(rm: Roadmap, rng: np.random.Generator, length_m: float, start: 
         if len(far) == 0:
             far = np.flatnonzero(np.isfinite(rm.dist[cur]) & (rm.dist[cur] > 0))
         goal = int(rng.choice(far))
-        total += _leg(rm, rng, cur, goal, pts)
+        leg = [pts[-1]]
+        for k in rm.path(cur, goal)[1:]:
+            jitter = rng.uniform(-1, 1, 2) * max(0.0, min(0.15, rm.clearance[k] - 0.45))
+            leg.append(rm.nodes[k] + jitter)
+        pulled = string_pull(np.array(leg), rm)
+        pts.extend(pulled[1:])
+        total += float(np.linalg.norm(np.diff(pulled, axis=0), axis=1).sum())
         cur = goal
     return np.array(pts)
-
-
-def _leg(rm: Roadmap, rng: np.random.Generator, cur: int, goal: int, pts: list) -> float:
-    """Append the roadmap path from node ``cur`` to ``goal`` to the polyline ``pts`` (waypoints
-    jittered within their clearance, then string-pulled); returns the leg's length (m)."""
-    leg = [pts[-1]]
-    for k in rm.path(cur, goal)[1:]:
-        jitter = rng.uniform(-1, 1, 2) * max(0.0, min(0.15, rm.clearance[k] - 0.45))
-        leg.append(rm.nodes[k] + jitter)
-    pulled = string_pull(np.array(leg), rm)
-    pts.extend(pulled[1:])
-    return float(np.linalg.norm(np.diff(pulled, axis=0), axis=1).sum())
 
 
 def coverage_viewpoints(rm: Roadmap, start: int, cover_m: float = 1.5) -> list[int]:
@@ -222,7 +216,13 @@ def coverage_route(rm: Roadmap, rng: np.random.Generator, cover_m: float = 1.5, 
     for goal in [*coverage_viewpoints(rm, cur, cover_m), first]:
         if goal == cur:
             continue
-        total += _leg(rm, rng, cur, goal, pts)
+        leg = [pts[-1]]
+        for k in rm.path(cur, goal)[1:]:
+            jitter = rng.uniform(-1, 1, 2) * max(0.0, min(0.15, rm.clearance[k] - 0.45))
+            leg.append(rm.nodes[k] + jitter)
+        pulled = string_pull(np.array(leg), rm)
+        pts.extend(pulled[1:])
+        total += float(np.linalg.norm(np.diff(pulled, axis=0), axis=1).sum())
         cur = goal
     return np.array(pts), total
 
