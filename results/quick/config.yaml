@@ -189,6 +189,7 @@ latency:
 figures: true
 map_tolerance_m: 0.2
 map_source: slam
+map_route: random
 base_dir: .
 expanded:
   frontends:
