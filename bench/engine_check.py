@@ -10,6 +10,7 @@ checked against the reference run's own validation cell: the same computation, s
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,8 +49,9 @@ class EngineCheck:
         lines += ["", f"Torch fp32 values equal to the reference run's own cells of this trial: "
                   f"{self.torch_equal} of {self.torch_checked}.", ""]
         if self.latency is not None and not self.latency.empty:
-            lines += ["Front end time per inferred frame in this run (median ms, render and encode included, one "
-                      "thread per worker beside another worker: the run's own timing, not a benchmark):", "",
+            lines += ["Front end time per frame in this run (median ms over its frames, render and encode included; "
+                      "RadarHD infers on every 20th frame only, so its median is a frame it renders and does not "
+                      "infer on; one thread per worker beside other workers: the run's own timing, not a benchmark):", "",
                       "| front end | " + " | ".join(self.latency.columns) + " |",
                       "|---|" + "---|" * len(self.latency.columns)]
             for fe, row in self.latency.iterrows():
@@ -107,3 +109,44 @@ def _machine(run_dir: Path) -> str:
         return ""
     ext = ", ".join(m.get("vector_extensions") or [])
     return f"{m.get('cpu_model', '?')} ({m.get('cpus', '?')} cores; {ext or 'no vector extensions recorded'})"
+
+
+def time_engines(engines: tuple[str, ...] = ("torch", "onnx", "onnx_int8"), n_inputs: int = 8, rounds: int = 5,
+                 ) -> pd.DataFrame:
+    """Per-inference time of each baseline network on each engine, one thread, the engines
+    interleaved round by round (A B C A B C ...) so that load and clock changes fall on all of them:
+    frontend, engine, median ms over every inference of every round. Inputs: the first ``n_inputs``
+    int8 calibration inputs (a dense network's time does not depend on their content)."""
+    import time
+
+    import torch
+
+    from ragnnarok.frontends import baselines as b
+    from ragnnarok.models.engine import LazyEngine
+    from ragnnarok.models.radarhd import HISTORY, N_AZ, N_R, RadarHDUNet
+    from ragnnarok.models.radcloud import N_ANGLE, N_CHIRPS, N_RANGE, RadCloudUNet
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    rows = []
+    try:
+        for who, net, ckpt, shape in (("radcloud", RadCloudUNet, b.default_radcloud_checkpoint(), (N_CHIRPS, N_RANGE, N_ANGLE)),
+                                      ("radarhd", RadarHDUNet, b.default_radarhd_checkpoint(), (HISTORY + 1, N_R, N_AZ))):
+            model = b._load(net(), ckpt, who)
+            cal = functools.partial(b._render, who, "front", 0)
+            xs = cal()[:n_inputs]
+            run = {e: LazyEngine(model, e, shape, cal, b.calibration_recipe(who, "front", 0)) for e in engines}
+            for e in engines:  # build (export, quantise) and warm up outside the timing
+                run[e](xs[0])
+            times: dict[str, list[float]] = {e: [] for e in engines}
+            for _ in range(rounds):
+                for e in engines:
+                    for x in xs:
+                        t0 = time.perf_counter()
+                        run[e](x)
+                        times[e].append(time.perf_counter() - t0)
+            rows += [{"frontend": who, "engine": e, "ms": 1e3 * float(np.median(v)), "inferences": len(v)}
+                     for e, v in times.items()]
+    finally:
+        torch.set_num_threads(before)
+    return pd.DataFrame(rows)

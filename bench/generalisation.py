@@ -198,7 +198,28 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
                         "verdict_with_flagged_maps": o.holds if o else "",
                         "spearman_vs_mapping_ate": rho, "spearman_p": p})
         rows.append(row)
+    for o in untested_claims(claims, adjusted):  # after the tested ones: a writer zips those with its claims
+        k = len(set(o.diff.index) - set(adjusted.flagged))
+        rows.append({"group": o.group, "claim": o.claim, "metric": o.metric, "environments": k,
+                     "ragnnarok_better": float("nan"), "naive_better": float("nan"), "needed_for_p05": None,
+                     "mean_difference": float("nan"), "ci_lo": float("nan"), "ci_hi": float("nan"),
+                     "sign_test_p": float("nan"), "verdict": untested_verdict(k),
+                     "environments_with_flagged_maps": o.test.n, "verdict_with_flagged_maps": o.holds,
+                     "spearman_vs_mapping_ate": float("nan"), "spearman_p": float("nan")})
     return pd.DataFrame(rows)
+
+
+def untested_claims(claims: list[Claim], adjusted: MapAdjusted | None) -> list[Claim]:
+    """The claims tested with the flagged maps' environments that have too few environments without
+    them (:data:`MIN_ENVIRONMENTS`) to be tested: shown, not silently dropped."""
+    if adjusted is None:
+        return []
+    have = {(c.group, c.claim) for c in claims}
+    return [o for o in adjusted.with_flagged if (o.group, o.claim) not in have]
+
+
+def untested_verdict(k: int) -> str:
+    return f"not tested: {k} environment(s) without a flagged map (a claim needs {MIN_ENVIRONMENTS})"
 
 
 def _short(claim: str) -> str:
@@ -244,7 +265,7 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
     gives the verdict with them beside each, and the difference's dependence on the mapping error."""
     adjusted = claims if isinstance(claims, MapAdjusted) else None
     claims = adjusted.claims if adjusted is not None else claims
-    if not claims:
+    if not claims and not untested_claims(claims, adjusted):
         return []
     t = claims_table(claims, adjusted)
     atomic_write_text(out / "generalisation.csv", t.to_csv(index=False))
@@ -280,6 +301,10 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
             row += (f" {int(r.environments_with_flagged_maps)}: {r.verdict_with_flagged_maps} |"
                     if r.verdict_with_flagged_maps else " - |")
         lines.append(row)
+    for o in untested_claims(claims, adjusted):
+        k = len(set(o.diff.index) - set(adjusted.flagged))
+        lines.append(f"| {o.group} | {o.claim} | {k} | - | - | - | - | {untested_verdict(k)} | - |"
+                     + (f" {o.test.n}: {o.holds} |" if with_maps else ""))
     atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")
     if figures:
         claims_figure(claims, out / "generalisation")

@@ -791,6 +791,9 @@ def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> 
     if g.exists():
         t = pd.read_csv(g)
         for r in t[t.group == "unseen"].itertuples():
+            if not np.isfinite(r.sign_test_p):  # not tested (too few environments without a flagged map)
+                keep.append(f"over {r.environments} environments, {r.claim}: {r.verdict}")
+                continue
             keep.append(f"over {r.environments} environments, {r.claim}: {r.verdict} "
-                        f"({r.ragnnarok_better} vs {r.naive_better}, sign test p = {r.sign_test_p:.2g})")
+                        f"({int(r.ragnnarok_better)} vs {int(r.naive_better)}, sign test p = {r.sign_test_p:.2g})")
     return [f"- `{dataset}`: {k}" for k in keep]

@@ -231,7 +231,10 @@ def test_the_generalisation_quick_slice_runs_from_the_cli_and_reports_each_claim
     kinds = " ".join(claims.claim)
     assert "Table II" in kinds and "tracking" in kinds and "kidnapped" in kinds and "perturbed_start" in kinds
     assert "1 m or more" in kinds
-    assert (claims.sign_test_p >= 0.25 - 1e-9).all()  # three environments cannot give a significant sign test
+    assert (claims.sign_test_p[~loc] >= 0.25 - 1e-9).all()  # three environments cannot give a significant sign test
+    # two environments cannot be tested at all: said so, with the verdict over all three beside it
+    assert claims.verdict[loc].str.startswith("not tested: 2 environment(s) without a flagged map").all()
+    assert claims.sign_test_p[loc].isna().all() and (claims.verdict_with_flagged_maps[loc] != "").all()
     report = (out / "report.md").read_text()
     assert "Generalisation across environments" in report and "| plan_002 |" in report
     # the trial-level verdicts leave out plan_000's trial too, and say so
