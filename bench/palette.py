@@ -7,13 +7,31 @@ from pathlib import Path
 from typing import Any
 
 
+#: The built-in front ends' colours (tab10 indices), the same in every report and docs figure.
+FRONTEND_COLOURS = {"naive": 0, "ragnnarok_velocity": 1, "ragnnarok_grid": 2, "ragnnarok": 3, "radcloud": 4,
+                    "radarhd": 5, "oracle": 6, "lidar": 7, "odometry": 8}
+
+
 def colors(labels: list[str], cmap: str = "tab10") -> dict[str, Any]:
-    """``label -> colour`` in the order given (labels are the matrix's, so the order is stable)."""
+    """``label -> colour``. With ``tab10`` (front ends), a built-in front end's label always gets its
+    own colour (:data:`FRONTEND_COLOURS`), so one front end looks the same in every figure of every
+    report; any other label (a variant such as ``ragnnarok[authors_final]``, a plugin) gets the next
+    colour of ``tab20``'s lighter half in the order given. Other colour maps: in the order given."""
     import matplotlib
 
+    labels = list(dict.fromkeys(labels))
     cm = matplotlib.colormaps[cmap]
-    n = 10 if cmap == "tab10" else 20
-    return {lab: cm(i % n) for i, lab in enumerate(dict.fromkeys(labels))}
+    if cmap != "tab10":
+        return {lab: cm(i % 20) for i, lab in enumerate(labels)}
+    light = matplotlib.colormaps["tab20"]
+    out, k = {}, 0
+    for lab in labels:
+        if lab in FRONTEND_COLOURS:
+            out[lab] = cm(FRONTEND_COLOURS[lab])
+        else:
+            out[lab] = light(2 * (FRONTEND_COLOURS.get(lab.split("[")[0], k) % 10) + 1)
+            k += lab.split("[")[0] not in FRONTEND_COLOURS
+    return out
 
 
 def save_figure(fig, stem: Path, dpi: int = 120) -> None:

@@ -692,7 +692,7 @@ def _table3_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_r
              f"[`tex`]({ds.name}/table3.tex); TUM trajectories for evo: `{ds.name}/trajectories/`", ""]
     lines += _table_body(out / "table3.md")
     if ctx.cfg.figures:
-        lines += [f"![ATE histogram]({ds.name}/ate_histogram.png) ([svg]({ds.name}/ate_histogram.svg))", "",
+        lines += [f"![ATE per frame: each front end's ECDF]({ds.name}/ate_histogram.png) ([svg]({ds.name}/ate_histogram.svg))", "",
                   f"![trajectories]({ds.name}/trajectories.png) ([svg]({ds.name}/trajectories.svg))", ""]
     return lines, trs, t3
 

@@ -195,7 +195,7 @@ def write_trajectories(results: list[TrajectoryRecord], t_of: dict[str, np.ndarr
 
 def _figures(results: list[TrajectoryRecord], gt_of: dict[str, np.ndarray], out: Path, maps_dir: str | Path,
              map_of: dict[str, Any] | None = None, labels: list[str] | None = None) -> None:
-    """The ATE histogram (one panel per back end, one line per front end) and the trajectories of one
+    """The ATE distribution (``ate_histogram``: one panel per back end, each front end's ECDF) and the trajectories of one
     (unseen, if any) sequence as small multiples (one panel per front end, its back ends in colours
     that are the same in every panel); PNG and SVG."""
     import matplotlib
@@ -210,20 +210,22 @@ def _figures(results: list[TrajectoryRecord], gt_of: dict[str, np.ndarray], out:
     fes = [f for f in every if any(r.label == f for r in results)]
     bes = list(dict.fromkeys(r.backend for r in results))
     bcol = colors(bes, "Dark2")
-    fig, axes = plt.subplots(1, len(bes), figsize=(4.6 * len(bes), 3.4), squeeze=False, sharey=True)
-    bins = np.linspace(0, 1.0, 41)
-    for ax, be in zip(axes[0], bes):
+    fig, axes = plt.subplots(1, len(bes), figsize=(4.6 * len(bes), 3.6), squeeze=False, sharey=True)
+    for ax, be in zip(axes[0], bes):  # ECDFs: one line per front end reads where ten histograms overlap
         for fe in fes:
             e = [r.errors.ate_tr for r in results if (r.label, r.backend) == (fe, be)]
             if not e:
                 continue
-            e = np.concatenate(e)
-            ax.hist(np.clip(e, 0, 1.0), bins=bins, histtype="step", density=True, color=fcol[fe], lw=1.2,
-                    label=f"{fe} (p90 {np.percentile(e, 90):.2f} m)")
+            e = np.sort(np.concatenate(e))
+            ax.step(np.r_[0.0, e], np.r_[0.0, np.arange(1, len(e) + 1) / len(e)], where="post", color=fcol[fe],
+                    lw=1.2, label=f"{fe} (p90 {np.percentile(e, 90):.2f} m)")
+        ax.set_xlim(0, 1.0)
+        ax.set_ylim(0, 1.0)
+        ax.grid(alpha=0.3)
         ax.set_title(be, fontsize=9)
-        ax.set_xlabel("ATE per frame (m), clipped at 1 m")
-        ax.legend(fontsize=6)
-    axes[0][0].set_ylabel("density")
+        ax.set_xlabel("ATE per frame (m)")
+        ax.legend(fontsize=7, loc="lower right")
+    axes[0][0].set_ylabel("share of frames with a smaller error")
     save_figure(fig, out / "ate_histogram")
     plt.close(fig)
     order = sorted({(r.group != "unseen", r.sequence) for r in results})

@@ -713,3 +713,15 @@ def test_a_runs_written_files_carry_no_machine_folders(tiny_dataset, tmp_path):
     assert cfg["results_dir"] == "results" and cfg["base_dir"] == "."
     assert cfg["datasets"][0]["path"] == os.path.relpath(tiny_dataset, tmp_path)
     assert json.loads((run / "run.json").read_text())["summary"]["run_dir"] == os.path.join("results", "t")
+
+
+def test_a_front_end_has_one_colour_in_every_report():
+    """The built-in front ends keep their colour whatever else a matrix lists (lidar was cyan in one
+    report and brown in another); variants and plugins get other colours, distinct from theirs."""
+    from bench.palette import colors
+
+    a = colors(["naive", "ragnnarok", "lidar"])
+    b = colors(["lidar", "oracle", "radcloud", "radarhd", "naive", "ragnnarok[authors_final]", "my_plugin"])
+    assert a["lidar"] == b["lidar"] and a["naive"] == b["naive"]
+    assert len(set(b.values())) == len(b)  # every label of one figure distinct
+    assert b["ragnnarok[authors_final]"] not in a.values() and b["my_plugin"] not in a.values()
