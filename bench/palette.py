@@ -24,13 +24,17 @@ def colors(labels: list[str], cmap: str = "tab10") -> dict[str, Any]:
     if cmap != "tab10":
         return {lab: cm(i % 20) for i, lab in enumerate(labels)}
     light = matplotlib.colormaps["tab20"]
-    out, k = {}, 0
+    # a variant: first its base's lighter shade, else the next lighter shade not yet taken
+    spare = [2 * i + 1 for i in (*sorted(set(range(10)) - set(FRONTEND_COLOURS.values())), *range(10))]
+    out, taken = {}, set()
     for lab in labels:
         if lab in FRONTEND_COLOURS:
             out[lab] = cm(FRONTEND_COLOURS[lab])
-        else:
-            out[lab] = light(2 * (FRONTEND_COLOURS.get(lab.split("[")[0], k) % 10) + 1)
-            k += lab.split("[")[0] not in FRONTEND_COLOURS
+            continue
+        base = FRONTEND_COLOURS.get(lab.split("[")[0])
+        k = next((j for j in ([2 * base + 1] if base is not None else []) + spare if j not in taken), len(taken) % 20)
+        taken.add(k)
+        out[lab] = light(k)
     return out
 
 

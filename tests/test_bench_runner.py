@@ -721,7 +721,8 @@ def test_a_front_end_has_one_colour_in_every_report():
     from bench.palette import colors
 
     a = colors(["naive", "ragnnarok", "lidar"])
-    b = colors(["lidar", "oracle", "radcloud", "radarhd", "naive", "ragnnarok[authors_final]", "my_plugin"])
+    b = colors(["lidar", "oracle", "radcloud", "radarhd", "naive", "ragnnarok[authors_final]",
+                "ragnnarok[authors_paper_era]", "my_plugin"])
     assert a["lidar"] == b["lidar"] and a["naive"] == b["naive"]
     assert len(set(b.values())) == len(b)  # every label of one figure distinct
     assert b["ragnnarok[authors_final]"] not in a.values() and b["my_plugin"] not in a.values()
