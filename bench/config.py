@@ -261,7 +261,7 @@ class MatrixConfig(StrictConfig):
     # that shows how much of a localization verdict is the map pipeline's)
     map_source: Literal["slam", "ground_truth"] = "slam"
     # the mapping run's route: ``random`` (a two-minute drive to random goals, the paper's kind of
-    # mapping run) or ``coverage`` (a tour within 5 m of every part of the plan and back; decision 0026)
+    # mapping run) or ``coverage`` (a tour within 3 m of every part of the plan and back; decision 0026)
     map_route: Literal["random", "coverage"] = "random"
     # shipped components (their paths are in this repository or ../shared): a missing one is an
     # error unless the entry is optional; an optional one is skipped with a loud note

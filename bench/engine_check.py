@@ -10,7 +10,6 @@ checked against the reference run's own validation cell: the same computation, s
 
 from __future__ import annotations
 
-import functools
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -93,9 +92,8 @@ def check_engines(run_dir: str | Path, reference_dir: str | Path) -> EngineCheck
     if table.empty:
         raise ValueError(f"{run_dir}: no engine other than torch to compare")
     verdict = {k: bool(g.within.all()) for k, g in table.groupby(["frontend", "engine"])}
-    lat = run[(run.backend == "pointcloud")].merge(pd.read_csv(Path(run_dir) / "metrics.csv")[
-        lambda m: m.metric == "latency_median_ms"][["sequence", "frontend", "value"]].rename(columns={"value": "ms"}),
-        on=["sequence", "frontend"]).drop_duplicates(["fe", "engine"]).pivot(index="fe", columns="engine", values="ms")
+    lat = run[(run.backend == "pointcloud") & (run.metric == "latency_median_ms")].drop_duplicates(
+        ["fe", "engine"]).pivot(index="fe", columns="engine", values="value")
     return EngineCheck(table, checked, equal, verdict, _machine(Path(run_dir)), lat)
 
 
@@ -121,21 +119,16 @@ def time_engines(engines: tuple[str, ...] = ("torch", "onnx", "onnx_int8"), n_in
 
     import torch
 
-    from ragnnarok.frontends import baselines as b
-    from ragnnarok.models.engine import LazyEngine
-    from ragnnarok.models.radarhd import HISTORY, N_AZ, N_R, RadarHDUNet
-    from ragnnarok.models.radcloud import N_ANGLE, N_CHIRPS, N_RANGE, RadCloudUNet
+    from ragnnarok.frontends.baselines import RadarHDConfig, RadarHDFrontEnd, RadCloudConfig, RadCloudFrontEnd
 
     before = torch.get_num_threads()
     torch.set_num_threads(1)
     rows = []
     try:
-        for who, net, ckpt, shape in (("radcloud", RadCloudUNet, b.default_radcloud_checkpoint(), (N_CHIRPS, N_RANGE, N_ANGLE)),
-                                      ("radarhd", RadarHDUNet, b.default_radarhd_checkpoint(), (HISTORY + 1, N_R, N_AZ))):
-            model = b._load(net(), ckpt, who)
-            cal = functools.partial(b._render, who, "front", 0)
-            xs = cal()[:n_inputs]
-            run = {e: LazyEngine(model, e, shape, cal, b.calibration_recipe(who, "front", 0)) for e in engines}
+        for who, make in (("radcloud", lambda e: RadCloudFrontEnd(RadCloudConfig(engine=e))),
+                          ("radarhd", lambda e: RadarHDFrontEnd(RadarHDConfig(engine=e)))):
+            run = {e: make(e).net for e in engines}  # each network as its front end builds it
+            xs = run[engines[0]].calibration()[:n_inputs]
             for e in engines:  # build (export, quantise) and warm up outside the timing
                 run[e](xs[0])
             times: dict[str, list[float]] = {e: [] for e in engines}

@@ -198,8 +198,7 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
                         "verdict_with_flagged_maps": o.holds if o else "",
                         "spearman_vs_mapping_ate": rho, "spearman_p": p})
         rows.append(row)
-    for o in untested_claims(claims, adjusted):  # after the tested ones: a writer zips those with its claims
-        k = len(set(o.diff.index) - set(adjusted.flagged))
+    for o, k in untested_claims(claims, adjusted):  # after the tested ones: a writer zips those with its claims
         rows.append({"group": o.group, "claim": o.claim, "metric": o.metric, "environments": k,
                      "ragnnarok_better": float("nan"), "naive_better": float("nan"), "needed_for_p05": None,
                      "mean_difference": float("nan"), "ci_lo": float("nan"), "ci_hi": float("nan"),
@@ -209,13 +208,14 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
     return pd.DataFrame(rows)
 
 
-def untested_claims(claims: list[Claim], adjusted: MapAdjusted | None) -> list[Claim]:
+def untested_claims(claims: list[Claim], adjusted: MapAdjusted | None) -> list[tuple[Claim, int]]:
     """The claims tested with the flagged maps' environments that have too few environments without
-    them (:data:`MIN_ENVIRONMENTS`) to be tested: shown, not silently dropped."""
+    them (:data:`MIN_ENVIRONMENTS`) to be tested, each with that count: shown, not silently dropped."""
     if adjusted is None:
         return []
     have = {(c.group, c.claim) for c in claims}
-    return [o for o in adjusted.with_flagged if (o.group, o.claim) not in have]
+    return [(o, len(set(o.diff.index) - set(adjusted.flagged))) for o in adjusted.with_flagged
+            if (o.group, o.claim) not in have]
 
 
 def untested_verdict(k: int) -> str:
@@ -301,8 +301,7 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
             row += (f" {int(r.environments_with_flagged_maps)}: {r.verdict_with_flagged_maps} |"
                     if r.verdict_with_flagged_maps else " - |")
         lines.append(row)
-    for o in untested_claims(claims, adjusted):
-        k = len(set(o.diff.index) - set(adjusted.flagged))
+    for o, k in untested_claims(claims, adjusted):
         lines.append(f"| {o.group} | {o.claim} | {k} | - | - | - | - | {untested_verdict(k)} | - |"
                      + (f" {o.test.n}: {o.holds} |" if with_maps else ""))
     atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")

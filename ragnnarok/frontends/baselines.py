@@ -98,7 +98,7 @@ def calibration_recipe(who: str, radar: str, seed: int) -> str:
 def _render(who: str, radar: str, seed: int) -> list[np.ndarray]:
     """The network inputs of every CALIBRATION_STRIDE-th frame of the calibration trial, rendered as
     the front end renders them (its noise stream seeded as its ``reset`` seeds it)."""
-    from ragnnarok.models.radarhd import HISTORY, encode_frame
+    from ragnnarok.models.radarhd import HISTORY
 
     seq = calibration_trial()
     rng = np.random.default_rng([seed, seq.meta.trial, seq.meta.seed or 0])
@@ -106,14 +106,32 @@ def _render(who: str, radar: str, seed: int) -> list[np.ndarray]:
     for i in range(seq.n_frames):
         r = _paths(seq.frame(i), radar, who)
         if who == "radcloud":
-            x = encode_cube(render_cube(r.paths, RADCLOUD, rng)).transpose(2, 0, 1)[None]
+            x = radcloud_input(r.paths, rng)
         else:
-            history.append(encode_frame(render_cube(r.paths, RADARHD, rng), RADARHD.range_res_m))
-            frames = [history[0]] * (history.maxlen - len(history)) + list(history)
-            x = np.stack(frames).astype(np.float32)[None] / 255.0
+            history.append(radarhd_image(r.paths, rng))
+            x = radarhd_input(history)
         if i % step == 0:
             out.append(np.asarray(x, np.float32))
     return out
+
+
+def radcloud_input(paths, rng: np.random.Generator) -> np.ndarray:
+    """RadCloud's network input of one frame's propagation paths: the rendered, encoded cube,
+    ``(1, chirps, range, angle)``."""
+    return encode_cube(render_cube(paths, RADCLOUD, rng)).transpose(2, 0, 1)[None]
+
+
+def radarhd_image(paths, rng: np.random.Generator) -> np.ndarray:
+    """One frame's RadarHD image (uint8) of its rendered cube, for the history."""
+    from ragnnarok.models.radarhd import encode_frame
+
+    return encode_frame(render_cube(paths, RADARHD, rng), RADARHD.range_res_m)
+
+
+def radarhd_input(history: deque) -> np.ndarray:
+    """RadarHD's network input from its image history (the oldest repeated until it is full), in 0-1."""
+    frames = [history[0]] * (history.maxlen - len(history)) + list(history)
+    return np.stack(frames).astype(np.float32)[None] / 255.0
 
 
 def _paths(frame: Frame, radar: str, who: str):
@@ -157,8 +175,7 @@ class RadCloudFrontEnd:
 
     def process(self, frame: Frame) -> FrontEndOutput:
         r = _paths(frame, self.cfg.radar, "radcloud")
-        x = encode_cube(render_cube(r.paths, RADCLOUD, self.rng)).transpose(2, 0, 1)[None]
-        logits = self.net(x)[0, 0]
+        logits = self.net(radcloud_input(r.paths, self.rng))[0, 0]
         pts = decode(logits, self.cfg.threshold)
         return FrontEndOutput(_now(frame, r, transform_points(r.T_base_radar, pts), self.cfg.compensate_latency).astype(np.float32))
 
@@ -205,14 +222,12 @@ class RadarHDFrontEnd:
 
     def process(self, frame: Frame) -> FrontEndOutput:
         from ragnnarok.models.radarhd import decode as decode_hd
-        from ragnnarok.models.radarhd import encode_frame, to_image
+        from ragnnarok.models.radarhd import to_image
 
         r = _paths(frame, self.cfg.radar, "radarhd")
-        self.history.append(encode_frame(render_cube(r.paths, RADARHD, self.rng), RADARHD.range_res_m))
+        self.history.append(radarhd_image(r.paths, self.rng))
         if frame.index % self.cfg.infer_every:
             return FrontEndOutput(np.zeros((0, 2), np.float32), evaluated=False)
-        frames = [self.history[0]] * (self.history.maxlen - len(self.history)) + list(self.history)
-        x = np.stack(frames).astype(np.float32)[None] / 255.0
-        img = to_image(self.net(x)[0, 0])
+        img = to_image(self.net(radarhd_input(self.history))[0, 0])
         pts = decode_hd(img, self.cfg.threshold)
         return FrontEndOutput(_now(frame, r, transform_points(r.T_base_radar, pts), self.cfg.compensate_latency).astype(np.float32))

@@ -103,8 +103,9 @@ def _session(graph: bytes | str):
     return ort.InferenceSession(graph, so, providers=["CPUExecutionProvider"])
 
 
-def _onnx_runner(model: torch.nn.Module, example: NDArray[np.float32]) -> Runner:
-    sess = _session(onnx_bytes(model, example))
+def _onnx_runner(graph: bytes | str) -> Runner:
+    """An ONNX Runtime runner of ``graph`` (the model's bytes, or a model file's path)."""
+    sess = _session(graph)
 
     def run(x: NDArray[np.float32]) -> NDArray[np.float32]:
         return sess.run(None, {"x": np.ascontiguousarray(x, np.float32)})[0]
@@ -190,12 +191,10 @@ class LazyEngine:
     def __call__(self, x: NDArray[np.float32]) -> NDArray[np.float32]:
         if self._run is None:
             if self.engine is Engine.ONNX:
-                self._run = _onnx_runner(self.model, np.zeros((1, *self.example_shape), np.float32))
+                self._run = _onnx_runner(onnx_bytes(self.model, np.zeros((1, *self.example_shape), np.float32)))
             elif self.engine is Engine.ONNX_INT8:
-                path = int8_model(self.model, np.zeros((1, *self.example_shape), np.float32), self.calibration,
-                                  self.recipe)
-                sess = _session(str(path))
-                self._run = lambda x: sess.run(None, {"x": np.ascontiguousarray(x, np.float32)})[0]
+                self._run = _onnx_runner(str(int8_model(self.model, np.zeros((1, *self.example_shape), np.float32),
+                                                        self.calibration, self.recipe)))
             elif self.engine is Engine.TORCH_BF16:
                 self._run = _bf16_runner(self.model)
             else:
