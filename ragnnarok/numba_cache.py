@@ -48,16 +48,30 @@ def kernel_digest(roots: tuple[Path, ...] = ROOTS) -> str:
     return h.hexdigest()[:16]
 
 
-@functools.lru_cache(maxsize=None)
-def configure(roots: tuple[Path, ...] = ROOTS, base: str | None = None) -> Path | None:
-    """Set ``numba.config.CACHE_DIR`` to ``<base>/<digest of roots' compiled sources>`` and return it;
-    where that folder cannot be made or written, a private temporary folder (one warning line on
-    stderr). ``base``: default as the module docstring says. Idempotent per arguments."""
+def configure(roots: tuple[Path, ...] = ROOTS, base: str | None = None) -> Path:
+    """Set ``numba.config.CACHE_DIR`` to ``<base>/kernels-<digest of roots' compiled sources>`` and
+    return it; where that folder cannot be made or written, a private temporary folder (one warning
+    line on stderr, once per folder). ``base``: default as the module docstring says, read at each
+    call.
+
+    numba fixes a function's cache folder when the function is decorated, and its compiler resets
+    ``CACHE_DIR`` from the environment whenever a ``NUMBA_*`` variable has changed since it last
+    looked (the CLI sets ``$NUMBA_CACHE_DIR`` after some kernels may be imported). So each module
+    calls this just before its decorated definitions, and every call sets the folder again."""
     import numba
 
     if base is None:
         base = os.environ.get("NUMBA_CACHE_DIR") or str(
             Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "ragnnarok" / "numba")
+    folder = _usable_folder(roots, base)
+    numba.config.CACHE_DIR = str(folder)
+    return folder
+
+
+@functools.lru_cache(maxsize=None)
+def _usable_folder(roots: tuple[Path, ...], base: str) -> Path:
+    """``<base>/kernels-<digest>``, made and probed for writing once per process; a private
+    temporary folder (removed at exit) where that fails."""
     folder = Path(base) / f"kernels-{kernel_digest(roots)}"
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -70,5 +84,4 @@ def configure(roots: tuple[Path, ...] = ROOTS, base: str | None = None) -> Path 
               f"{private} for this process (set NUMBA_CACHE_DIR to a writable folder to keep compiled kernels)",
               file=sys.stderr)
         folder = private
-    numba.config.CACHE_DIR = str(folder)
     return folder

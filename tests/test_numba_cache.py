@@ -56,13 +56,33 @@ def test_an_edited_callee_is_not_served_from_the_cache(tmp_path):
     assert v2 == 1022 and folder2 != folder1
 
 
-def test_the_project_kernels_cache_in_a_folder_named_by_their_sources():
-    import numba
+LATE_IMPORT = """
+import os, sys
+from pathlib import Path
+import numba
+import ragnnarok.selection  # a module with cached kernels configures the cache
+first = Path(numba.config.CACHE_DIR)
+os.environ["NUMBA_CACHE_DIR"] = sys.argv[1]  # as the CLI does, after some kernels are imported
+numba.njit(lambda x: x + 1)(1)  # numba's compiler reloads its config from the changed environment
+assert "localizers.icp.nn_kernel" not in sys.modules
+import localizers.icp.nn_kernel as late  # a module imported later
+late.kabsch_sums.py_func  # (compiled on first call; its cache folder was fixed at decoration)
+print(first.name, late.kabsch_sums._cache._cache_path)
+"""
 
-    import localizers.icp.nn_kernel  # noqa: F401  (a module with cached kernels configures the cache)
+
+def test_the_project_kernels_cache_in_a_folder_named_by_their_sources(tmp_path):
+    """The kernels cache under ``kernels-<digest>``, also those of a module imported after the
+    environment's ``NUMBA_CACHE_DIR`` changed and numba reloaded its config (it then resets
+    ``CACHE_DIR`` to the bare variable: a folder shared by every version of the sources)."""
     from ragnnarok.numba_cache import kernel_digest
 
-    assert Path(numba.config.CACHE_DIR).name == f"kernels-{kernel_digest()}"
+    env = {k: v for k, v in __import__("os").environ.items() if k != "NUMBA_CACHE_DIR"}
+    env["XDG_CACHE_HOME"] = str(tmp_path / "xdg")
+    out = subprocess.run([sys.executable, "-c", LATE_IMPORT, str(tmp_path / "late")], capture_output=True,
+                         text=True, check=True, env=env, cwd=Path(__file__).resolve().parent.parent).stdout.split()
+    assert out[0] == f"kernels-{kernel_digest()}"
+    assert Path(out[1]).is_relative_to(tmp_path / "late" / f"kernels-{kernel_digest()}"), out
 
 
 def test_an_unusable_cache_folder_still_serves_no_stale_callee(tmp_path):
