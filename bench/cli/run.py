@@ -76,7 +76,7 @@ def bench_cmd(
                                            "'paper' (the paper's tables), 'paper_core' (the same without RadCloud and "
                                            "RadarHD, about half the time), 'real' (the real laser logs), "
                                            "'baselines' (RadCloud and RadarHD beside RaGNNarok), 'generalisation' (the "
-                                           "paper's claims over 32 floor plans), 'engines' (the baselines' inference "
+                                           "paper's claims over 36 floor plans), 'engines' (the baselines' inference "
                                            "engines against torch fp32)."),
     executor: ExecutorKind = typer.Option(ExecutorKind.LOCAL, help="'local' (processes on this machine) or 'ray' "
                                                                    "(a Ray cluster)."),
