@@ -264,7 +264,8 @@ def _table_body(md_file: Path) -> list[str]:
     """Our rows and the paper's rows of a table file, headings demoted for the report."""
     md = md_file.read_text().splitlines()
     body = md[md.index("## Ours") + 2:md.index("## Ordering checks")]
-    return [("#### " + x[3:]) if x.startswith("## ") else x for x in body]
+    return [("#### " + x[3:]) if x.startswith("## ") else x for x in body
+            if not x.startswith("Environments of **")]  # the dataset's section lists its groups once above
 
 
 def _rel(p: Path | str) -> str:

@@ -20,7 +20,7 @@ from bench.maps import reference_map
 from localizers.core.metrics import PerFrameErrors, summarise
 from localizers.tools.tum import write_tum
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.eval.table2 import BASELINES, fmt_number, group_order
+from ragnnarok.eval.table2 import BASELINES, fmt_number, group_cell, group_lists, group_order
 
 #: The paper's Table III: ATE trans (m), ATE rot (deg), RTE trans (m), RTE rot (deg).
 PAPER_TABLE3 = {
@@ -93,11 +93,13 @@ def write_reports(table: pd.DataFrame, results: list[TrajectoryRecord], out: str
              "lidar SLAM on one mapping trial per environment) or, for logs, the map at their corrected poses.", "",
              CONVENTIONS, "", "## Ours", "", head, "|" + "---|" * 10]
     for _, r in table.iterrows():
-        lines.append(f"| {r['frontend']} | {r['backend']} | {r['group']} ({r['environments']}) | "
+        lines.append(f"| {r['frontend']} | {r['backend']} | {group_cell(r['group'], r['environments'])} | "
                      f"{fmt_number(r['ate_tr_mean'], 3)} / {fmt_number(r['ate_tr_p90'], 3)} / {fmt_number(r['ate_tr_rmse'], 3)} | "
                      f"{fmt_number(r['ate_hd_mean_deg'], 2)} / {fmt_number(r['ate_hd_p90_deg'], 2)} | {fmt_number(r['rte_tr_mean'], 4)} | "
                      f"{fmt_number(r['rte_hd_mean_deg'], 3)} | {fmt_number(r['rpe_tr_mean'], 4)} | {r['lost_share']:.1%} | "
                      f"{'-' if not np.isfinite(r['gated_share']) else format(r['gated_share'], '.1%')} |")
+    if group_lists(table):
+        lines += [""] + group_lists(table)
     if paper_rows:
         lines += ["", "## The paper (real data, Table III)", "",
                   "| method | ATE trans m | ATE rot deg | RTE trans m | RTE rot deg |", "|---|---|---|---|---|"]

@@ -65,3 +65,20 @@ def test_reports_and_ordering_checks_with_paired_tests(tmp_path):
     assert ch in md and ha in md
     assert (out / "table2.tex").read_text().count("\\\\") == len(table) + len(PAPER_TABLE2) + 1
     assert pd.read_csv(out / "table2.csv").shape[0] == len(table)
+
+
+def test_a_group_of_many_environments_is_counted_in_its_row_and_listed_once(tmp_path):
+    """Table II's group cell lists up to three environments; with 36 it says so, and the list
+    appears once below the table (the generalisation report's rows were 370+ characters each)."""
+    many = ",".join(f"plan_{i:03d}" for i in range(36))
+    table = pd.DataFrame([{"frontend": fe, "group": g, "environments": envs, "frames": 60, "empty_frames": 0,
+                           "avg_points": 50.0, "chamfer_mean": 0.3, "chamfer_p90": 0.7, "hausdorff_mean": 2.0,
+                           "hausdorff_p90": 3.0}
+                          for fe in ("naive", "ragnnarok") for g, envs in (("seen", "env2_basement"), ("unseen", many))])
+    per_seq = pd.DataFrame([{"frontend": fe, "group": "unseen", "sequence": "s0", "chamfer_mean": 0.3,
+                             "hausdorff_mean": 2.0} for fe in ("naive", "ragnnarok")])
+    md = (write_reports(table, per_seq, tmp_path, {"dataset": "d", "command": "c"}) / "table2.md").read_text()
+    rows = [x for x in md.splitlines() if x.startswith("| naive |") or x.startswith("| ragnnarok |")]
+    assert [x.split(" | ")[1] for x in rows] == ["seen (env2_basement)", "unseen (36 environments)"] * 2
+    assert max(map(len, rows)) < 160
+    assert md.count("plan_035") == 1 and "Environments of **unseen**: plan_000, plan_001" in md

@@ -53,6 +53,28 @@ def group_order(groups: list[str]) -> list[str]:
     return [g for g in ("seen", "unseen") if g in groups] + rest
 
 
+#: A group's cell lists its environments up to this many; more are counted, and listed once below the table.
+LISTED_ENVIRONMENTS = 3
+
+
+def group_cell(group: str, environments: str) -> str:
+    """A table's group cell: ``unseen (env1_office, env3_hall)``, or ``unseen (36 environments)`` when
+    there are more than :data:`LISTED_ENVIRONMENTS` (``environments``: comma-separated, as the
+    aggregated tables store them)."""
+    envs = [e for e in str(environments).split(",") if e]
+    return f"{group} ({', '.join(envs)})" if len(envs) <= LISTED_ENVIRONMENTS else f"{group} ({len(envs)} environments)"
+
+
+def group_lists(table: pd.DataFrame) -> list[str]:
+    """One line per group whose cell counts its environments instead of listing them: the list, once."""
+    seen: dict[str, str] = {}
+    for _, r in table.iterrows():
+        envs = [e for e in str(r["environments"]).split(",") if e]
+        if len(envs) > LISTED_ENVIRONMENTS:
+            seen.setdefault(str(r["group"]), ", ".join(envs))
+    return [f"Environments of **{g}**: {e}." for g, e in seen.items()]
+
+
 def aggregate(records: list[PointCloudRecord], labels: list[str] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Pool frames per (front end, group): the table rows, and one row per sequence."""
     labels = labels or list(dict.fromkeys(r.label for r in records))
@@ -102,11 +124,13 @@ def write_reports(table: pd.DataFrame, per_seq: pd.DataFrame, out: str | Path, m
              f"Training environments of the shipped model: {meta.get('train_environments', '?')}.", "",
              "## Ours", "", head, "|" + "---|" * 12]
     for _, r in table.iterrows():
-        lines.append(f"| {r['frontend']} | {r['group']} ({r['environments']}) | {r['avg_points']:.0f} | "
+        lines.append(f"| {r['frontend']} | {group_cell(r['group'], r['environments'])} | {r['avg_points']:.0f} | "
                      + " | ".join(fmt_number(r[c]) for c in cols[1:]) + " | "
                      + " | ".join(fmt_number(r.get(c, float('nan'))) for c in ("det_precision", "det_recall", "det_f1",
                                                                         "ghosts_removed"))
                      + f" | {int(r['empty_frames'])} |")
+    if group_lists(table):
+        lines += [""] + group_lists(table)
     if paper_rows:
         lines += ["", "## The paper (real data, Table II)", "",
                   "| method | avg points | Chamfer mean | Chamfer 90% | Hausdorff mean | Hausdorff 90% |",
