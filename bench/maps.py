@@ -43,7 +43,9 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
             stale.append((env, key))
     if not stale:
         return paths
-    pb = bar(len(stale), f"reference maps ({', '.join(e for e, _ in stale)})", enabled=progress)
+    names = [e for e, _ in stale]  # a log line names up to three, else counts them (each line repeats the label)
+    pb = bar(len(stale), f"reference maps ({', '.join(names) if len(names) <= 3 else f'{len(names)} environments'})",
+             enabled=progress)
     jobs = [(env, seed, resolution, source, (env_files or {}).get(env), route) for env, _ in stale]
     workers = min(len(jobs), workers or os.cpu_count() or 1)
     if workers > 1:  # one map per process, one native thread each (as the benchmark workers)
