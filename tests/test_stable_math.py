@@ -129,6 +129,37 @@ def test_a_freshly_simulated_quick_preset_has_the_committed_digests():
         f"now {generator_version()}): a simulator change (rerun its matrices, then --write) or a CPU-dependent call")
 
 
+ONE_TRIAL = """
+import json, sys
+from ragnnarok.data.sequence import sequence_digest
+from ragnnarok.sim.builtin import load_environment, make_preset
+from ragnnarok.sim.simulator import SimConfig, simulate_trial
+s = next(t for t in make_preset("quick").trials if (t.environment, t.trial) == ("env1_office", 0))
+print(sequence_digest(simulate_trial(load_environment(s.environment), s, SimConfig())))
+"""
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="decision 0025, 'Known dependence': numpy's complex multiply and absolute "
+                                       "are dispatched (FMA on x86-64-v3 and up); the simulator's radar still calls "
+                                       "them, so a baseline-SSE numpy gives other rear-radar SNRs")
+def test_a_trial_simulated_with_numpys_dispatch_held_at_sse_has_the_committed_digest():
+    """The simulator's output must not depend on numpy's dispatch at all: with numpy held at its
+    x86-64-v2 baseline (``NPY_DISABLE_CPU_FEATURES`` naming x86-64-v3 and up, on a CPU that has them) a quick trial is
+    the committed one. It is not yet: this fails on AVX2 machines (2 of 8,906 rear-radar SNR values
+    of env1_office_t00 differ, by 0.16 dB), so it is marked a strict expected failure that passes
+    the day the dependence is gone and then must lose its mark."""
+    import os
+    import subprocess
+
+    if not getattr(np._core._multiarray_umath, "__cpu_features__", {}).get("X86_V3"):
+        pytest.skip("numpy dispatches nothing above x86-64-v2 on this CPU: nothing to hold back")
+    committed = json.loads(DIGESTS.read_text())["trials"]["env1_office_t00"]
+    env = {**os.environ, "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4 AVX512_ICL AVX512_SPR"}
+    got = subprocess.run([sys.executable, "-c", ONE_TRIAL], capture_output=True, text=True, check=True, env=env,
+                         cwd=ROOT).stdout.strip()
+    assert got == committed
+
+
 if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
     from ragnnarok.hardware import numpy_dispatch
     from ragnnarok.sim.simulator import generator_version
