@@ -1,15 +1,16 @@
 name: generalisation
-description: 'The paper''s protocols over 32 unseen floor plans (30 generated, env1_office,
-  env3_hall) x 2 trials of 60 s, with the shipped models (trained on env2_basement
-  only): Table II, tracking (EKF + point-to-point ICP), kidnapped restarts (2 per
-  trial, 5 initial-error levels x 4 directions) and perturbed starts (KISS-ICP, 2
-  levels x 4 directions). Reference maps: lidar SLAM on one mapping trial per plan,
-  each scored against the map at true poses.'
+description: 'The paper''s protocols over 36 unseen floor plans (30 generated, 4 generated
+  warehouses, env1_office, env3_hall) x 2 trials of 60 s, with the shipped models
+  (trained on env2_basement only): Table II, tracking (EKF + point-to-point ICP),
+  kidnapped restarts (2 per trial, 5 initial-error levels x 4 directions) and perturbed
+  starts (KISS-ICP, 2 levels x 4 directions). Reference maps: lidar SLAM on one mapping
+  run per plan along the coverage route (a tour of every reachable room and aisle,
+  decision 0026), each scored against the map at true poses.'
 seed: 0
-data_root: /work/main/data
-cache_dir: /work/main/cache
-maps_dir: /work/main/maps
-results_dir: /work/main/results
+data_root: work/data
+cache_dir: work/cache
+maps_dir: work/maps_coverage
+results_dir: work/results
 datasets:
 - name: generalisation
   kind: simulate
@@ -32,7 +33,8 @@ datasets:
   max_frames: null
   sequences: null
   environments:
-  - /work/main/bench/plans/plan_*.yaml
+  - bench/plans/plan_*.yaml
+  - bench/plans/warehouses/warehouse_*.yaml
   - env1_office
   - env3_hall
   trials: 2
@@ -176,7 +178,9 @@ latency:
   radarhd_runs: 5
 figures: true
 map_tolerance_m: 0.2
-base_dir: /work/main
+map_source: slam
+map_route: coverage
+base_dir: .
 expanded:
   frontends:
   - label: naive
@@ -208,6 +212,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok_velocity
   - label: ragnnarok_grid
@@ -232,6 +237,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok_grid
   - label: ragnnarok
@@ -256,6 +262,7 @@ expanded:
       output_points: detections
       compensate_latency: true
       motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok
   - label: oracle
@@ -289,6 +296,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -351,6 +359,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: grid
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
@@ -406,6 +415,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001
