@@ -290,11 +290,16 @@ class Runner:
     def _prepare_datasets(self, summary: RunSummary) -> tuple[list[SequenceRef], list[CellRecord]]:
         """Every dataset's sequences; a dataset that fails is one failed record (an absent optional
         one is skipped with a note), and the others go on."""
+        from bench.progress import progress as bar
+
         failed: list[CellRecord] = []
         refs: list[SequenceRef] = []
         for ds in self.cfg.datasets:
             try:
-                refs += prepare_dataset(ds, self.cfg, self.cache, progress=self.progress)
+                # a heartbeat in logs: simulating a dataset's trials can take minutes, and its own bar is a TTY's
+                with bar(1, f"dataset {ds.name}", enabled=self.progress and not sys.stderr.isatty()) as b:
+                    refs += prepare_dataset(ds, self.cfg, self.cache, progress=self.progress)
+                    b.update()
             except Exception as e:  # noqa: BLE001  (one bad dataset must not stop the others)
                 why = f"{type(e).__name__}: {e}"
                 if ds.optional and ds.path and not Path(ds.path).exists():

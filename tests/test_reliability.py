@@ -754,6 +754,18 @@ def test_log_progress_beats_while_no_item_finishes():
     assert buf.getvalue().splitlines() == lines  # nothing after close
 
 
+def test_a_run_in_a_log_says_which_dataset_it_is_preparing(clean, tmp_path, capsys):
+    """Outside a terminal the dataset stage printed nothing (simulating 72 trials was 9 silent
+    minutes in the generalisation log); now each dataset has a start and an end line."""
+    doc = _copy_cache(clean, tmp_path)
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=True).run()
+    assert s.failed == 0 and s.computed == 0
+    err = capsys.readouterr().err.splitlines()
+    name = doc["datasets"][0]["name"]
+    assert f"dataset {name}: 0/1 (0%), 0.0 min elapsed" in err
+    assert any(x.startswith(f"dataset {name}: 1/1 (100%)") for x in err), err
+
+
 def test_a_read_only_cache_with_a_bad_entry_neither_stops_a_run_nor_cache_verify(clean, tiny_dataset, tmp_path):
     """On a real read-only mount, quarantine's move failed with EROFS and stopped the whole run;
     ``cache-verify --quarantine`` crashed before its summary. Now the bad entry is never trusted,
