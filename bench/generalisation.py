@@ -131,6 +131,17 @@ def needed_for_significance(n: int, alpha: float = 0.05) -> int | None:
     return None
 
 
+def needs_text(n: int, untied: int) -> str:
+    """The *needs* cell: ``24 of 35``; where environments tie (the sign test counts only the untied),
+    also what the untied ones need: ``24 of 35; 10 of the 11 untied``. Where no count reaches p <
+    0.05: ``not possible with 3``."""
+    def of(m: int, the: str = "") -> str:
+        k = needed_for_significance(m)
+        return f"{k} of {the}{m}" if k is not None else f"not possible with {the}{m}"
+
+    return of(n) if untied >= n else f"{of(n)}; {of(untied, 'the ')} untied"
+
+
 def map_flags(out: Path) -> pd.DataFrame | None:
     """The dataset's reference-map table (``reference_maps.csv``: environment, mapping ATE, flag)."""
     f = Path(out) / "reference_maps.csv"
@@ -189,6 +200,8 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
         row = {"group": c.group, "claim": c.claim, "metric": c.metric, "environments": c.test.n,
                "ragnnarok_better": c.test.a_better, "naive_better": c.test.b_better,
                "needed_for_p05": needed_for_significance(c.test.n),
+               "untied": c.test.a_better + c.test.b_better,
+               "needed_of_untied_for_p05": needed_for_significance(c.test.a_better + c.test.b_better),
                "mean_difference": c.test.mean_diff, "ci_lo": c.test.ci[0], "ci_hi": c.test.ci[1],
                "sign_test_p": c.test.p, "verdict": c.holds}
         if adjusted is not None:
@@ -273,7 +286,8 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
              "verdict is an exact sign test over environments (the unit of replication for a claim about unseen "
              "floor plans), with a bootstrap 95 % CI of the mean difference that resamples environments. "
              "*needs*: how many of the environments must favour one side for p < 0.05 (the test's power: a "
-             "claim with fewer environments cannot be significant).", ""]
+             "claim with fewer environments cannot be significant); where some environments tie, also how many "
+             "of the untied ones must (the sign test counts only those).", ""]
     if adjusted is not None and adjusted.flagged:
         lines += [f"**Reference maps flagged below the stated quality are left out of the localization verdicts** "
                   "(tracking, re-acquisition; Table II's clouds do not use the map): "
@@ -290,9 +304,8 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
         rule += "---|"
     lines += [head, rule]
     for c, r in zip(claims, t.itertuples()):
-        need = needed_for_significance(c.test.n)
         row = (f"| {c.group} | {c.claim} | {c.test.n} | {c.test.a_better} / {c.test.b_better} | "
-               f"{need if need is not None else 'cannot'} of {c.test.n} | "
+               f"{needs_text(c.test.n, c.test.a_better + c.test.b_better)} | "
                f"{c.test.mean_diff:+.3g} [{c.test.ci[0]:+.3g}, {c.test.ci[1]:+.3g}] | {c.test.p:.2g} | {c.holds} |")
         if adjusted is not None:
             row += (" - |" if not np.isfinite(r.spearman_vs_mapping_ate)

@@ -349,7 +349,8 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
     """Rewrite a finished run's re-acquisition section from its own ``windows.csv.gz`` files.
 
     The section (``relocalization.{md,csv,tex}``, ``basin.csv`` and its part of ``report.md``) is a
-    function of the restart windows alone, so a change to how verdicts are drawn reaches a run's
+    function of the restart windows and the dataset's reference-map flags (``reference_maps.csv``:
+    the verdicts leave out the restarts in flagged maps, as the run's report does) alone, so a change to how verdicts are drawn reaches a run's
     results without recomputing a cell or needing its cache. The figures are left as they are (they
     show rates, which do not change), except the convergence basin's, which is drawn from the windows
     alone. Returns the files rewritten."""
@@ -357,12 +358,17 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
     report = run_dir / "report.md"
     text = report.read_text() if report.exists() else None
     written: list[Path] = []
+    from bench.generalisation import flagged_maps, map_flags
+
     for wfile in sorted(run_dir.glob("*/windows.csv.gz")):
         out = wfile.parent
         win = pd.read_csv(wfile)
         old = out / "relocalization.csv"
         labels = list(dict.fromkeys(pd.read_csv(old).frontend)) if old.exists() else list(dict.fromkeys(win.frontend))
-        lines = write_relocalization(win, out, labels, figures=False, weak=_weak_of(out))
+        # as the run's report: the verdicts leave out the restarts in flagged reference maps, the tables keep them
+        flagged = set(flagged_maps(map_flags(out)))
+        verdict_win = win[~win.environment.isin(flagged)] if flagged and "environment" in win else None
+        lines = write_relocalization(win, out, labels, figures=False, weak=_weak_of(out), verdict_win=verdict_win)
         written += [out / f"relocalization.{x}" for x in ("md", "csv", "tex")] + [out / "basin.csv"]
         if (out / "basin.png").exists():  # the basin figure shows the windows alone; the per-trial one needs the cache
             basin_figure(basin(win), out / "basin", labels)

@@ -361,3 +361,41 @@ def test_map_source_ground_truth_builds_true_pose_reference_maps(tmp_path):
     assert committed["source"] == "slam" and info["key"] != committed["key"]  # never the SLAM map, nor seeded from it
     cells = pd.read_csv(tmp_path / "r" / "tm" / "cells.csv")
     assert (cells.status == "ok").all()
+
+
+def test_the_power_cell_counts_only_the_untied_environments_where_some_tie():
+    """A slice with 24 of 35 environments tied and 11 / 0 untied is significant (p = 0.001), while
+    "needs 24 of 35" alone reads as if it could not be: the sign test counts only the untied, and
+    10 of 11 is the fewest that reach 0.05 (10 of 11: p = 0.012; 9 of 11: p = 0.065)."""
+    from scipy.stats import binomtest
+
+    from bench.generalisation import needs_text
+
+    assert binomtest(10, 11, 0.5).pvalue < 0.05 < binomtest(9, 11, 0.5).pvalue
+    assert needs_text(35, 11) == "24 of 35; 10 of the 11 untied"
+    assert needs_text(35, 35) == "24 of 35"
+    assert needs_text(35, 4) == "24 of 35; not possible with the 4 untied"
+    assert needs_text(3, 3) == "not possible with 3"
+
+
+def test_rederiving_the_committed_generalisation_run_rewrites_its_files_as_they_are(tmp_path):
+    """`ragnnarok rederive` of the committed run gives back its own re-acquisition section and claims,
+    to the byte. It used to put the restarts in the flagged reference map (warehouse_003) back into the
+    trial-level verdicts (70 -> 72 trials), contradicting the run's report."""
+    import shutil
+
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+
+    src = ROOT / "results" / "generalisation"
+    flags = pd.read_csv(src / "generalisation" / "reference_maps.csv").flag
+    if not (flags != "ok").any():
+        pytest.skip("the committed run has no flagged reference map")
+    run = tmp_path / "run"
+    shutil.copytree(src, run)
+    res = CliRunner().invoke(app, ["rederive", str(run)])
+    assert res.exit_code == 0, res.output
+    for f in ("report.md", "generalisation/relocalization.md", "generalisation/relocalization.csv",
+              "generalisation/generalisation.md"):
+        assert (run / f).read_bytes() == (src / f).read_bytes(), f
