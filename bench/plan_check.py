@@ -194,8 +194,13 @@ def check_plan(cfg: MatrixConfig, show_config: bool = False) -> str:
              f"front ends ({len(c.frontends)}): {', '.join(c.frontends)}",
              f"back ends ({len(c.backends)}): {', '.join(c.backends) or '-'}",
              f"results: {Path(cfg.results_dir) / cfg.name}; cache: {cfg.cache_dir}"]
-    if c.maps:
-        lines.append("reference maps: " + ", ".join(f"{e} ({st})" for e, st in sorted(c.maps.items())))
+    if len(c.maps) <= 3:  # each with its state; more are grouped by state, each name once
+        lines += ["reference maps: " + ", ".join(f"{e} ({st})" for e, st in sorted(c.maps.items()))] if c.maps else []
+    else:
+        by: dict[str, list[str]] = {}
+        for e, st in sorted(c.maps.items()):
+            by.setdefault(st, []).append(e)
+        lines.append("reference maps: " + "; ".join(f"{len(es)} {st}: {', '.join(es)}" for st, es in by.items()))
     lines += [f"reference map below quality: {m}" for m in c.poor_maps]
     lines += [f"warning: {u}" for u in c.unreachable]
     lines += [f"skipped: {s}" for s in c.skipped]

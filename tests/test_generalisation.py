@@ -4,6 +4,7 @@ with the environment as the unit."""
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -399,3 +400,20 @@ def test_rederiving_the_committed_generalisation_run_rewrites_its_files_as_they_
     for f in ("report.md", "generalisation/relocalization.md", "generalisation/relocalization.csv",
               "generalisation/generalisation.md"):
         assert (run / f).read_bytes() == (src / f).read_bytes(), f
+
+
+def test_check_groups_many_reference_maps_by_state(tmp_path, monkeypatch):
+    """`bench generalisation --check` in an empty working folder: 37 maps to build, said once with
+    each name once (it was 37 times "(to build)")."""
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+
+    for var in ("RAGNNAROK_HOME", "NUMBA_CACHE_DIR", "MPLCONFIGDIR", "XDG_CACHE_HOME"):  # --workdir sets them
+        monkeypatch.setenv(var, os.environ[var]) if var in os.environ else monkeypatch.delenv(var, raising=False)
+
+    res = CliRunner().invoke(app, ["--workdir", str(tmp_path), "bench", "generalisation", "--check"])
+    assert res.exit_code == 0, res.output
+    line = next(x for x in res.output.splitlines() if x.startswith("reference maps: "))
+    assert line.startswith("reference maps: 37 to build: env1_office, env2_basement, env3_hall, plan_000,"), line
+    assert "(to build)" not in line and line.count("warehouse_003") == 1
