@@ -197,11 +197,11 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
     rows = []
     other = {(c.group, c.claim): c for c in (adjusted.with_flagged if adjusted else [])}
     for c in claims:
+        untied = c.test.a_better + c.test.b_better
         row = {"group": c.group, "claim": c.claim, "metric": c.metric, "environments": c.test.n,
                "ragnnarok_better": c.test.a_better, "naive_better": c.test.b_better,
                "needed_for_p05": needed_for_significance(c.test.n),
-               "untied": c.test.a_better + c.test.b_better,
-               "needed_of_untied_for_p05": needed_for_significance(c.test.a_better + c.test.b_better),
+               "untied": untied, "needed_of_untied_for_p05": needed_for_significance(untied),
                "mean_difference": c.test.mean_diff, "ci_lo": c.test.ci[0], "ci_hi": c.test.ci[1],
                "sign_test_p": c.test.p, "verdict": c.holds}
         if adjusted is not None:

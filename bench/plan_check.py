@@ -194,9 +194,9 @@ def check_plan(cfg: MatrixConfig, show_config: bool = False) -> str:
              f"front ends ({len(c.frontends)}): {', '.join(c.frontends)}",
              f"back ends ({len(c.backends)}): {', '.join(c.backends) or '-'}",
              f"results: {Path(cfg.results_dir) / cfg.name}; cache: {cfg.cache_dir}"]
-    if len(c.maps) <= 3:  # each with its state; more are grouped by state, each name once
-        lines += ["reference maps: " + ", ".join(f"{e} ({st})" for e, st in sorted(c.maps.items()))] if c.maps else []
-    else:
+    if 0 < len(c.maps) <= 3:  # each with its state
+        lines.append("reference maps: " + ", ".join(f"{e} ({st})" for e, st in sorted(c.maps.items())))
+    elif c.maps:  # grouped by state, each name once
         by: dict[str, list[str]] = {}
         for e, st in sorted(c.maps.items()):
             by.setdefault(st, []).append(e)

@@ -349,17 +349,18 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
     """Rewrite a finished run's re-acquisition section from its own ``windows.csv.gz`` files.
 
     The section (``relocalization.{md,csv,tex}``, ``basin.csv`` and its part of ``report.md``) is a
-    function of the restart windows and the dataset's reference-map flags (``reference_maps.csv``:
-    the verdicts leave out the restarts in flagged maps, as the run's report does) alone, so a change to how verdicts are drawn reaches a run's
-    results without recomputing a cell or needing its cache. The figures are left as they are (they
+    function of the restart windows and the dataset's reference-map flags alone
+    (``reference_maps.csv``: the verdicts leave out the restarts in flagged maps, as the run's report
+    does), so a change to how verdicts are drawn reaches a run's results without recomputing a cell
+    or needing its cache. The figures are left as they are (they
     show rates, which do not change), except the convergence basin's, which is drawn from the windows
     alone. Returns the files rewritten."""
+    from bench.generalisation import flagged_maps, map_flags
+
     run_dir = Path(run_dir)
     report = run_dir / "report.md"
     text = report.read_text() if report.exists() else None
     written: list[Path] = []
-    from bench.generalisation import flagged_maps, map_flags
-
     for wfile in sorted(run_dir.glob("*/windows.csv.gz")):
         out = wfile.parent
         win = pd.read_csv(wfile)

@@ -36,7 +36,7 @@ from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
 from bench.metrics_section import registered_section
-from ragnnarok.eval.table2 import PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
+from ragnnarok.eval.table2 import GROUP_LIST_PREFIX, PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
 from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
 def _spec(r: CellRecord):
@@ -265,7 +265,7 @@ def _table_body(md_file: Path) -> list[str]:
     md = md_file.read_text().splitlines()
     body = md[md.index("## Ours") + 2:md.index("## Ordering checks")]
     return [("#### " + x[3:]) if x.startswith("## ") else x for x in body
-            if not x.startswith("Environments of **")]  # the dataset's section lists its groups once above
+            if not x.startswith(GROUP_LIST_PREFIX)]  # the dataset's section lists its groups once above
 
 
 def _rel(p: Path | str) -> str:

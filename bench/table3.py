@@ -98,8 +98,7 @@ def write_reports(table: pd.DataFrame, results: list[TrajectoryRecord], out: str
                      f"{fmt_number(r['ate_hd_mean_deg'], 2)} / {fmt_number(r['ate_hd_p90_deg'], 2)} | {fmt_number(r['rte_tr_mean'], 4)} | "
                      f"{fmt_number(r['rte_hd_mean_deg'], 3)} | {fmt_number(r['rpe_tr_mean'], 4)} | {r['lost_share']:.1%} | "
                      f"{'-' if not np.isfinite(r['gated_share']) else format(r['gated_share'], '.1%')} |")
-    if group_lists(table):
-        lines += [""] + group_lists(table)
+    lines += group_lists(table)
     if paper_rows:
         lines += ["", "## The paper (real data, Table III)", "",
                   "| method | ATE trans m | ATE rot deg | RTE trans m | RTE rot deg |", "|---|---|---|---|---|"]

@@ -410,7 +410,10 @@ def test_check_groups_many_reference_maps_by_state(tmp_path, monkeypatch):
     from bench.cli import app
 
     for var in ("RAGNNAROK_HOME", "NUMBA_CACHE_DIR", "MPLCONFIGDIR", "XDG_CACHE_HOME"):  # --workdir sets them
-        monkeypatch.setenv(var, os.environ[var]) if var in os.environ else monkeypatch.delenv(var, raising=False)
+        if var in os.environ:
+            monkeypatch.setenv(var, os.environ[var])  # restored after the test
+        else:
+            monkeypatch.delenv(var, raising=False)
 
     res = CliRunner().invoke(app, ["--workdir", str(tmp_path), "bench", "generalisation", "--check"])
     assert res.exit_code == 0, res.output

@@ -55,24 +55,32 @@ def group_order(groups: list[str]) -> list[str]:
 
 #: A group's cell lists its environments up to this many; more are counted, and listed once below the table.
 LISTED_ENVIRONMENTS = 3
+#: How the line below a table that lists a counted group's environments begins.
+GROUP_LIST_PREFIX = "Environments of **"
+
+
+def _environments(environments: str) -> list[str]:
+    """The names of an aggregated table's ``environments`` cell (comma-separated)."""
+    return [e for e in str(environments).split(",") if e]
 
 
 def group_cell(group: str, environments: str) -> str:
     """A table's group cell: ``unseen (env1_office, env3_hall)``, or ``unseen (36 environments)`` when
     there are more than :data:`LISTED_ENVIRONMENTS` (``environments``: comma-separated, as the
     aggregated tables store them)."""
-    envs = [e for e in str(environments).split(",") if e]
+    envs = _environments(environments)
     return f"{group} ({', '.join(envs)})" if len(envs) <= LISTED_ENVIRONMENTS else f"{group} ({len(envs)} environments)"
 
 
 def group_lists(table: pd.DataFrame) -> list[str]:
-    """One line per group whose cell counts its environments instead of listing them: the list, once."""
+    """The lines below a table: for each group whose cell counts its environments, the list, once
+    (a blank line first; none when every cell lists its own)."""
     seen: dict[str, str] = {}
-    for _, r in table.iterrows():
-        envs = [e for e in str(r["environments"]).split(",") if e]
+    for g, e in zip(table["group"], table["environments"]):
+        envs = _environments(e)
         if len(envs) > LISTED_ENVIRONMENTS:
-            seen.setdefault(str(r["group"]), ", ".join(envs))
-    return [f"Environments of **{g}**: {e}." for g, e in seen.items()]
+            seen.setdefault(str(g), ", ".join(envs))
+    return [""] + [f"{GROUP_LIST_PREFIX}{g}**: {e}." for g, e in seen.items()] if seen else []
 
 
 def aggregate(records: list[PointCloudRecord], labels: list[str] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -129,8 +137,7 @@ def write_reports(table: pd.DataFrame, per_seq: pd.DataFrame, out: str | Path, m
                      + " | ".join(fmt_number(r.get(c, float('nan'))) for c in ("det_precision", "det_recall", "det_f1",
                                                                         "ghosts_removed"))
                      + f" | {int(r['empty_frames'])} |")
-    if group_lists(table):
-        lines += [""] + group_lists(table)
+    lines += group_lists(table)
     if paper_rows:
         lines += ["", "## The paper (real data, Table II)", "",
                   "| method | avg points | Chamfer mean | Chamfer 90% | Hausdorff mean | Hausdorff 90% |",
