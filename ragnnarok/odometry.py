@@ -49,25 +49,29 @@ class DeadReckoning:
     def reset(self) -> None:
         self.T_odom_base = np.zeros(3)
         self.t: float | None = None
+        self._x = self._y = self._yaw = 0.0
 
-    def update(self, frame: Frame) -> NDArray[np.float64]:
-        """Advance to ``frame`` and return ``T_odom_base`` at its time."""
+    def update(self, frame: Frame, yaw_rate: float | None = None) -> NDArray[np.float64]:
+        """Advance to ``frame`` and return ``T_odom_base`` at its time. ``yaw_rate`` (rad/s): the
+        frame's :func:`frame_yaw_rate` where the caller has it already (else computed here)."""
         if frame.odom is None:
             raise MissingInput(f"frame {frame.index}: the pipeline needs wheel odometry (v), this source has none")
         if self.t is not None:
             dt = frame.t - self.t
             if not dt > 0:
                 raise ValueError(f"frame {frame.index}: time does not increase ({self.t} -> {frame.t})")
-            v, w = float(frame.odom[0]), frame_yaw_rate(frame, self.source)
+            v = float(frame.odom[0])
+            w = frame_yaw_rate(frame, self.source) if yaw_rate is None else yaw_rate
             dth = w * dt
             if abs(dth) < 1e-9:
                 dx, dy = v * dt, 0.5 * v * dt * dth
             else:
                 dx, dy = v / w * math.sin(dth), v / w * (1.0 - math.cos(dth))
-            x, y, yaw = (float(a) for a in self.T_odom_base)
+            x, y, yaw = self._x, self._y, self._yaw
             c, s = math.cos(yaw), math.sin(yaw)  # scalar compose: T_odom_base * step
-            yaw_new = math.atan2(math.sin(yaw + dth), math.cos(yaw + dth))
-            self.T_odom_base = np.array([x + c * dx - s * dy, y + s * dx + c * dy, yaw_new])
+            self._x, self._y = x + c * dx - s * dy, y + s * dx + c * dy
+            self._yaw = math.atan2(math.sin(yaw + dth), math.cos(yaw + dth))
+            self.T_odom_base = np.array([self._x, self._y, self._yaw])
         self.t = frame.t
         return self.T_odom_base.copy()
 

@@ -106,3 +106,18 @@ def test_dead_reckoning_uses_gyro_and_rejects_missing_odometry():
     assert np.isclose(T[2], 0.025)  # yaw from the gyro (0.5 rad/s), not the wheels (0)
     with pytest.raises(ValueError, match="frame 2.*wheel odometry"):
         dr.update(frame({}, None, 0.1, 2))
+
+
+def test_dead_reckoning_follows_the_exact_arc_and_takes_the_callers_yaw_rate():
+    """Constant speed and yaw rate: the pose is the closed-form circle at every step (the state
+    carried between frames), and a yaw rate handed in gives the same poses as one computed here."""
+    v, w, dt = 0.5, 0.3, 0.05
+    imu = np.array([[0.0, 0, 0, w, 0, 0, 9.8]])
+    own, given = DeadReckoning("gyro"), DeadReckoning("gyro")
+    for k in range(400):  # 6 s: past a half turn, so the yaw wraps
+        fr = frame({}, (v, 0.0), k * dt, k, imu)
+        T = own.update(fr)
+        assert np.array_equal(T, given.update(fr, yaw_rate=w))
+        t = k * dt
+        expected = [v / w * np.sin(w * t), v / w * (1 - np.cos(w * t)), np.arctan2(np.sin(w * t), np.cos(w * t))]
+        assert np.allclose(T, expected, atol=1e-9), k

@@ -48,9 +48,11 @@ def test_neighbour_lists_are_the_reference_neighbour_sets(rng, layout, mode, rad
         assert all(np.all(np.diff(nbr[start[i]:start[i + 1]]) > 0) for i in range(n))
 
 
-@pytest.mark.parametrize("res,radius,k", [(0.2, 10.0, 32), (0.1, 10.0, 32), (0.2, 1.0, 16), (0.2, 10.0, 5)])
+@pytest.mark.parametrize("res,radius,k", [(0.2, 10.0, 32), (0.1, 10.0, 32), (0.2, 1.0, 16), (0.2, 10.0, 5),
+                                         (0.2, 0.5, 8), (0.05, 10.0, 32)])
 def test_lattice_neighbour_lists_equal_the_generic_kernel_on_grid_nodes(rng, res, radius, k):
-    """Grid nodes (cell centres, float32 as the grid makes them), sparse and dense, walls and blobs."""
+    """Grid nodes (cell centres, float32 as the grid makes them), sparse and dense, walls and blobs;
+    rows with fewer than k nodes inside a small radius, and a fine grid whose distance bins are coarsened."""
     n_cells = int(round(10 / res)) + 1
     centres = -5 + res * np.arange(n_cells)
     for trial in range(60):

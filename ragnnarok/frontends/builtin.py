@@ -290,9 +290,9 @@ class RaGNNarok:
         else:
             if cfg.motion_source != "wheel":
                 frame = self._with_radar_motion(frame)
-            T = self.dr.update(frame)
+            w = frame_yaw_rate(frame, self._yaw_source) if frame.odom is not None else 0.0
+            T = self.dr.update(frame, yaw_rate=w)  # without odometry it names the frame and stops
             v = float(frame.odom[0])  # type: ignore[index]  (DeadReckoning checked it exists)
-            w = frame_yaw_rate(frame, self._yaw_source)
         if self._compiled is not None:
             r = self._compiled.step(frame, T, v, w)
             extra = {} if cfg.stage == "velocity" else {"n_nodes": r.n_nodes, "n_valid_nodes": r.n_valid_nodes}

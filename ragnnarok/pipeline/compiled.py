@@ -64,18 +64,21 @@ class CompiledPipeline:
     def step(self, frame: Frame, T_odom_base: NDArray[np.float64], v: float, omega: float) -> StepResult:
         """Process ``frame`` at odometry pose ``T_odom_base`` with wheel speed ``v`` (m/s) and yaw rate
         ``omega`` (rad/s)."""
-        pts, mounts, taus = [], [], []
-        for r in frame.radars.values():
-            if len(r.points_radar):
-                pts.append(r.points_radar)
-                mounts.append(r.T_base_radar)
-                taus.append(0.0 if r.t_capture is None else max(frame.t - r.t_capture, 0.0))
-        det = np.concatenate(pts).astype(np.float32, copy=False) if pts else np.zeros((0, 5), np.float32)
-        counts = np.array([len(p) for p in pts], np.int64)
-        mounts_a = np.array(mounts, float).reshape(-1, 3)
+        radars = [r for r in frame.radars.values() if len(r.points_radar)]
+        n = len(radars)
+        counts = np.empty(n, np.int64)
+        mounts = np.empty((n, 3))
+        taus = np.zeros(n)
+        for i, r in enumerate(radars):
+            counts[i] = len(r.points_radar)
+            mounts[i] = r.T_base_radar
+            if r.t_capture is not None:
+                taus[i] = max(frame.t - r.t_capture, 0.0)
+        det = (np.concatenate([r.points_radar for r in radars]).astype(np.float32, copy=False) if n
+               else np.zeros((0, 5), np.float32))
         (out, keep, dynamic, n_nodes, n_valid, self.win_pts, self.win_stamps, self.hist,
          self.hist_lengths) = frame_step(
-            det, mounts_a, counts, np.array(taus, float), float(v), float(omega), np.asarray(T_odom_base, float), self.k, self.prm,
+            det, mounts, counts, taus, float(v), float(omega), np.asarray(T_odom_base, float), self.k, self.prm,
             self.stage, self.win_pts, self.win_stamps, self.occ, self.seen, self.centres, self.hist,
             self.hist_lengths, *self.weights)
         self.k += 1

@@ -21,7 +21,9 @@ def gnn_kernel(x, start, nbr, Wl1, bl1, Wr1, Wl2, bl2, Wr2, Wl3, bl3, Wr3):
     """:class:`ragnnarok.models.gnn.DenseGNN` from neighbour lists: ``x (N, 4)`` -> ``p_valid (N,)``.
 
     The row-normalised adjacency is built as the reference builds it (``1 / deg`` in float32) and
-    the products run through BLAS, which beats compiled loops at these sizes."""
+    the products run through BLAS, which beats compiled loops at these sizes. The last layer
+    aggregates after its one-column product (``M (h W_l)``, not ``(M h) W_l``: the same value, 16
+    times fewer operations on the adjacency)."""
     n = x.shape[0]
     M = np.zeros((n, n), np.float32)
     for i in range(n):
@@ -31,5 +33,5 @@ def gnn_kernel(x, start, nbr, Wl1, bl1, Wr1, Wl2, bl2, Wr2, Wl3, bl3, Wr3):
     h = np.ascontiguousarray(x)
     h = np.maximum(np.dot(np.dot(M, h), Wl1) + bl1 + np.dot(h, Wr1), np.float32(0.0))
     h = np.maximum(np.dot(np.dot(M, h), Wl2) + bl2 + np.dot(h, Wr2), np.float32(0.0))
-    z = (np.dot(np.dot(M, h), Wl3) + bl3 + np.dot(h, Wr3))[:, 0]
+    z = (np.dot(M, np.dot(h, Wl3)) + bl3 + np.dot(h, Wr3))[:, 0]
     return np.float32(1.0) / (np.float32(1.0) + np.exp(-z))

@@ -182,14 +182,26 @@ def neighbours_kernel(pos, radius, knn, max_neighbors):
 
 
 @njit(cache=True)
+def _count_below(dd, t):
+    """How many of ``dd`` are below ``t`` (one vectorised pass)."""
+    c = 0
+    for j in range(dd.shape[0]):
+        c += dd[j] < t
+    return c
+
+
+@njit(cache=True)
 def lattice_neighbours_kernel(pos, ix, iy, radius, knn, max_neighbors):
     """:func:`neighbours_kernel` for nodes at grid-cell centres ``pos`` with integer cell indices
     ``(ix, iy)`` (the occupancy grid's nodes), faster and with the same neighbour sets.
 
     The k-th key of a row is found through the integer squared cell distance ``D``: keys of a
     smaller ``D`` are smaller (their float distances differ by at least one squared cell size, far
-    above the float32 error of the centres), so the keys are counted in bins of ``D`` and only
-    those of the bin holding the k-th are selected among, by the reference's float keys."""
+    above the float32 error of the centres). Per row, one pass bins every node by ``D`` (coarsened
+    to at most 256 bins; nodes outside the radius, and the centre, in a bin beyond them all), the
+    bin holding the k-th is found by counting passes from the last row's bin (rows of neighbouring
+    cells have neighbouring bins), and only that bin's nodes are selected among, by the reference's
+    float keys. Every pass but the merge of the two index-ordered lists is branch-free."""
     n = pos.shape[0]
     if (not knn) or n - 1 <= max_neighbors:
         return neighbours_kernel(pos, radius, knn, max_neighbors)
@@ -205,42 +217,56 @@ def lattice_neighbours_kernel(pos, ix, iy, radius, knn, max_neighbors):
     shift = 0
     while (2 * span * span) >> shift >= 256:
         shift += 1
-    counts = np.empty(((2 * span * span) >> shift) + 1, np.int64)
+    outside = ((2 * span * span) >> shift) + 1  # the bin beyond every bin: outside the radius, or the centre
     d2 = np.empty(n)
     dd = np.empty(n, np.int64)
-    key = np.empty(n)
-    shell = np.empty(n + 1)
-    e = 0
+    low = np.empty(n + 1, np.int64)  # the row's nodes in bins below the k-th's, in index order
+    shell = np.empty(n + 1, np.int64)  # the k-th's bin, in index order
+    key = np.empty(n + 1)
+    sel = np.empty(n + 1)
+    b, e = 0, 0
     for i in range(n):
         xi, yi, ixi, iyi = x[i], y[i], ix[i], iy[i]
-        for j in range(n):  # separate simple passes: the compiler vectorises them
-            dx, dy = xi - x[j], yi - y[j]
-            d2[j] = dx * dx + dy * dy
-            a, b = ixi - ix[j], iyi - iy[j]
-            dd[j] = (a * a + b * b) >> shift
-        d2[i] = np.inf
-        counts[:] = 0
         for j in range(n):
-            w = d2[j] <= r2
-            key[j] = d2[j] + j * 1e-12 if w else np.inf
-            counts[dd[j]] += w
-        b, before = 0, 0
-        while b < counts.shape[0] and before + counts[b] < k:
-            before += counts[b]
+            dx, dy = xi - x[j], yi - y[j]
+            d = dx * dx + dy * dy
+            d2[j] = d
+            u, w = ixi - ix[j], iyi - iy[j]
+            q = (u * u + w * w) >> shift
+            dd[j] = q if d <= r2 else outside
+        dd[i] = outside
+        if _count_below(dd, outside) <= k:  # k or fewer within the radius: all of them
+            for j in range(n):
+                nbr[e] = j
+                e += dd[j] < outside
+            start[i + 1] = e
+            continue
+        # b: the lowest bin with at least k nodes at or below it (it exists: more than k are inside)
+        b = min(b, outside - 1)
+        while _count_below(dd, b + 1) < k:
             b += 1
-        if b == counts.shape[0]:  # fewer than k within the radius: all of them
-            for j in range(n):  # branch-free appends: the conditions are unpredictable
-                nbr[e] = j
-                e += key[j] < np.inf
-        else:
-            m = 0
-            for j in range(n):
-                shell[m] = key[j]
-                m += (dd[j] == b) & (key[j] < np.inf)
-            kth = kth_smallest(shell[:m], k - 1 - before)
-            for j in range(n):
-                nbr[e] = j
-                e += key[j] <= kth
+        while b > 0 and _count_below(dd, b) >= k:
+            b -= 1
+        nl, m = 0, 0
+        for j in range(n):  # branch-free appends: the conditions are unpredictable
+            low[nl] = j
+            nl += dd[j] < b
+            shell[m] = j
+            m += dd[j] == b
+        for s in range(m):
+            key[s] = d2[shell[s]] + shell[s] * 1e-12  # the reference's key, tie-broken by node index
+            sel[s] = key[s]
+        kth = kth_smallest(sel[:m], k - 1 - nl)
+        p, s = 0, 0
+        while p < nl or s < m:  # the two index-ordered lists merged, the shell's keys above the k-th left out
+            if s == m or (p < nl and low[p] < shell[s]):
+                nbr[e] = low[p]
+                e += 1
+                p += 1
+            else:
+                nbr[e] = shell[s]
+                e += key[s] <= kth
+                s += 1
         start[i + 1] = e
     return start, nbr[:e]
 
