@@ -9,6 +9,7 @@ their reference maps from the committed ones where those are the same computatio
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -37,6 +38,8 @@ def test_shipped_matrices_write_outside_the_committed_reference(monkeypatch):
 
 def test_command_defaults_follow_the_workdir(tmp_path, monkeypatch):
     monkeypatch.setenv("RAGNNAROK_HOME", str(tmp_path))  # --workdir sets it for the process: restored after
+    for var in ("NUMBA_CACHE_DIR", "MPLCONFIGDIR", "XDG_CACHE_HOME"):  # the CLI sets these where unset: kept out
+        monkeypatch.setenv(var, os.environ.get(var) or str(tmp_path / var.lower()))  # of the later tests
     r = CliRunner().invoke(app, ["--workdir", str(tmp_path / "w"), "cache-verify"])
     assert r.exit_code == 0, r.output
     assert str(tmp_path / "w" / "cache") in r.output
