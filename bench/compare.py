@@ -174,6 +174,9 @@ def committed_reference(run_dir: str | Path) -> Path | None:
 
 #: A verdict line of a report: a bullet that states a claim's direction and significance.
 _VERDICT_MARKERS = (" significant", "(paper:", "ordering", " holds", " reversed")
+#: A verdict's power note (``[power: ...]``, ragnnarok.stats.PairedComparison.power_note): description of
+#: the test, not part of the verdict, so runs written before it compare with runs written after.
+_POWER = __import__("re").compile(r" ?\[power: [^\]]*\]")
 _NUMBER = __import__("re").compile(r"[-+]?\d[\d,]*(?:\.\d+)?(?:e[-+]?\d+)?%?")
 
 #: Cross-machine tolerance (decision 0022): a value may differ by this much relative to itself
@@ -195,7 +198,7 @@ def verdict_lines(report: str) -> list[str]:
     for line in report.splitlines():
         s = line.strip()
         if s.startswith("- ") and any(m in s for m in _VERDICT_MARKERS):
-            out.append(_NUMBER.sub("#", s))
+            out.append(_NUMBER.sub("#", _POWER.sub("", s)))
     return out
 
 

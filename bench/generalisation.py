@@ -142,6 +142,13 @@ def needs_text(n: int, untied: int) -> str:
     return of(n) if untied >= n else f"{of(n)}; {of(untied, 'the ')} untied"
 
 
+def _detects(test: PairedComparison) -> str:
+    """The *detects* cell: the smallest |mean difference| the test finds with 80 % power
+    (:meth:`ragnnarok.stats.PairedComparison.detectable`), or why none."""
+    d = test.detectable()
+    return f"±{d:.2g}" if d is not None else f"nothing with {test.n_units}"
+
+
 def map_flags(out: Path) -> pd.DataFrame | None:
     """The dataset's reference-map table (``reference_maps.csv``: environment, mapping ATE, flag)."""
     f = Path(out) / "reference_maps.csv"
@@ -203,7 +210,7 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
                "needed_for_p05": needed_for_significance(c.test.n),
                "untied": untied, "needed_of_untied_for_p05": needed_for_significance(untied),
                "mean_difference": c.test.mean_diff, "ci_lo": c.test.ci[0], "ci_hi": c.test.ci[1],
-               "sign_test_p": c.test.p, "verdict": c.holds}
+               "detectable_difference": c.test.detectable(), "sign_test_p": c.test.p, "verdict": c.holds}
         if adjusted is not None:
             o = other.get((c.group, c.claim))
             rho, p = _map_dependence(c, adjusted.mapping_ate)
@@ -215,7 +222,7 @@ def claims_table(claims: list[Claim], adjusted: MapAdjusted | None = None) -> pd
         rows.append({"group": o.group, "claim": o.claim, "metric": o.metric, "environments": k,
                      "ragnnarok_better": float("nan"), "naive_better": float("nan"), "needed_for_p05": None,
                      "mean_difference": float("nan"), "ci_lo": float("nan"), "ci_hi": float("nan"),
-                     "sign_test_p": float("nan"), "verdict": untested_verdict(k),
+                     "detectable_difference": float("nan"), "sign_test_p": float("nan"), "verdict": untested_verdict(k),
                      "environments_with_flagged_maps": o.test.n, "verdict_with_flagged_maps": o.holds,
                      "spearman_vs_mapping_ate": float("nan"), "spearman_p": float("nan")})
     return pd.DataFrame(rows)
@@ -287,15 +294,19 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
              "floor plans), with a bootstrap 95 % CI of the mean difference that resamples environments. "
              "*needs*: how many of the environments must favour one side for p < 0.05 (the test's power: a "
              "claim with fewer environments cannot be significant); where some environments tie, also how many "
-             "of the untied ones must (the sign test counts only those).", ""]
+             "of the untied ones must (the sign test counts only those). *detects*: the smallest mean difference "
+             "(in the claim's units) the sign test over these environments finds with 80 % power at p < 0.05, "
+             "from the spread of the per-environment differences (normal approximation, the sign test's "
+             "efficiency 2/pi; ragnnarok.stats.detectable_difference).", ""]
     if adjusted is not None and adjusted.flagged:
         lines += [f"**Reference maps flagged below the stated quality are left out of the localization verdicts** "
                   "(tracking, re-acquisition; Table II's clouds do not use the map): "
                   + "; ".join(f"{e} ({why})" for e, why in sorted(adjusted.flagged.items()))
                   + ". The verdict with them included is in the last columns.", ""]
     with_maps = adjusted is not None and adjusted.flagged
-    head = "| group | claim | environments | RaGNNarok / Naive better | needs | mean difference [95 % CI] | sign test p | verdict |"
-    rule = "|---|---|---|---|---|---|---|---|"
+    head = ("| group | claim | environments | RaGNNarok / Naive better | needs | mean difference [95 % CI] | detects (80 % "
+            "power) | sign test p | verdict |")
+    rule = "|---|---|---|---|---|---|---|---|---|"
     if adjusted is not None:
         head += " difference vs mapping ATE (Spearman rho, p) |"
         rule += "---|"
@@ -306,7 +317,8 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
     for c, r in zip(claims, t.itertuples()):
         row = (f"| {c.group} | {c.claim} | {c.test.n} | {c.test.a_better} / {c.test.b_better} | "
                f"{needs_text(c.test.n, c.test.a_better + c.test.b_better)} | "
-               f"{c.test.mean_diff:+.3g} [{c.test.ci[0]:+.3g}, {c.test.ci[1]:+.3g}] | {c.test.p:.2g} | {c.holds} |")
+               f"{c.test.mean_diff:+.3g} [{c.test.ci[0]:+.3g}, {c.test.ci[1]:+.3g}] | {_detects(c.test)} | "
+               f"{c.test.p:.2g} | {c.holds} |")
         if adjusted is not None:
             row += (" - |" if not np.isfinite(r.spearman_vs_mapping_ate)
                     else f" {r.spearman_vs_mapping_ate:+.2f}, {r.spearman_p:.2g} |")
@@ -315,7 +327,7 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
                     if r.verdict_with_flagged_maps else " - |")
         lines.append(row)
     for o, k in untested_claims(claims, adjusted):
-        lines.append(f"| {o.group} | {o.claim} | {k} | - | - | - | - | {untested_verdict(k)} | - |"
+        lines.append(f"| {o.group} | {o.claim} | {k} | - | - | - | - | - | {untested_verdict(k)} | - |"
                      + (f" {o.test.n}: {o.holds} |" if with_maps else ""))
     atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")
     if figures:

@@ -169,7 +169,8 @@ def verdict(win: pd.DataFrame, ref: str = "ragnnarok", base: str = "naive") -> l
                        f"({100 * d:+.0f} points; Wilcoxon signed-rank test over {pc.n_units} {pc._unit(pc.n_units)} "
                        f"p = {pc.p:.2g}, "
                        f"RaGNNarok ahead in {pc.a_better} trials, Naive in {pc.b_better}; restarts: "
-                       f"{pc.pairs_a_better} vs {pc.pairs_b_better} discordant): the paper's ordering {word}. "
+                       f"{pc.pairs_a_better} vs {pc.pairs_b_better} discordant): the paper's ordering {word} "
+                       f"{pc.power_note('RaGNNarok', 'Naive', 100, ' points')}. "
                        "By initial error (* significant over trials): " + "; ".join(split) + ".")
     return out
 

@@ -8,6 +8,7 @@
 - :func:`wilson_ci`: Wilson score interval of a proportion.
 - :func:`signed_rank_test`: the two-sided Wilcoxon signed-rank test of paired differences.
 - :func:`paired_comparison`: one sentence-ready verdict for "A lower than B" over pairs.
+- :func:`detectable_difference`: the smallest mean difference such a test detects (its power).
 
 The unit of replication decides the test. Restarts (or frames) of one trial share its map, path,
 odometry errors and ghosts, so they are not independent: with ``clusters`` (the trial, or the
@@ -79,6 +80,33 @@ def wilson_ci(successes: int, n: int, level: float = 0.95) -> tuple[float, float
     return float(max(0.0, c - h)), float(min(1.0, c + h))
 
 
+#: Asymptotic relative efficiency of the signed-rank test to the paired t-test under normal differences
+#: (Lehmann, *Nonparametrics*, ch. 4): how many t-test units one unit is worth.
+WILCOXON_EFFICIENCY = 3 / np.pi
+
+
+def detectable_difference(sd: float, n: int, test: str, power: float = 0.8, alpha: float = 0.05) -> float | None:
+    """The smallest absolute mean difference that ``test`` over ``n`` units, whose differences are
+    normal with standard deviation ``sd``, detects with probability ``power`` at two-sided ``alpha``.
+
+    ``'sign test'``: exact. The test needs ``k`` of ``n`` on one side; the difference is the one at
+    which ``P(Binomial(n, q) >= k) = power`` with ``q = Phi(difference / sd)``.
+    ``'Wilcoxon signed-rank test'``: the normal approximation ``(z_{1 - alpha/2} + z_power) sd /
+    sqrt(efficiency n)``. None where no outcome of the exact test over ``n`` units reaches ``alpha``
+    (every unit on one side gives ``p = 2^(1 - n)``) or ``sd`` is not finite."""
+    from scipy.optimize import brentq
+    from scipy.stats import binom
+
+    if n < 1 or 2.0 ** (1 - n) >= alpha or not np.isfinite(sd):
+        return None
+    if test == "sign test":
+        k = next(k for k in range((n + 1) // 2, n + 1) if binomtest(k, n, 0.5).pvalue < alpha)
+        q = brentq(lambda q: binom.sf(k - 1, n, q) - power, 0.5, 1 - 1e-12)
+        return float(sd) * float(norm.ppf(q))
+    z = float(norm.ppf(1 - alpha / 2) + norm.ppf(power))
+    return z * float(sd) / float(np.sqrt(WILCOXON_EFFICIENCY * n))
+
+
 @dataclass(frozen=True)
 class PairedComparison:
     """A vs B over ``n`` pairs grouped into ``n_units`` units of replication.
@@ -101,6 +129,7 @@ class PairedComparison:
     test: str = "sign test"
     pairs_a_better: int | None = None
     pairs_b_better: int | None = None
+    sd_units: float = float("nan")  # standard deviation of the per-unit differences (the test's noise)
 
     @property
     def n_units(self) -> int:
@@ -113,6 +142,19 @@ class PairedComparison:
     def _unit(self, n: int) -> str:
         return self.unit[:-1] if n == 1 and self.unit.endswith("s") else self.unit
 
+    def detectable(self, power: float = 0.8) -> float | None:
+        """:func:`detectable_difference` of this test (same units as :attr:`mean_diff`)."""
+        return detectable_difference(self.sd_units, self.n_units, self.test, power, self.alpha)
+
+    def power_note(self, a: str = "A", b: str = "B", scale: float = 1.0, unit: str = "") -> str:
+        """``[power: 29 trials detect |A - B| >= 0.031 at 80 %]`` (the difference times ``scale``,
+        followed by ``unit``), or ``[power: no outcome of 3 trials reaches p < 0.05]``."""
+        d = self.detectable()
+        n = f"{self.n_units} {self._unit(self.n_units)}"
+        if d is None:
+            return f"[power: no outcome of {n} reaches p < {self.alpha:g}]"
+        return f"[power: {n} detect |{a} - {b}| >= {scale * d:.2g}{unit} at 80 %]"
+
     def verdict(self, a: str = "A", b: str = "B") -> str:
         """``"significant"`` or ``"not significant"`` with the numbers, for a report line; ``a`` and
         ``b`` name the two sides (the difference is ``a - b``)."""
@@ -124,7 +166,7 @@ class PairedComparison:
             pairs = f"; pairs: {a} better in {self.pairs_a_better}, {b} in {self.pairs_b_better} of {self.n}"
         return (f"{word}: paired {self.test} over {self.n_units} {self._unit(self.n_units)} p = {self.p:.3g} ({a} better in "
                 f"{self.a_better}, {b} in {self.b_better} {self.unit}{pairs}), mean difference {a} - {b} "
-                f"{self.mean_diff:+.3g} {ci}")
+                f"{self.mean_diff:+.3g} {ci} {self.power_note(a, b)}")
 
 
 def paired_comparison(a: NDArray[np.floating], b: NDArray[np.floating], clusters: NDArray | None = None,
@@ -145,7 +187,8 @@ def paired_comparison(a: NDArray[np.floating], b: NDArray[np.floating], clusters
         m, lo, hi = bootstrap_mean_ci(d, None, seed=seed)
         sa, sb = (-a[ok], -b[ok]) if higher_is_better else (a[ok], b[ok])
         n_a, n_b, p = sign_test(sa, sb)
-        return PairedComparison(int(ok.sum()), m, (lo, hi), n_a, n_b, p, alpha, None, unit or "pairs", "sign test")
+        return PairedComparison(int(ok.sum()), m, (lo, hi), n_a, n_b, p, alpha, None, unit or "pairs", "sign test",
+                                sd_units=float(np.std(d, ddof=1)) if len(d) > 1 else float("nan"))
     cl = np.asarray(clusters)[ok]
     m, lo, hi = bootstrap_mean_ci(d, cl, seed=seed)
     names, inv = np.unique(cl, return_inverse=True)
@@ -155,4 +198,5 @@ def paired_comparison(a: NDArray[np.floating], b: NDArray[np.floating], clusters
     pa = int((-sign * d > 0).sum())
     pb = int((-sign * d < 0).sum())
     return PairedComparison(int(ok.sum()), m, (lo, hi), int((gain > 0).sum()), int((gain < 0).sum()), p, alpha,
-                            int(len(names)), unit or "trials", "Wilcoxon signed-rank test", pa, pb)
+                            int(len(names)), unit or "trials", "Wilcoxon signed-rank test", pa, pb,
+                            float(np.std(per, ddof=1)) if len(per) > 1 else float("nan"))

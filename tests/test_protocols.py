@@ -216,3 +216,28 @@ def test_correlated_restarts_do_not_make_a_verdict_significant():
     assert (trial_test.pairs_a_better, trial_test.pairs_b_better) == (60, 10)
     [line] = verdict(win)
     assert "points the paper's way but is not significant" in line and "over 6 trials" in line
+
+
+@pytest.mark.parametrize("test, n", [("Wilcoxon signed-rank test", 29), ("sign test", 36)])
+def test_the_detectable_difference_is_found_four_times_in_five(test, n):
+    """The stated power is the power the test has: at a true mean difference equal to the detectable
+    one, the exact test over ``n`` normal units reaches p < 0.05 in about 80 % of draws (and the
+    verdict line says so); below the smallest ``n`` whose best outcome reaches 0.05 nothing is."""
+    from scipy.stats import binomtest, wilcoxon
+
+    from ragnnarok.stats import detectable_difference, paired_comparison
+
+    delta = detectable_difference(1.0, n, test)
+    rng = np.random.default_rng(0)
+    hits = 0
+    for _ in range(600):
+        d = rng.normal(delta, 1.0, n)
+        p = (wilcoxon(d).pvalue if test.startswith("Wilcoxon")
+             else binomtest(int((d > 0).sum()), n, 0.5).pvalue)
+        hits += p < 0.05
+    assert 0.72 <= hits / 600 <= 0.88, hits / 600
+    assert detectable_difference(1.0, 5, test) is None and detectable_difference(1.0, 6, test) is not None
+    x = rng.normal(0, 1, n)
+    pc = paired_comparison(x + delta / 2, x, clusters=np.arange(n) if test.startswith("Wilcoxon") else None,
+                           unit="trials")
+    assert f"[power: {n} trials detect |A - B| >= " in pc.verdict()
