@@ -263,6 +263,10 @@ class MatrixConfig(StrictConfig):
     # the mapping run's route: ``random`` (a two-minute drive to random goals, the paper's kind of
     # mapping run) or ``coverage`` (a tour within 3 m of every part of the plan and back; decision 0026)
     map_route: Literal["random", "coverage"] = "random"
+    # the name of a run beside this one (the same results folder) whose claims are this run's under a
+    # control condition (bench/studies/generalisation_true_maps.yaml: the same trials in true-pose maps);
+    # the environment-level section then shows each claim's verdict there beside this run's
+    control: str | None = None
     # shipped components (their paths are in this repository or ../shared): a missing one is an
     # error unless the entry is optional; an optional one is skipped with a loud note
     base_dir: str | None = None

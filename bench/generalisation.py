@@ -279,7 +279,8 @@ def claims_figure(claims: list[Claim], stem: Path) -> None:
     plt.close(fig)
 
 
-def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: str, figures: bool = True) -> list[str]:
+def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: str, figures: bool = True,
+                         control: str | None = None, control_at: Path | None = None) -> list[str]:
     """``generalisation.{csv,md}`` (and the figure); returns the report's lines (empty without claims).
     With a :class:`MapAdjusted`, the verdicts leave the flagged maps' environments out and the table
     gives the verdict with them beside each, and the difference's dependence on the mapping error."""
@@ -329,6 +330,8 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
     for o, k in untested_claims(claims, adjusted):
         lines.append(f"| {o.group} | {o.claim} | {k} | - | - | - | - | - | {untested_verdict(k)} | - |"
                      + (f" {o.test.n}: {o.holds} |" if with_maps else ""))
+    if control:
+        lines += [""] + control_lines(t, control, control_at)
     atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")
     if figures:
         claims_figure(claims, out / "generalisation")
@@ -337,10 +340,51 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
     return lines
 
 
-def rederive_generalisation(run_dir: str | Path) -> list[Path]:
+def control_lines(own: pd.DataFrame, control: str | None, control_csv: Path | None) -> list[str]:
+    """The environment-level claims of this run (``own``: its ``generalisation.csv``) beside the same
+    claims in the control run ``control`` (its ``generalisation.csv`` at ``control_csv``): a table, or
+    one line saying the control run is missing."""
+    if not control:
+        return []
+    if control_csv is None or not control_csv.exists():
+        return [f"**Control** `{control}`: no run beside this one ({control_csv}); its matrix gives this "
+                "section the same claims under the control condition.", ""]
+    other = pd.read_csv(control_csv)
+    ctl = {(r.group, r.claim): r for r in other.itertuples()}
+
+    def cell(r) -> str:
+        if not np.isfinite(r.sign_test_p):
+            return r.verdict
+        return f"{r.verdict}, {int(r.ragnnarok_better)} / {int(r.naive_better)}, p = {r.sign_test_p:.2g}"
+
+    lines = [f"**Control: the same claims in `{control}`** (that run's own verdicts, the same environments' "
+             "trials under the control condition; the two runs are not tested against each other):", "",
+             f"| group | claim | this run: verdict, RaGNNarok / Naive better, p | {control} |", "|---|---|---|---|"]
+    for r in own.itertuples():
+        c = ctl.get((r.group, r.claim))
+        lines.append(f"| {r.group} | {r.claim} | {cell(r)} | {cell(c) if c is not None else 'not in that run'} |")
+    return lines + [""]
+
+
+def control_csv(results_dir: Path, control: str | None, dataset: str) -> Path | None:
+    """Where the control run's environment-level claims of ``dataset`` are (None without a control)."""
+    return Path(results_dir) / control / dataset / "generalisation.csv" if control else None
+
+
+def _run_control(run_dir: Path) -> str | None:
+    """The ``control`` of the matrix a finished run ran (its dumped ``config.yaml``)."""
+    import yaml
+
+    f = run_dir / "config.yaml"
+    doc = yaml.safe_load(f.read_text()) if f.exists() else None
+    return doc.get("control") if isinstance(doc, dict) else None
+
+
+def rederive_generalisation(run_dir: str | Path, control: str | None = None) -> list[Path]:
     """Rewrite a finished run's environment-level claims (``generalisation.{csv,md}`` and the figure)
     from its own committed tables: Table II's ``per_sequence.csv``, the tracking cells' ATE in
-    ``cells.csv`` and the restart windows. No cache is needed."""
+    ``cells.csv`` and the restart windows. No cache is needed. ``control``: the control run beside
+    it (default: the run's matrix's ``control``)."""
     run_dir = Path(run_dir)
     cells = pd.read_csv(run_dir / "cells.csv")
     written: list[Path] = []
@@ -353,8 +397,10 @@ def rederive_generalisation(run_dir: str | Path) -> list[Path]:
         tr = mine[(mine.protocol == "tracking") & mine.backend.str.startswith("ekf") & mine.ate_tr_mean.notna()]
         tps = tr[["frontend", "backend", "group", "sequence", "ate_tr_mean"]]
         win = pd.read_csv(out / "windows.csv.gz") if (out / "windows.csv.gz").exists() else None
+        control = control or _run_control(run_dir)
         lines = write_generalisation(claims_with_maps(env_of, map_flags(out), pc, tps, win), out, ds,
-                                     figures=(out / "generalisation.png").exists())
+                                     figures=(out / "generalisation.png").exists(), control=control,
+                                     control_at=control_csv(run_dir.parent, control, ds))
         written += [out / "generalisation.csv", out / "generalisation.md", out / "generalisation.png",
                     out / "generalisation.svg"]
         report = run_dir / "report.md"

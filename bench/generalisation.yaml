@@ -14,6 +14,7 @@ description: >-
   at true poses.
 map_route: coverage
 maps_dir: maps_coverage  # beside the paper's maps of the built-ins (random route), not over them
+control: generalisation_true_maps  # bench/studies/generalisation_true_maps.yaml: the same trials in true-pose maps
 seed: 0
 datasets:
   - name: generalisation

@@ -722,12 +722,13 @@ def _generalisation_part(ds: Any, mine: list[SequenceRef], per_seq, trs: list[An
     env_of = {r.name: r.environment for r in mine}
     if len(set(env_of.values())) < 3:
         return []
-    from bench.generalisation import claims_with_maps, map_flags, write_generalisation
+    from bench.generalisation import claims_with_maps, control_csv, map_flags, write_generalisation
     from bench.table3 import per_sequence
 
     tps = per_sequence([r for r in trs if r.localizer and "/" not in r.backend]) if trs else None
     gl = write_generalisation(claims_with_maps(env_of, map_flags(out), per_seq, tps, win if not win.empty else None),
-                              out, ds.name, ctx.cfg.figures)
+                              out, ds.name, ctx.cfg.figures, control=ctx.cfg.control,
+                              control_at=control_csv(out.parent.parent, ctx.cfg.control, ds.name))
     if not gl:
         return []
     return ["### Generalisation across environments (the environment as the unit): "

@@ -256,11 +256,38 @@ def test_the_committed_generalisation_claims_follow_from_the_committed_tables(tm
     src = ROOT / "results" / "generalisation"
     if not (src / "generalisation" / "generalisation.csv").exists():
         pytest.skip("no committed generalisation run")
-    run = tmp_path / "run"
-    shutil.copytree(src, run, ignore=shutil.ignore_patterns("trajectories", "cells"))
-    rederive_generalisation(run)
+    run = tmp_path / "generalisation"
+    for name, to in (("generalisation", run), ("generalisation_true_maps", tmp_path / "generalisation_true_maps")):
+        shutil.copytree(ROOT / "results" / name, to, ignore=shutil.ignore_patterns("trajectories", "cells"))
+    rederive_generalisation(run, control="generalisation_true_maps")
     for f in ("generalisation.csv", "generalisation.md"):
         assert (run / "generalisation" / f).read_bytes() == (src / "generalisation" / f).read_bytes(), f
+
+
+def test_the_control_runs_verdicts_stand_beside_each_claim(tmp_path):
+    """The environment-level section shows, for every claim, the control run's own verdict (the same
+    trials in true-pose maps) from that run's files; without the control run it says so."""
+    import shutil
+
+    import pandas as pd
+
+    from bench.generalisation import rederive_generalisation
+
+    run = tmp_path / "generalisation"
+    shutil.copytree(ROOT / "results" / "generalisation", run, ignore=shutil.ignore_patterns("trajectories", "cells"))
+    rederive_generalisation(run, control="generalisation_true_maps")
+    assert "**Control** `generalisation_true_maps`: no run beside this one" in (run / "generalisation" / "generalisation.md").read_text()
+    shutil.copytree(ROOT / "results" / "generalisation_true_maps", tmp_path / "generalisation_true_maps",
+                    ignore=shutil.ignore_patterns("trajectories", "cells"))
+    rederive_generalisation(run, control="generalisation_true_maps")
+    md = (run / "generalisation" / "generalisation.md").read_text()
+    table = md.split("**Control: the same claims in `generalisation_true_maps`**")[1]
+    ctl = pd.read_csv(tmp_path / "generalisation_true_maps" / "generalisation" / "generalisation.csv")
+    own = pd.read_csv(run / "generalisation" / "generalisation.csv")
+    for r in own.itertuples():
+        c = ctl[(ctl.group == r.group) & (ctl.claim == r.claim)].iloc[0]
+        row = next(line for line in table.splitlines() if line.startswith(f"| {r.group} | {r.claim} |"))
+        assert f"| {c.verdict}, {int(c.ragnnarok_better)} / {int(c.naive_better)}, p = {c.sign_test_p:.2g} |" in row
 
 
 def test_a_flagged_reference_map_is_left_out_of_the_localization_verdicts():

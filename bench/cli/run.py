@@ -351,7 +351,9 @@ def localize_log(
 
 
 @app.command("rederive")
-def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. results/paper.")) -> None:
+def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. results/paper."),
+             control: str = typer.Option(None, help="The control run beside RUN_DIR whose environment-level "
+                                         "claims are shown beside the run's (default: its matrix's `control`).")) -> None:
     """Rewrite a finished run's re-acquisition verdicts and tables from its own windows.csv.gz files
     (no cache needed, no cell recomputed): brings an old run to the current statistics."""
     from bench.relocalization import rederive_report
@@ -365,7 +367,7 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
     if problems:  # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
         raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
                          + "; rederive reads only files as the run wrote them")
-    written = rederive_report(run_dir) + rederive_generalisation(run_dir)
+    written = rederive_report(run_dir) + rederive_generalisation(run_dir, control)
     update_manifest(run_dir, written)
     typer.echo(f"{run_dir}: {len(written)} files rewritten" if written else f"{run_dir}: no windows.csv.gz to derive from")
 
