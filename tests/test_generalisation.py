@@ -420,9 +420,11 @@ def test_rederiving_the_committed_generalisation_run_rewrites_its_files_as_they_
     flags = pd.read_csv(src / "generalisation" / "reference_maps.csv").flag
     if not (flags != "ok").any():
         pytest.skip("the committed run has no flagged reference map")
-    run = tmp_path / "run"
+    run = tmp_path / "generalisation"
     shutil.copytree(src, run)
-    res = CliRunner().invoke(app, ["rederive", str(run)])
+    shutil.copytree(ROOT / "results" / "generalisation_true_maps", tmp_path / "generalisation_true_maps",
+                    ignore=shutil.ignore_patterns("trajectories", "cells"))
+    res = CliRunner().invoke(app, ["rederive", str(run), "--control", "generalisation_true_maps"])
     assert res.exit_code == 0, res.output
     for f in ("report.md", "generalisation/relocalization.md", "generalisation/relocalization.csv",
               "generalisation/generalisation.md"):
