@@ -371,7 +371,7 @@ def control_csv(results_dir: Path, control: str | None, dataset: str) -> Path | 
     return Path(results_dir) / control / dataset / "generalisation.csv" if control else None
 
 
-def _run_control(run_dir: Path) -> str | None:
+def run_control(run_dir: Path) -> str | None:
     """The ``control`` of the matrix a finished run ran (its dumped ``config.yaml``)."""
     import yaml
 
@@ -397,7 +397,7 @@ def rederive_generalisation(run_dir: str | Path, control: str | None = None) -> 
         tr = mine[(mine.protocol == "tracking") & mine.backend.str.startswith("ekf") & mine.ate_tr_mean.notna()]
         tps = tr[["frontend", "backend", "group", "sequence", "ate_tr_mean"]]
         win = pd.read_csv(out / "windows.csv.gz") if (out / "windows.csv.gz").exists() else None
-        control = control or _run_control(run_dir)
+        control = control or run_control(run_dir)
         lines = write_generalisation(claims_with_maps(env_of, map_flags(out), pc, tps, win), out, ds,
                                      figures=(out / "generalisation.png").exists(), control=control,
                                      control_at=control_csv(run_dir.parent, control, ds))

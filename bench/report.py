@@ -8,6 +8,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import json
+import re
 import sys
 from pathlib import Path
 from typing import Any
@@ -475,7 +476,8 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
     if verdicts.headline:
         head = ["## Summary", "", "The paper's claims as this run's tests judge them (the full lines, with every "
                 "comparison, are in the sections below and in \"What to know before citing these numbers\"):", ""]
-        lines[summary_at:summary_at] = head + verdicts.headline + ([""] + [verdicts.figure] if verdicts.figure else []) + [""]
+        lines[summary_at:summary_at] = (head + verdicts.headline + ([""] + [verdicts.figure] if verdicts.figure else [])
+                                        + [""] + control_summary(verdicts.headline, cfg.control, run_dir.parent))
     atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
     return run_dir / "report.md"
 
@@ -769,6 +771,75 @@ def _citing_lines(cfg: MatrixConfig, artifact_paths: dict[str, list[Path]], verd
                   ""] + verdicts.not_judged
     return lines + ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
                     "named above. Side-by-side paper rows are in each table's file."]
+
+
+#: A headline verdict's claim: its dataset, and the words up to the compared quantity (``unseen, ekf[p2p]
+#: (tracking): RaGNNarok ATE``), or an environment-level claim's text without its count.
+_CLAIM = re.compile(r"^- `([^`]+)`: (.*?RaGNNarok(?:'s)? [^ :]+|[^:]+)")
+
+
+def _claim_key(line: str) -> tuple[str, str] | None:
+    env = re.match(r"^- `([^`]+)`: over \d+ environments, (.*)$", line)
+    if env:  # the claim (which may hold a colon itself) up to its verdict
+        claim = env[2].split(": not tested", 1)[0] if ": not tested" in env[2] else env[2].rsplit(": ", 1)[0]
+        return env[1], claim
+    m = _CLAIM.match(line)
+    return (m[1], m[2]) if m else None
+
+
+def control_summary(headline: list[str], control: str | None, results_dir: Path) -> list[str]:
+    """The summary's claims beside the same claims' verdicts in the control run ``control`` (a run in
+    ``results_dir``, e.g. the same trials in true-pose maps): a table, not verdict lines (those stay
+    this run's own), or one line saying the control run is missing."""
+    if not control:
+        return []
+    f = Path(results_dir) / control / "report.md"
+    if not f.exists():
+        return [f"Control run `{control}`: not found beside this run ({f}); its matrix puts each claim's verdict "
+                "under the control condition here.", ""]
+    theirs = {}
+    for line in f.read_text().split("## Summary", 1)[-1].split("\n## ", 1)[0].splitlines():
+        k = _claim_key(line)
+        if k is not None:
+            theirs.setdefault(k, line)
+
+    def verdict(line: str, key: tuple[str, str]) -> str:
+        rest = line.split(key[1], 1)[1].split(" By initial error")[0]
+        return rest.replace("|", "/").strip(" :.")
+
+    rows = []
+    for line in headline:
+        k = _claim_key(line)
+        if k is None:
+            continue
+        other = theirs.get(k)
+        rows.append(f"| {k[0]} | {k[1]} | {verdict(line, k)} | {verdict(other, k) if other else 'not in that run'} |")
+    return ([f"The same claims in the control run `{control}` (its own tests; the two runs are not tested against "
+             "each other):", "", f"| dataset | claim | this run | {control} |", "|---|---|---|---|"] + rows + [""])
+
+
+#: How :func:`control_summary`'s lines start: where :func:`rewrite_control_summary` finds them again.
+_CONTROL_STARTS = ("The same claims in the control run `", "Control run `")
+
+
+def rewrite_control_summary(report: Path, control: str | None) -> bool:
+    """Put :func:`control_summary` of ``report``'s own Summary claims at the end of its Summary
+    (replacing the table there), for a finished run whose control run came later; False without a
+    control or a Summary."""
+    text = report.read_text()
+    if not control or "\n## Summary\n" not in text:
+        return False
+    start = text.index("\n## Summary\n") + 1
+    end = text.find("\n## ", start + 3)
+    end = len(text) if end < 0 else end + 1
+    block = text[start:end].splitlines()
+    cut = next((i for i, line in enumerate(block) if line.startswith(_CONTROL_STARTS)), len(block))
+    while cut and not block[cut - 1].strip():
+        cut -= 1
+    headline = [line for line in block[:cut] if line.startswith("- ")]
+    new = block[:cut] + [""] + control_summary(headline, control, report.parent.parent)
+    atomic_write_text(report, text[:start] + "\n".join(new) + "\n" + text[end:])
+    return True
 
 
 def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> list[str]:

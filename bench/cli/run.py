@@ -368,6 +368,12 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
         raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
                          + "; rederive reads only files as the run wrote them")
     written = rederive_report(run_dir) + rederive_generalisation(run_dir, control)
+    from bench.generalisation import run_control
+    from bench.report import rewrite_control_summary
+
+    if rewrite_control_summary(run_dir / "report.md", control or run_control(run_dir)):
+        written.append(run_dir / "report.md")
+    written = list(dict.fromkeys(written))
     update_manifest(run_dir, written)
     typer.echo(f"{run_dir}: {len(written)} files rewritten" if written else f"{run_dir}: no windows.csv.gz to derive from")
 
