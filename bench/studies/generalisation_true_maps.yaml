@@ -11,7 +11,7 @@ description: >-
   restarts and perturbed starts as in bench/generalisation.yaml.
 data_root: ../../work/data
 cache_dir: ../../work/cache
-maps_dir: ../../work/maps_true_poses
+maps_dir: ../../work/maps_true_poses_coverage  # beside the random-route true-pose maps, not over them
 results_dir: ../../work/results
 map_source: ground_truth
 map_route: coverage
