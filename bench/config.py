@@ -306,17 +306,32 @@ def load_matrix(path_or_name: str | Path) -> MatrixConfig:
     if base == PROJECT_ROOT and str(path_or_name) in shipped:
         doc = _shipped_paths(doc)
     elif os.environ.get("RAGNNAROK_HOME"):  # --workdir: a user matrix's outputs go there too; inputs stay beside it
-        doc = _outputs_under_workdir(doc)
+        doc = _outputs_under_workdir(doc, base, str(p))
     return parse_matrix({**doc, "base_dir": str(base)}, str(p))
 
 
-def _outputs_under_workdir(doc: dict[str, Any]) -> dict[str, Any]:
-    """The relative output folders (data, cache, maps, results) of a matrix under :func:`workdir`."""
+def _outputs_under_workdir(doc: dict[str, Any], base: Path | None = None, src: str = "<matrix>") -> dict[str, Any]:
+    """The relative output folders (data, cache, maps, results) of a matrix under :func:`workdir`.
+
+    A folder the matrix file names inside the checkout's own working folder (``../../work/cache``
+    from ``bench/studies/``) is the same folder under ``--workdir``; any other relative folder is
+    taken relative to the working folder, and one that would leave it is an error naming the field."""
     out = dict(doc)
+    home = workdir()
+    checkout_work = (PROJECT_ROOT / CHECKOUT_WORKDIR).resolve()
     for k, default in (("data_root", "data"), ("cache_dir", "cache"), ("maps_dir", "maps"), ("results_dir", "results")):
         v = out.get(k, default)
-        if isinstance(v, str) and not Path(v).is_absolute():
-            out[k] = str(workdir() / v)
+        if not isinstance(v, str) or Path(v).is_absolute():
+            continue
+        beside = (base / v).resolve() if base is not None else None
+        if beside is not None and beside.is_relative_to(checkout_work):
+            out[k] = str(home / beside.relative_to(checkout_work))
+            continue
+        target = (home / v).resolve()
+        if not target.is_relative_to(home):
+            raise ConfigError(f"{src}: {k}: {v!r} leaves the working folder {home} (--workdir); give it relative "
+                              "to that folder or as an absolute path")
+        out[k] = str(target)
     return out
 
 

@@ -141,3 +141,25 @@ def test_workdir_decides_a_user_matrixs_outputs_and_its_inputs_stay_beside_it(tm
     assert Path(cfg.datasets[0].path) == (mine / "data" / "seqs").resolve()
     monkeypatch.delenv("RAGNNAROK_HOME")
     assert Path(load_matrix(mine / "m.yaml").results_dir) == (mine / "out").resolve()
+
+
+def test_a_matrix_file_cannot_send_its_outputs_out_of_the_working_folder(tmp_path, monkeypatch):
+    """Under --workdir a shipped study's folders (written from bench/studies/ as ../../work/...) are
+    the same folders under the working folder, and a user matrix whose relative folder would leave
+    the working folder is refused with the field named (it was joined as given: /w/../../work/...)."""
+    from bench.config import ConfigError, load_matrix
+
+    home = tmp_path / "w"
+    monkeypatch.setenv("RAGNNAROK_HOME", str(home))
+    study = load_matrix(ROOT / "bench" / "studies" / "paper_true_maps.yaml")
+    assert Path(study.results_dir) == home / "results" and Path(study.cache_dir) == home / "cache"
+    assert Path(study.maps_dir) == home / "maps_true_poses_paper"
+    mine = tmp_path / "mine.yaml"
+    text = (ROOT / "bench" / "studies" / "paper_true_maps.yaml").read_text()
+    for k in ("data_root", "cache_dir", "maps_dir"):  # the defaults: folders inside the working folder
+        text = "\n".join(line for line in text.splitlines() if not line.startswith(k + ":"))
+    mine.write_text(text.replace("results_dir: ../../work/results", "results_dir: runs/mine"))
+    assert Path(load_matrix(mine).results_dir) == home / "runs" / "mine" and Path(load_matrix(mine).data_root) == home / "data"
+    mine.write_text(text.replace("results_dir: ../../work/results", "results_dir: ../../elsewhere"))
+    with pytest.raises(ConfigError, match="results_dir: '../../elsewhere' leaves the working folder"):
+        load_matrix(mine)
