@@ -379,7 +379,7 @@ def compute_time(records: list[CellRecord], out: Path | None = None) -> list[str
     return lines
 
 
-def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = None) -> list[str]:
+def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = None, source: str = "slam") -> list[str]:
     """The quality of each reference map the dataset localizes in: the mapping run's errors and the
     map against the map of the same scans at the true poses, flagged below the stated quality; with
     several maps, their distribution."""
@@ -407,7 +407,9 @@ def reference_map_lines(envs: list[str], maps_dir: str, out_csv: Path | None = N
         atomic_write_text(out_csv, df.rename(columns={"ate": "mapping_ate_m", "heading": "heading_deg",
                                                       "chamfer": "chamfer_m", "ratio": "cell_ratio"}).to_csv(index=False))
     routes = ", ".join(sorted(set(df.route)))
-    out = [f"Reference maps (lidar SLAM on each environment's mapping trial, {routes} route; quality against the map of "
+    built = ("lidar SLAM on each environment's mapping trial" if source == "slam" else
+             "each environment's mapping trial's scans at the true poses, a control")
+    out = [f"Reference maps ({built}, {routes} route; quality against the map of "
            f"the same scans at the true poses; coverage: the share of the plan within {COVERAGE_M:g} m of the mapping run; "
            f"flagged below F1 {MIN_MAP_F1}, above {MAX_CELL_RATIO}x the occupied cells, "
            f"{MAX_MAP_HEADING_DEG} deg mean heading error or below {MIN_COVERAGE:.0%} coverage):", ""]
@@ -542,7 +544,8 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
     if ds.map == "reference":
         from bench.generalisation import flagged_maps, map_flags
 
-        lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.cfg.maps_dir, out / "reference_maps.csv")
+        lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.cfg.maps_dir, out / "reference_maps.csv",
+                                     ctx.cfg.map_source)
         flagged = flagged_maps(map_flags(out))
     simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
     t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)

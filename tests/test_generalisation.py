@@ -449,3 +449,13 @@ def test_check_groups_many_reference_maps_by_state(tmp_path, monkeypatch):
     line = next(x for x in res.output.splitlines() if x.startswith("reference maps: "))
     assert line.startswith("reference maps: 37 to build: env1_office, env2_basement, env3_hall, plan_000,"), line
     assert "(to build)" not in line and line.count("warehouse_003") == 1
+
+
+def test_the_reference_map_line_names_how_the_maps_were_built():
+    """A control run's maps are the mapping trial's scans at the true poses, and its report says so
+    (it said "lidar SLAM" for every map source)."""
+    from bench.report import reference_map_lines
+
+    slam = reference_map_lines(["env1_office"], str(ROOT / "maps"))[0]
+    true = reference_map_lines(["env1_office"], str(ROOT / "maps"), source="ground_truth")[0]
+    assert slam.startswith("Reference maps (lidar SLAM") and "true poses, a control" in true and "lidar SLAM" not in true

@@ -1,12 +1,12 @@
 name: generalisation_true_maps
-description: 'RaGNNarok vs Naive over the 32 unseen floor plans of the generalisation
-  matrix x 2 trials, localizing in true-pose reference maps (the mapping trial''s
-  scans at its true poses): tracking, kidnapped restarts and perturbed starts as in
-  bench/generalisation.yaml.'
+description: 'RaGNNarok vs Naive over the 36 unseen floor plans of the generalisation
+  matrix x 2 trials, localizing in true-pose reference maps (the coverage mapping
+  run''s scans at its true poses): tracking, kidnapped restarts and perturbed starts
+  as in bench/generalisation.yaml.'
 seed: 0
 data_root: /work/main/work/data
 cache_dir: /work/main/work/cache
-maps_dir: /work/main/work/maps_true_poses
+maps_dir: /work/main/work/maps_true_poses_coverage
 results_dir: /work/main/work/results
 datasets:
 - name: generalisation
@@ -31,6 +31,7 @@ datasets:
   sequences: null
   environments:
   - ../plans/plan_*.yaml
+  - ../plans/warehouses/warehouse_*.yaml
   - env1_office
   - env3_hall
   trials: 2
@@ -121,6 +122,7 @@ latency:
 figures: true
 map_tolerance_m: 0.2
 map_source: ground_truth
+map_route: coverage
 base_dir: .
 expanded:
   frontends:
