@@ -151,7 +151,7 @@ PACKAGED_REFERENCES = ("quick",)
 def committed_reference(run_dir: str | Path) -> Path | None:
     """The committed reference of a run: ``results/<run name>/`` of a checkout, or, for an installed
     package, the copy the wheel carries (``bench/reference/<run name>/``: its ``report.md``,
-    ``metrics.csv`` and ``cells.csv``); None where there is none or it is the run itself."""
+    ``metrics.csv``, ``cells.csv`` and ``config.yaml``); None where there is none or it is the run itself."""
     from importlib import resources
 
     from bench.config import reference_dir
@@ -254,6 +254,9 @@ class Reproduction:
     #: but one lacks for some cell still fails (a lost value).
     metrics_only_run: dict[str, int] = dataclasses.field(default_factory=dict)
     metrics_only_reference: dict[str, int] = dataclasses.field(default_factory=dict)
+    #: Front ends the two runs configure otherwise (label -> what differs): their cells are not
+    #: compared at the number level (another computation), always reported.
+    configured_otherwise: dict[str, str] = dataclasses.field(default_factory=dict)
 
     @property
     def same(self) -> bool:
@@ -270,6 +273,9 @@ class Reproduction:
                   if n.only_run or n.only_reference else ""))
         extra = "".join(f"; {len(d)} metric(s) only the {who} records, not compared ({', '.join(sorted(d))})"
                         for who, d in (("run", self.metrics_only_run), ("reference", self.metrics_only_reference)) if d)
+        if self.configured_otherwise:
+            extra += (f"; {', '.join(self.configured_otherwise)} configured otherwise, their numbers not compared "
+                      "(" + "; ".join(f"{k}: {v}" for k, v in self.configured_otherwise.items()) + ")")
         return (f"{n.run} against {n.reference}: {v}; {num}{extra} "
                 f"({'reproduced' if self.same else 'NOT reproduced'})")
 
@@ -283,17 +289,55 @@ class Reproduction:
         return out
 
 
+def _frontend(cell_id: str) -> str:
+    """The front-end label of a cell id (``dataset/sequence/frontend/backend...``)."""
+    parts = str(cell_id).split("/")
+    return parts[2] if len(parts) > 2 else ""
+
+
+def configured_otherwise(run_dir: str | Path, reference_dir: str | Path) -> dict[str, str]:
+    """The front ends (labels) both runs have but with other parameters (their ``config.yaml``'s
+    expanded front ends), each with what differs (``engine onnx_int8, reference onnx``): their cells
+    are other computations, so their numbers are no reproduction of each other."""
+    import yaml
+
+    def params(d: Path) -> dict[str, dict]:
+        f = d / "config.yaml"
+        doc = yaml.safe_load(f.read_text()) if f.exists() else None
+        fes = ((doc or {}).get("expanded") or {}).get("frontends") or []
+        return {fe["label"]: fe.get("params") or {} for fe in fes if isinstance(fe, dict) and "label" in fe}
+
+    a, b = params(Path(run_dir)), params(Path(reference_dir))
+    out = {}
+    for label in sorted(set(a) & set(b)):
+        keys = sorted(k for k in set(a[label]) | set(b[label]) if a[label].get(k) != b[label].get(k))
+        if keys:
+            out[label] = "; ".join(f"{k} {a[label].get(k)}, reference {b[label].get(k)}" for k in keys)
+    return out
+
+
 def reproduce_across_machines(run_dir: str | Path, reference_dir: str | Path, share: float = SPREAD_SHARE
                               ) -> Reproduction:
-    """The two-level comparison of a run made on another machine (module docstring)."""
+    """The two-level comparison of a run made on another machine (module docstring). The cells of
+    front ends the two runs configure otherwise (:func:`configured_otherwise`, e.g. another
+    inference engine) are left out of the number level and named; the verdicts are compared in full."""
     run, ref = Path(run_dir), Path(reference_dir)
     tol = spread_tolerance(ref, share)
     a, b = read_non_timing(run), read_non_timing(ref)
+    other = configured_otherwise(run, ref)
+    if other:
+        a = a[[_frontend(c) not in other for c in a.index.get_level_values(0)]]
+        b = b[[_frontend(c) not in other for c in b.index.get_level_values(0)]]
     both = a.index.intersection(b.index)
     x, y = a.loc[both].to_numpy(), b.loc[both].to_numpy()
     t = tol.reindex(both).fillna(0.0).to_numpy()
     equal = (x == y) | (np.isnan(x) & np.isnan(y)) | (np.abs(x - y) <= t)
     exact = compare_runs(run, ref)
+    if other:  # the exact comparison without those front ends' cells, as the number level
+        exact = dataclasses.replace(
+            exact, compared=len(both), only_run=[k for k in exact.only_run if _frontend(k[0]) not in other],
+            only_reference=[k for k in exact.only_reference if _frontend(k[0]) not in other],
+            status=exact.status[[_frontend(c) not in other for c in exact.status.cell_id]])
     bad = both[~equal]
     differ = pd.DataFrame({"cell_id": [i[0] for i in bad], "metric": [i[1] for i in bad],
                            "run": a.loc[bad].to_numpy(), "reference": b.loc[bad].to_numpy()})
@@ -307,4 +351,4 @@ def reproduce_across_machines(run_dir: str | Path, reference_dir: str | Path, sh
     from collections import Counter
 
     return Reproduction(compare_verdicts(run, ref), numbers, dict(Counter(m for _, m in new_a)),
-                        dict(Counter(m for _, m in new_b)))
+                        dict(Counter(m for _, m in new_b)), other)

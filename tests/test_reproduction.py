@@ -26,7 +26,7 @@ def other():
 
 def _copy(src: Path, dst: Path) -> Path:
     dst.mkdir()
-    for name in ("metrics.csv", "cells.csv", "report.md"):
+    for name in ("metrics.csv", "cells.csv", "report.md", "config.yaml"):
         shutil.copy(src / name, dst / name)
     return dst
 
@@ -83,3 +83,26 @@ def test_a_metric_one_run_never_records_is_reported_apart_and_a_lost_value_fails
     lost = reproduce_across_machines(run, QUICK)
     assert not lost.same and "ate_tr_mean" not in lost.metrics_only_reference
     assert [k[1] for k in lost.numbers.only_reference] == ["ate_tr_mean"]
+
+
+def test_front_ends_configured_otherwise_are_named_and_their_numbers_not_compared(tmp_path):
+    """Two runs whose RadCloud ran on other engines are other computations there: its numbers far
+    apart do not fail the number level once the configs say so (and are named in the line); with the
+    same config they do. The verdicts are compared either way."""
+    import yaml
+
+    a = _copy(QUICK, tmp_path / "a")
+    b = _copy(QUICK, tmp_path / "b")
+    m = pd.read_csv(b / "metrics.csv")
+    m.loc[m.frontend == "radcloud", "value"] *= 1.5
+    m.to_csv(b / "metrics.csv", index=False)
+    r = reproduce_across_machines(a, b)
+    assert not r.numbers.same and set(r.numbers.differ.cell_id.str.split("/").str[2]) == {"radcloud"}
+    doc = yaml.safe_load((b / "config.yaml").read_text())
+    fe = next(f for f in doc["expanded"]["frontends"] if f["label"] == "radcloud")
+    fe["params"]["engine"] = "torch" if fe["params"]["engine"] != "torch" else "onnx"
+    (b / "config.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    r = reproduce_across_machines(a, b)
+    assert r.same and list(r.configured_otherwise) == ["radcloud"], r.lines()
+    assert "radcloud configured otherwise, their numbers not compared (radcloud: engine " in r.line()
+    assert r.verdicts.compared > 50
