@@ -12,6 +12,7 @@ description: >-
   5 initial-error levels x 4 directions, 29 s each) and perturbed starts (KISS-ICP, 2 levels x 4
   directions).
 seed: 0
+control: paper_true_maps  # bench/studies/paper_true_maps.yaml: the same trials in true-pose maps
 datasets:
   - name: paper
     kind: preset
