@@ -905,6 +905,12 @@ def test_fuzz_damage_concurrent_gc_and_a_file_rewritten_mid_run(tiny_dataset, tm
     ext_cell = next(c for c in want.index.get_level_values(0) if c.endswith("external[x]"))
     cache, nobody = tmp_path / "cache", tmp_path / "nobody"
     nobody.mkdir()
+    # the external cell's own entry: what the cache holds beyond the same matrix without it (the
+    # seeded damage below is drawn from entries named by code-dependent keys, so it may miss it)
+    without = small(tiny_dataset, tmp_path / "without", backends=[{"kind": "ekf"}, {"kind": "dead_reckoning"}])
+    assert run(without).failed == 0
+    others = {q.relative_to(tmp_path / "without" / "cache") for q in _entries(tmp_path / "without" / "cache", "cells", "json")}
+    (external_entry,) = [q for q in _entries(cache, "cells", "json") if q.relative_to(cache) not in others]
 
     class Everything(LocalExecutor):
         def map_unordered(self, fn, tasks):
@@ -915,10 +921,12 @@ def test_fuzz_damage_concurrent_gc_and_a_file_rewritten_mid_run(tiny_dataset, tm
 
     rng = random.Random(11)
     computed_rounds = 0
-    for _ in range(3):
+    for k in range(3):
         pool = [q for st in ("cells", "frontend") for ext in ("json", "npz") for q in _entries(cache, st, ext)]
         for q in rng.sample(pool, max(1, len(pool) // 3)):
             rng.choice([_truncate, _garble, lambda x: x.unlink()])(q)
+        if k == 0 and external_entry.exists():  # the first round computes the external cell, whatever the draw
+            _garble(external_entry)
         s = Runner(parse_matrix(doc), Everything(1), progress=False).run()
         cells = pd.read_csv(tmp_path / "results" / "t" / "cells.csv")
         mine = cells[(cells.backend == "external[x]") & (cells.sequence == seq.meta.name)].iloc[0]

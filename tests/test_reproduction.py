@@ -75,7 +75,8 @@ def test_a_metric_one_run_never_records_is_reported_apart_and_a_lost_value_fails
     extra = m[m.metric == "ate_tr_mean"].assign(metric="a_metric_of_a_newer_version")
     pd.concat([m, extra]).to_csv(run / "metrics.csv", index=False)
     r = reproduce_across_machines(run, QUICK)
-    assert r.metrics_only_run == {"a_metric_of_a_newer_version": len(extra)}
+    compared = extra[~extra.frontend.isin(list(r.configured_otherwise))]  # another engine's cells are not compared
+    assert r.metrics_only_run == {"a_metric_of_a_newer_version": len(compared)} and len(compared) > 50
     assert "a_metric_of_a_newer_version" in r.line() and "not compared" in r.line()
     assert r.same == reproduce_across_machines(other, QUICK).same
     # one value of a metric both runs record, lost from one cell: a failure, not a version difference
