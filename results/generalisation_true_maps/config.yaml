@@ -123,6 +123,7 @@ figures: true
 map_tolerance_m: 0.2
 map_source: ground_truth
 map_route: coverage
+control: null
 base_dir: .
 expanded:
   frontends:
