@@ -299,12 +299,10 @@ def configured_otherwise(run_dir: str | Path, reference_dir: str | Path) -> dict
     """The front ends (labels) both runs have but with other parameters (their ``config.yaml``'s
     expanded front ends), each with what differs (``engine onnx_int8, reference onnx``): their cells
     are other computations, so their numbers are no reproduction of each other."""
-    import yaml
+    from bench.manifest import run_config
 
     def params(d: Path) -> dict[str, dict]:
-        f = d / "config.yaml"
-        doc = yaml.safe_load(f.read_text()) if f.exists() else None
-        fes = ((doc or {}).get("expanded") or {}).get("frontends") or []
+        fes = (run_config(d).get("expanded") or {}).get("frontends") or []
         return {fe["label"]: fe.get("params") or {} for fe in fes if isinstance(fe, dict) and "label" in fe}
 
     a, b = params(Path(run_dir)), params(Path(reference_dir))

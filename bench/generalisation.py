@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from ragnnarok.data.atomic import atomic_write_text
-from ragnnarok.stats import PairedComparison, paired_comparison
+from ragnnarok.stats import PairedComparison, needed_for_significance, paired_comparison
 
 #: Fewer environments than this in a group: no environment-level section (a sign test over two
 #: environments cannot reach 0.05).
@@ -118,17 +118,6 @@ def environment_claims(env_of: dict[str, str], pc_per_seq: pd.DataFrame | None, 
                                  env(s[s.frontend == ref]), env(s[s.frontend == base]), True)
                     out += [c] if c else []
     return out
-
-
-def needed_for_significance(n: int, alpha: float = 0.05) -> int | None:
-    """The fewest of ``n`` environments (no ties) that must favour one side for the two-sided exact
-    sign test to reach ``alpha``; None where even all ``n`` cannot."""
-    from scipy.stats import binomtest
-
-    for k in range((n + 1) // 2, n + 1):
-        if binomtest(k, n, 0.5).pvalue <= alpha:
-            return k
-    return None
 
 
 def needs_text(n: int, untied: int) -> str:
@@ -297,8 +286,8 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
              "claim with fewer environments cannot be significant); where some environments tie, also how many "
              "of the untied ones must (the sign test counts only those). *detects*: the smallest mean difference "
              "(in the claim's units) the sign test over these environments finds with 80 % power at p < 0.05, "
-             "from the spread of the per-environment differences (normal approximation, the sign test's "
-             "efficiency 2/pi; ragnnarok.stats.detectable_difference).", ""]
+             "from the spread of the per-environment differences (exact for the sign test under normal "
+             "differences; ragnnarok.stats.detectable_difference).", ""]
     if adjusted is not None and adjusted.flagged:
         lines += [f"**Reference maps flagged below the stated quality are left out of the localization verdicts** "
                   "(tracking, re-acquisition; Table II's clouds do not use the map): "
@@ -330,8 +319,7 @@ def write_generalisation(claims: list[Claim] | MapAdjusted, out: Path, dataset: 
     for o, k in untested_claims(claims, adjusted):
         lines.append(f"| {o.group} | {o.claim} | {k} | - | - | - | - | - | {untested_verdict(k)} | - |"
                      + (f" {o.test.n}: {o.holds} |" if with_maps else ""))
-    if control:
-        lines += [""] + control_lines(t, control, control_at)
+    lines += control_lines(t, control, control_at)
     atomic_write_text(out / "generalisation.md", "\n".join(["# Generalisation across environments", ""] + lines) + "\n")
     if figures:
         claims_figure(claims, out / "generalisation")
@@ -347,7 +335,7 @@ def control_lines(own: pd.DataFrame, control: str | None, control_csv: Path | No
     if not control:
         return []
     if control_csv is None or not control_csv.exists():
-        return [f"**Control** `{control}`: no run beside this one ({control_csv}); its matrix gives this "
+        return ["", f"**Control** `{control}`: no run beside this one ({control_csv}); its matrix gives this "
                 "section the same claims under the control condition.", ""]
     other = pd.read_csv(control_csv)
     ctl = {(r.group, r.claim): r for r in other.itertuples()}
@@ -357,7 +345,7 @@ def control_lines(own: pd.DataFrame, control: str | None, control_csv: Path | No
             return r.verdict
         return f"{r.verdict}, {int(r.ragnnarok_better)} / {int(r.naive_better)}, p = {r.sign_test_p:.2g}"
 
-    lines = [f"**Control: the same claims in `{control}`** (that run's own verdicts, the same environments' "
+    lines = ["", f"**Control: the same claims in `{control}`** (that run's own verdicts, the same environments' "
              "trials under the control condition; the two runs are not tested against each other):", "",
              f"| group | claim | this run: verdict, RaGNNarok / Naive better, p | {control} |", "|---|---|---|---|"]
     for r in own.itertuples():
@@ -373,11 +361,9 @@ def control_csv(results_dir: Path, control: str | None, dataset: str) -> Path | 
 
 def run_control(run_dir: Path) -> str | None:
     """The ``control`` of the matrix a finished run ran (its dumped ``config.yaml``)."""
-    import yaml
+    from bench.manifest import run_config
 
-    f = run_dir / "config.yaml"
-    doc = yaml.safe_load(f.read_text()) if f.exists() else None
-    return doc.get("control") if isinstance(doc, dict) else None
+    return run_config(run_dir).get("control")
 
 
 def rederive_generalisation(run_dir: str | Path, control: str | None = None) -> list[Path]:
@@ -387,6 +373,7 @@ def rederive_generalisation(run_dir: str | Path, control: str | None = None) -> 
     it (default: the run's matrix's ``control``)."""
     run_dir = Path(run_dir)
     cells = pd.read_csv(run_dir / "cells.csv")
+    control = control or run_control(run_dir)
     written: list[Path] = []
     for g in sorted(run_dir.glob("*/generalisation.csv")):
         out = g.parent
@@ -397,7 +384,6 @@ def rederive_generalisation(run_dir: str | Path, control: str | None = None) -> 
         tr = mine[(mine.protocol == "tracking") & mine.backend.str.startswith("ekf") & mine.ate_tr_mean.notna()]
         tps = tr[["frontend", "backend", "group", "sequence", "ate_tr_mean"]]
         win = pd.read_csv(out / "windows.csv.gz") if (out / "windows.csv.gz").exists() else None
-        control = control or run_control(run_dir)
         lines = write_generalisation(claims_with_maps(env_of, map_flags(out), pc, tps, win), out, ds,
                                      figures=(out / "generalisation.png").exists(), control=control,
                                      control_at=control_csv(run_dir.parent, control, ds))

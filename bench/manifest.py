@@ -80,3 +80,12 @@ def update_manifest(run_dir: str | Path, files: list[Path]) -> None:
         if f.exists():
             doc["files"][f.resolve().relative_to(run_dir.resolve()).as_posix()] = _sha(f)
     atomic_write_text(p, json.dumps(doc, indent=0, sort_keys=True))
+
+
+def run_config(run_dir: str | Path) -> dict:
+    """The matrix config a finished run dumped beside its results (``config.yaml``; empty where absent)."""
+    import yaml
+
+    f = Path(run_dir) / "config.yaml"
+    doc = yaml.safe_load(f.read_text()) if f.exists() else None
+    return doc if isinstance(doc, dict) else {}

@@ -800,8 +800,10 @@ def control_summary(headline: list[str], control: str | None, results_dir: Path)
     if not f.exists():
         return [f"Control run `{control}`: not found beside this run ({f}); its matrix puts each claim's verdict "
                 "under the control condition here.", ""]
+    text = f.read_text()
+    start, end = _summary_span(text)
     theirs = {}
-    for line in f.read_text().split("## Summary", 1)[-1].split("\n## ", 1)[0].splitlines():
+    for line in text[start:end].splitlines():
         k = _claim_key(line)
         if k is not None:
             theirs.setdefault(k, line)
@@ -825,16 +827,24 @@ def control_summary(headline: list[str], control: str | None, results_dir: Path)
 _CONTROL_STARTS = ("The same claims in the control run `", "Control run `")
 
 
+def _summary_span(text: str) -> tuple[int, int]:
+    """Where a report's ``## Summary`` section starts (its heading) and ends (the next ``## ``);
+    an empty span where it has none."""
+    if "\n## Summary\n" not in text:
+        return 0, 0
+    start = text.index("\n## Summary\n") + 1
+    end = text.find("\n## ", start + 3)
+    return start, len(text) if end < 0 else end + 1
+
+
 def rewrite_control_summary(report: Path, control: str | None) -> bool:
     """Put :func:`control_summary` of ``report``'s own Summary claims at the end of its Summary
     (replacing the table there), for a finished run whose control run came later; False without a
     control or a Summary."""
     text = report.read_text()
-    if not control or "\n## Summary\n" not in text:
+    start, end = _summary_span(text)
+    if not control or start == end:
         return False
-    start = text.index("\n## Summary\n") + 1
-    end = text.find("\n## ", start + 3)
-    end = len(text) if end < 0 else end + 1
     block = text[start:end].splitlines()
     cut = next((i for i, line in enumerate(block) if line.startswith(_CONTROL_STARTS)), len(block))
     while cut and not block[cut - 1].strip():

@@ -80,6 +80,15 @@ def wilson_ci(successes: int, n: int, level: float = 0.95) -> tuple[float, float
     return float(max(0.0, c - h)), float(min(1.0, c + h))
 
 
+def needed_for_significance(n: int, alpha: float = 0.05) -> int | None:
+    """The fewest of ``n`` units (no ties) that must favour one side for the two-sided exact sign
+    test to reach ``alpha``; None where even all ``n`` cannot."""
+    for k in range((n + 1) // 2, n + 1):
+        if binomtest(k, n, 0.5).pvalue <= alpha:
+            return k
+    return None
+
+
 #: Asymptotic relative efficiency of the signed-rank test to the paired t-test under normal differences
 #: (Lehmann, *Nonparametrics*, ch. 4): how many t-test units one unit is worth.
 WILCOXON_EFFICIENCY = 3 / np.pi
@@ -100,7 +109,7 @@ def detectable_difference(sd: float, n: int, test: str, power: float = 0.8, alph
     if n < 1 or 2.0 ** (1 - n) >= alpha or not np.isfinite(sd):
         return None
     if test == "sign test":
-        k = next(k for k in range((n + 1) // 2, n + 1) if binomtest(k, n, 0.5).pvalue < alpha)
+        k = needed_for_significance(n, alpha)
         q = brentq(lambda q: binom.sf(k - 1, n, q) - power, 0.5, 1 - 1e-12)
         return float(sd) * float(norm.ppf(q))
     z = float(norm.ppf(1 - alpha / 2) + norm.ppf(power))

@@ -367,11 +367,12 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
     if problems:  # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
         raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
                          + "; rederive reads only files as the run wrote them")
-    written = rederive_report(run_dir) + rederive_generalisation(run_dir, control)
     from bench.generalisation import run_control
     from bench.report import rewrite_control_summary
 
-    if rewrite_control_summary(run_dir / "report.md", control or run_control(run_dir)):
+    control = control or run_control(run_dir)
+    written = rederive_report(run_dir) + rederive_generalisation(run_dir, control)
+    if rewrite_control_summary(run_dir / "report.md", control):
         written.append(run_dir / "report.md")
     written = list(dict.fromkeys(written))
     update_manifest(run_dir, written)
