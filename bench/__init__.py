@@ -1,15 +1,18 @@
 """Benchmark matrices, the runner and reports; the command line.
 
-The top layer: it depends on `ragnnarok` (data, simulator, front ends) and `localizers`
-(back ends); nothing depends on it. Data flows one way through its modules:
+The top layer of the project: it depends on `ragnnarok` (data, simulator, front ends) and
+`localizers` (back ends); nothing depends on it. Its modules sit in rooms that import one way,
+each only from the rooms below it:
 
-- `config`: typed matrix configs (pydantic) loaded from YAML and expanded into variants;
-- `datasets`: the dataset stage (simulate, convert, digest) -> `SequenceRef`s;
-- `cache`: content-addressed storage of stage outputs;
-- `cells`: the worker side: one task = a sequence x a front-end variant x its back ends;
-- `executors`: local processes or Ray;
-- `runner`: the orchestrator (plan, run, tidy tables);
-- `report`, `table3`, `maps_eval`, `latency`: tables, figures and `report.md`;
-- `maps`: reference maps per simulator environment;
+- shared, at the bottom: `records` (the cell records every room reads), `cache` (content-addressed
+  stage outputs), `presets`, `palette` (one colour per front end), and the two computations that run
+  inside cells, `scoring` and `reference_map` (they stay here because their module names are part
+  of every cell's and map's cache key; decision 0029);
+- `run`: matrix configs, the dataset stage, cells, executors, the runner (plan, run, tidy tables),
+  reference maps, latency and engine measurements;
+- `analysis`: tidy results -> claims and tables (re-acquisition, generalisation, Table III,
+  baseline strength, comparisons between runs);
+- `report`: `report.md` and its sections from a run's results;
+- `workflows`: commands that chain the rooms (evaluations that run a matrix and report on it);
 - `cli`: the `ragnnarok` typer app (parses and calls only).
 """

@@ -2,7 +2,7 @@
 # `ragnnarok generate-plans --n 30 --seed 0 --out bench/plans`), 4 generated warehouses with rack rows
 # (bench/plans/warehouses/, `--n 4 --seed 7 --style warehouse --prefix warehouse`) and the two unseen
 # built-ins, two trials each, against the training environment (env2_basement, reported apart as
-# "seen"). The report tests every claim with the environment as the unit (bench/generalisation.py). `ragnnarok bench generalisation`;
+# "seen"). The report tests every claim with the environment as the unit (bench/analysis/generalisation.py). `ragnnarok bench generalisation`;
 # `--quick` runs bench/generalisation_quick.yaml (three plans, CI).
 name: generalisation
 description: >-

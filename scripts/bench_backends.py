@@ -22,7 +22,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from bench.maps import reference_map  # noqa: E402
+from bench.run.maps import reference_map  # noqa: E402
 from localizers.backends import BackEndInputs  # noqa: E402
 from localizers.backends.ekf import EKFConfig, EKFLocalizer  # noqa: E402
 from localizers.backends.slam import PoseGraphSLAM, SLAMConfig  # noqa: E402

@@ -1,4 +1,4 @@
-"""Per-frame latency of the whole RaGNNarok front end on one core (bench.frontend_latency).
+"""Per-frame latency of the whole RaGNNarok front end on one core (bench.run.frontend_latency).
 
     .venv/bin/python scripts/bench_frontend.py [--dataset work/data/paper] [--frames 1500] [--out results/frontend_latency.md]
 
@@ -17,7 +17,7 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MKL_NUM_THREADS", "1")
 
-from bench.frontend_latency import measure, report  # noqa: E402
+from bench.run.frontend_latency import measure, report  # noqa: E402
 from ragnnarok.frontends.builtin import default_checkpoint_path  # noqa: E402
 from ragnnarok.sim.dataset import load_dataset  # noqa: E402
 

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from bench.compare import TIMING
+from bench.analysis.compare import TIMING
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from bench.engine_check import check_engines, time_engines
+from bench.run.engine_check import check_engines, time_engines
 
 
 def main() -> None:

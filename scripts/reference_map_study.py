@@ -1,7 +1,7 @@
 """Which SLAM settings build reference maps that hold up on floor plans nobody tuned on?
 
 For every built-in environment and every shipped procedural plan (bench/plans), the mapping trial
-(the same one `bench/maps.py` maps: trial 99, its own seed) is simulated once, and each candidate
+(the same one `bench/run/maps.py` maps: trial 99, its own seed) is simulated once, and each candidate
 SLAM setting maps it. Each map is scored against the map of the same scans at the true poses: the
 occupancy F1 within 0.1 m, the occupied-cell ratio, the mapping run's ATE and mean heading error.
 No localization trial is used, so no test trial informs the choice.
@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from bench.reference_map import SIMULATOR_ODOMETRY, SIMULATOR_SLAM, mapping_trial
-from bench.config import PROJECT_ROOT
+from bench.run.config import PROJECT_ROOT
 from ragnnarok.config import deep_merge
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.sim.builtin import BUILTIN

@@ -216,9 +216,10 @@ def test_an_external_trajectory_scores_like_the_back_end_that_made_it(tiny_datas
     from evo.core.trajectory import PoseTrajectory3D
     from evo.tools import file_interface
 
-    from bench.config import parse_matrix
-    from bench.executors import LocalExecutor
-    from bench.runner import Runner
+    from bench.run.config import parse_matrix
+    from bench.run.executors import LocalExecutor
+    from bench.run.runner import Runner
+    from bench.report.write import write_report
     from localizers.backends.dead_reckoning import dead_reckoning
     from ragnnarok.data import store
 
@@ -228,7 +229,7 @@ def test_an_external_trajectory_scores_like_the_back_end_that_made_it(tiny_datas
             "datasets": [{"name": "tiny", "kind": "native", "path": str(tiny_dataset), "sequences": ["*_t00"]}],
             "frontends": [{"name": "naive"}]}
     Runner(parse_matrix({**base, "name": "dr", "backends": [{"kind": "dead_reckoning"}]}), LocalExecutor(1),
-           progress=False).run()
+           progress=False, report=write_report).run()
     files = tmp_path / "theirs"
     files.mkdir()
     for p in sorted(Path(tiny_dataset).glob("*_t00*")):
@@ -249,7 +250,7 @@ def test_an_external_trajectory_scores_like_the_back_end_that_made_it(tiny_datas
                            + "\n".join(",".join(f"{v:.9f}" for v in r) for r in rows) + "\n")
     Runner(parse_matrix({**base, "name": "ext", "backends": [
         {"kind": "external", "params": {"folder": str(files), "format": fmt, "name": "mine", "align": "none"}}]}),
-        LocalExecutor(1), progress=False).run()
+        LocalExecutor(1), progress=False, report=write_report).run()
     dr = pd.read_csv(tmp_path / "results" / "dr" / "cells.csv").set_index("sequence")
     ext = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("sequence")
     dr = dr[dr.backend == "dead_reckoning"]
@@ -282,9 +283,10 @@ def test_an_external_file_keys_its_cell_and_the_dataset_names_its_file(tiny_data
 
     import pandas as pd
 
-    from bench.config import ConfigError, parse_matrix
-    from bench.executors import LocalExecutor
-    from bench.runner import Runner
+    from bench.run.config import ConfigError, parse_matrix
+    from bench.run.executors import LocalExecutor
+    from bench.run.runner import Runner
+    from bench.report.write import write_report
     from localizers.backends.dead_reckoning import dead_reckoning
     from ragnnarok.data import store
 
@@ -310,7 +312,7 @@ def test_an_external_file_keys_its_cell_and_the_dataset_names_its_file(tiny_data
            "frontends": [{"name": "naive"}], "backends": [{"kind": "dead_reckoning"}, ext]}
 
     def run() -> tuple[pd.DataFrame, pd.DataFrame]:
-        Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+        Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
         df = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv")
         return (df[df.backend == "external[mine]"].set_index("dataset"),
                 df[df.backend == "dead_reckoning"].set_index("dataset"))

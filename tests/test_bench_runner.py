@@ -15,9 +15,10 @@ import pandas as pd
 import pytest
 import yaml
 
-from bench.config import ConfigError, builtin_matrices, load_matrix, parse_matrix, resolve
-from bench.executors import LocalExecutor
-from bench.runner import Runner, load_cells
+from bench.run.config import ConfigError, builtin_matrices, load_matrix, parse_matrix, resolve
+from bench.run.executors import LocalExecutor
+from bench.run.runner import Runner, load_cells
+from bench.report.write import write_report
 from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
 from ragnnarok.frontends.registry import register_frontend
 
@@ -102,7 +103,7 @@ def _metrics(run_dir: Path) -> pd.DataFrame:
 
 def test_run_caches_and_reruns_only_what_a_parameter_change_touches(tiny_dataset, tmp_path):
     doc = matrix(tiny_dataset, tmp_path)
-    s1 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s1 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     # 3 evaluated sequences x (2 front ends x (point cloud + EKF) + dead reckoning)
     assert (s1.cells, s1.computed, s1.cached, s1.failed) == (15, 15, 0, 0)
     run_dir = tmp_path / "results" / "t"
@@ -123,13 +124,13 @@ def test_run_caches_and_reruns_only_what_a_parameter_change_touches(tiny_dataset
     assert env["packages"]["gtsam"] and "commit" in env["git"]
     before = _metrics(run_dir)
 
-    s2 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s2 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     assert (s2.computed, s2.cached) == (0, 15)
     pd.testing.assert_frame_equal(before, _metrics(run_dir))
 
     # one front end's parameter changes: only its point-cloud and EKF cells rerun
     doc["frontends"][1] = {"name": "ragnnarok_grid", "params": {"grid_threshold": 0.7}}
-    s3 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s3 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     assert (s3.computed, s3.cached) == (6, 9)
     after = _metrics(run_dir)
     naive = after.cell_id.str.contains("/naive/")
@@ -168,14 +169,14 @@ class FailsAtFrame(_TestFrontEnd):
 def test_failing_cells_are_recorded_and_do_not_stop_the_others(tiny_dataset, tmp_path):
     doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "test_fails_at_frame"}],
                  backends=[{"kind": "ekf"}])
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()  # in-process: the test's registry
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()  # in-process: the test's registry
     assert s.failed == 6 and s.computed == 6
     cells = load_cells(tmp_path / "results" / "t")
     bad = cells[cells.frontend == "test_fails_at_frame"]
     assert (bad.status == "failed").all() and bad.error.str.contains("deliberate failure at frame 5").all()
     assert (cells[cells.frontend == "naive"].status == "ok").all()
     assert "deliberate failure at frame 5" in (tmp_path / "results" / "t" / "report.md").read_text()
-    s2 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s2 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert (s2.cached, s2.failed) == (6, 6)  # failures are not cached: they are retried
 
 
@@ -198,7 +199,7 @@ class EveryNth(_TestFrontEnd):
 def test_the_report_states_the_frames_a_strided_front_end_is_scored_on(tiny_dataset, tmp_path):
     doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "test_every_nth", "params": {"every": 4}}],
                  backends=[])
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()  # in-process: the test's registry
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()  # in-process: the test's registry
     assert s.failed == 0
     cells = load_cells(tmp_path / "results" / "t")
     n_seq = cells.sequence.nunique()
@@ -221,11 +222,11 @@ def test_killed_run_resumes_and_matches_an_uninterrupted_one(tiny_dataset, tmp_p
     done_before = len(list(cells_dir.rglob("*.json")))
     assert 1 <= done_before < 27, "the run was not interrupted midway"
     assert not (tmp_path / "results" / "t" / "report.md").exists()
-    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     assert s.failed == 0 and s.cells == 27 and s.cached >= done_before and s.computed == 27 - s.cached
     resumed = _metrics(tmp_path / "results" / "t")
     doc2 = {**doc, "cache_dir": str(tmp_path / "cache2"), "results_dir": str(tmp_path / "results2")}
-    Runner(parse_matrix(doc2), LocalExecutor(2), progress=False).run()
+    Runner(parse_matrix(doc2), LocalExecutor(2), progress=False, report=write_report).run()
     pd.testing.assert_frame_equal(resumed, _metrics(tmp_path / "results2" / "t"))
 
 
@@ -247,13 +248,13 @@ def test_local_workers_run_native_libraries_on_one_thread():
 @pytest.mark.slow
 def test_ray_executor_gives_the_local_numbers(tiny_dataset, tmp_path):
     ray = pytest.importorskip("ray")
-    from bench.executors import RayExecutor
+    from bench.run.executors import RayExecutor
 
     doc = matrix(tiny_dataset, tmp_path)
-    Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     doc_ray = {**doc, "cache_dir": str(tmp_path / "cache_ray"), "results_dir": str(tmp_path / "results_ray")}
     try:
-        s = Runner(parse_matrix(doc_ray), RayExecutor(num_cpus=2), progress=False).run()
+        s = Runner(parse_matrix(doc_ray), RayExecutor(num_cpus=2), progress=False, report=write_report).run()
     finally:
         ray.shutdown()
     assert s.executor == "ray" and (s.computed, s.failed) == (15, 0)
@@ -278,7 +279,7 @@ def test_authors_layout_and_carmen_datasets_run_through_the_runner(tiny_dataset,
            "frontends": [{"name": "naive"}, {"name": "lidar"}],
            "backends": [{"kind": "ekf"}, {"kind": "slam"}, {"kind": "dead_reckoning", "label": "drift",
                                                              "params": {"source": "odom_pose"}}]}
-    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     assert s.failed == 0 and s.cells == 2 * 2 + 3  # authors: 2 x (point cloud + EKF); intel: point cloud, SLAM, drift
     cells = load_cells(tmp_path / "results" / "mixed").set_index("cell_id")
     assert cells.loc["authors/env1_office_t00/naive/ekf[p2p]", "ate_tr_mean"] < 0.5
@@ -287,7 +288,7 @@ def test_authors_layout_and_carmen_datasets_run_through_the_runner(tiny_dataset,
     assert slam < drift / 3, (slam, drift)  # the pose graph removes most of the seeded drift
     assert np.isfinite(cells.loc["intel/intel-corrected/lidar/slam[isam2]", "map_f1"])
     # the converted sources are cached: a second run converts and computes nothing
-    s2 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s2 = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     assert (s2.computed, s2.cached) == (0, 7)
 
 
@@ -363,7 +364,7 @@ def test_a_signal_to_the_whole_process_group_stops_busy_workers_at_once(tmp_path
     are in the middle of long tasks with more queued: the pool must stop within seconds, not
     after the queued tasks (workers that inherited the parent's SIGTERM handler reported the
     signal as a task error and went on with the next task)."""
-    script = ("import time\nimport numpy as np\nfrom bench.executors import LocalExecutor\n"
+    script = ("import time\nimport numpy as np\nfrom bench.run.executors import LocalExecutor\n"
               "def work(n):\n    t = time.time()\n    a = np.random.rand(200, 200)\n"
               "    while time.time() - t < n:  # busy in numpy, like a cell\n        a = a @ a\n        a /= np.abs(a).max()\n"
               "for _ in LocalExecutor(2).map_unordered(work, [30.0] * 6):\n    pass\n")
@@ -412,7 +413,7 @@ def test_a_bad_dataset_or_checkpoint_fails_its_cells_and_the_rest_runs(tiny_data
                             {"name": "ragnnarok", "label": "gone", "params": {"checkpoint": str(tmp_path / "nope.pth")},
                              "optional": True}])
     doc["datasets"].append({"name": "unreadable", "kind": "native", "path": str(tmp_path / "empty")})
-    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     cells = load_cells(tmp_path / "results" / "t")
     ok = cells[cells.status == "ok"]
     assert set(ok.frontend) == {"naive"} and len(ok) == 3 * 2  # the good dataset's naive cells all ran
@@ -436,7 +437,7 @@ def test_a_recording_without_odometry_lidar_or_truth_gets_label_free_or_not_appl
            "datasets": [{"name": "ti", "kind": "rosbag", "path": str(bag), "calibration": str(calib), "map": "ground_truth"}],
            "frontends": [{"name": "naive"}, {"name": "ragnnarok"}],
            "backends": [{"kind": "ekf"}, {"kind": "dead_reckoning"}, {"kind": "slam"}]}
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert s.failed == 0 and s.computed == 1
     cells = load_cells(tmp_path / "results" / "bag").set_index("cell_id")
     ok = cells[cells.status == "ok"]
@@ -458,7 +459,7 @@ def test_a_front_end_missing_its_input_makes_its_cells_not_applicable(tiny_datas
     seq = store.load(tiny_dataset / "env1_office_t00.rseq", mmap=False)
     store.save(dataclasses.replace(seq, odom=None, odom_pose=None), folder / "env1_office_t00.rseq")
     doc = matrix(folder, tmp_path, frontends=[{"name": "naive"}, {"name": "ragnnarok"}], backends=[{"kind": "ekf"}])
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     cells = load_cells(tmp_path / "results" / "t").set_index("cell_id")
     assert s.failed == 0
     assert cells.loc["tiny/env1_office_t00/naive/pointcloud", "status"] == "ok"
@@ -540,7 +541,7 @@ def test_log_progress_lines_read_well_in_a_log():
     """Outside a terminal: a start line, throttled plain lines with an ETA, an end line; no carriage returns."""
     import io
 
-    from bench.progress import LogProgress
+    from bench.run.progress import LogProgress
 
     out = io.StringIO()
     p = LogProgress(4, "cells", every_s=3600.0, stream=out)
@@ -563,7 +564,7 @@ def test_compute_time_counts_each_frontend_artifact_once(tmp_path):
     """Two cells sharing one front-end run count its time once (the longest record: the one that
     computed it, not a later cache load); back ends are split by protocol; the CSV matches."""
     from bench.records import POINTCLOUD, CellRecord
-    from bench.report import compute_time
+    from bench.report.write import compute_time
 
     def rec(i, fe_key, fe_s, backend, protocol, wall):
         return CellRecord(cell_id=f"c{i}", key=f"k{i}", dataset="d", sequence=f"s{i % 2}", environment="e", group="g",
@@ -581,13 +582,11 @@ def test_compute_time_counts_each_frontend_artifact_once(tmp_path):
     assert df.core_s.sum() == 600.0 and "10.0 core-minutes" in lines[0]  # the failed cell's 999 s not counted
 
 
-def test_a_run_that_fails_midway_leaves_the_previous_results_whole(tiny_dataset, tmp_path, monkeypatch):
+def test_a_run_that_fails_midway_leaves_the_previous_results_whole(tiny_dataset, tmp_path):
     """results/<run>/ always describes one run: a second run that dies while writing its report
     does not replace (or mix into) the first run's config, cells and report."""
-    import bench.report
-
     first = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}], backends=[{"kind": "dead_reckoning"}])
-    Runner(parse_matrix(first), LocalExecutor(1), progress=False).run()
+    Runner(parse_matrix(first), LocalExecutor(1), progress=False, report=write_report).run()
     run_dir = tmp_path / "results" / "t"
     before = {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()}
     assert "config.yaml" in before and "report.md" in before
@@ -595,11 +594,10 @@ def test_a_run_that_fails_midway_leaves_the_previous_results_whole(tiny_dataset,
     def boom(*a, **k):
         raise RuntimeError("disk full")
 
-    monkeypatch.setattr(bench.report, "write_report", boom)
     second = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "lidar"}],
                     backends=[{"kind": "dead_reckoning"}])
     with pytest.raises(RuntimeError, match="disk full"):
-        Runner(parse_matrix(second), LocalExecutor(1), progress=False).run()
+        Runner(parse_matrix(second), LocalExecutor(1), progress=False, report=boom).run()
     after = {p.name: p.read_bytes() for p in run_dir.iterdir() if p.is_file()}
     assert after == before  # byte for byte the first run's files, and no file of the second run
     assert b"lidar" not in after["config.yaml"] and b"lidar" not in after["cells.csv"]
@@ -628,14 +626,14 @@ class _LastFirstExecutor:
 
 def test_tables_follow_the_matrix_order_whatever_order_cells_finish_in(tiny_dataset, tmp_path):
     doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "ragnnarok_grid"}, {"name": "lidar"}])
-    fresh = Runner(parse_matrix(doc), _LastFirstExecutor(), progress=False).run()
+    fresh = Runner(parse_matrix(doc), _LastFirstExecutor(), progress=False, report=write_report).run()
     assert fresh.computed == fresh.cells > 0
     out = tmp_path / "results" / "t" / "tiny"
     table3 = (out / "table3.md").read_text()
     rows = [ln.split("|")[1].strip() for ln in table3.splitlines() if ln.startswith("| ") and "---" not in ln]
     order = [r for r in dict.fromkeys(rows) if r in {"naive", "ragnnarok_grid", "lidar"}]
     assert order == ["naive", "ragnnarok_grid", "lidar"], order  # the matrix's order, not the reverse
-    cached = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    cached = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert cached.cached == cached.cells
     assert (out / "table3.md").read_text() == table3  # a cached rerun writes the same table
 
@@ -645,7 +643,7 @@ def test_map_rows_have_one_column_order_whatever_the_metrics_order():
     the same file: a record's metrics come in creation order or in the cache's JSON order."""
     from types import SimpleNamespace
 
-    from bench.report import map_rows
+    from bench.report.write import map_rows
 
     metrics = {"ate_tr_mean": 0.4, "map_precision": 0.5, "map_recall": 0.6, "map_f1": 0.55, "map_chamfer_m": 0.2,
                "map_est_cells": 10.0, "map_ref_cells": 12.0, "map_extra": 1.0, "slam_wall_s": 3.0}
@@ -687,7 +685,7 @@ def test_the_report_checks_radar_inertial_odometry_against_the_truth(tiny_datase
     ego-speed error against the true speed and the ATE beside wheel dead reckoning's."""
     doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}], figures=False,
                  backends=[{"kind": "dead_reckoning"}, {"kind": "rio", "params": {"source": "radar_imu"}}])
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert s.failed == 0
     report = (Path(s.run_dir) / "report.md").read_text()
     assert "### Radar-inertial odometry against the truth" in report
@@ -703,7 +701,7 @@ def test_a_runs_written_files_carry_no_machine_folders(tiny_dataset, tmp_path):
     doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}], backends=[{"kind": "dead_reckoning"}])
     doc.update(cache_dir="cache", results_dir="results")
     (tmp_path / "m.yaml").write_text(yaml.safe_dump(doc))
-    Runner(load_matrix(tmp_path / "m.yaml"), LocalExecutor(1), progress=False).run()
+    Runner(load_matrix(tmp_path / "m.yaml"), LocalExecutor(1), progress=False, report=write_report).run()
     run = tmp_path / "results" / "t"
     files = [run / "config.yaml", run / "run.json", run / "report.md", *run.glob("*/table3.md")]
     assert len(files) == 4
@@ -726,3 +724,46 @@ def test_a_front_end_has_one_colour_in_every_report():
     assert a["lidar"] == b["lidar"] and a["naive"] == b["naive"]
     assert len(set(b.values())) == len(b)  # every label of one figure distinct
     assert b["ragnnarok[authors_final]"] not in a.values() and b["my_plugin"] not in a.values()
+
+
+def _files(run_dir: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(run_dir)): p.read_bytes() for p in sorted(run_dir.rglob("*")) if p.is_file()}
+
+
+def test_a_report_is_rebuilt_from_its_run_folder_byte_for_byte(tiny_dataset, tmp_path):
+    """`ragnnarok report RUN_DIR` writes the report, its tables and figures again from the folder
+    (cell records in plan order, config, sequences, latency rows) and the cache: the same bytes as
+    the run wrote; a folder without what the report reads, or with an edited record, is refused in
+    one line naming it."""
+    from typer.testing import CliRunner
+
+    from bench.cli import app
+    from bench.workflows.matrix import rebuild_report, run_matrix
+
+    doc = matrix(tiny_dataset, tmp_path, backends=[{"kind": "ekf"}, {"kind": "ekf", "protocol": {"kind": "kidnapped"}},
+                                                   {"kind": "dead_reckoning"}])
+    summary, _ = run_matrix(parse_matrix(doc), LocalExecutor(1), progress=False)
+    run_dir = Path(summary.run_dir)
+    before = _files(run_dir)
+    for p in run_dir.rglob("*"):  # the report's own files go; the run's stay
+        if p.is_file() and p.relative_to(run_dir).parts[0] not in ("cells", "plan.json", "sequences.json",
+                                                                    "artifacts.json", "config.yaml", "run.json",
+                                                                    "environment.json", "manifest.json",
+                                                                    "cells.csv", "cells.parquet", "metrics.csv",
+                                                                    "metrics.parquet"):
+            p.unlink()
+    assert not (run_dir / "report.md").exists()
+    res = CliRunner().invoke(app, ["report", str(run_dir)])
+    assert res.exit_code == 0, res.output
+    after = _files(run_dir)
+    assert sorted(after) == sorted(before)
+    assert [f for f in before if before[f] != after[f]] == []
+    assert "report.md" in after and any(f.endswith(".png") for f in after)  # figures too
+
+    cell = next((run_dir / "cells").glob("*.json"))
+    cell.write_text(cell.read_text().replace('"status": "ok"', '"status": "failed"', 1))
+    with pytest.raises(ValueError, match=r"cells/ do not give its cells\.csv .*; a report is rebuilt only from files as the run wrote them"):
+        rebuild_report(run_dir)
+    (run_dir / "plan.json").unlink()
+    with pytest.raises(FileNotFoundError, match=r"no plan\.json"):
+        rebuild_report(run_dir)

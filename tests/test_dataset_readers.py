@@ -9,9 +9,10 @@ import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
-from bench.config import ConfigError, parse_matrix
-from bench.executors import LocalExecutor
-from bench.runner import Runner, load_cells
+from bench.run.config import ConfigError, parse_matrix
+from bench.run.executors import LocalExecutor
+from bench.run.runner import Runner, load_cells
+from bench.report.write import write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -49,9 +50,9 @@ def test_a_plugin_reader_gives_the_numbers_of_the_native_recording(tiny_dataset,
     assert source_kind(log) == "npz_log" and load_any(log).n_frames == store.load(native).n_frames
 
     Runner(parse_matrix(_matrix(tmp_path, "plugin", {"kind": "npz_log", "path": str(log)})), LocalExecutor(1),
-           progress=False).run()
+           progress=False, report=write_report).run()
     Runner(parse_matrix(_matrix(tmp_path, "native", {"kind": "native", "path": str(native)})), LocalExecutor(1),
-           progress=False).run()
+           progress=False, report=write_report).run()
     a = load_cells(tmp_path / "results" / "plugin").set_index("cell_id")
     b = load_cells(tmp_path / "results" / "native").set_index("cell_id")
     assert (a.status == "ok").all() and len(a) == 3  # lidar point clouds, lidar EKF, dead reckoning
@@ -79,7 +80,7 @@ def test_a_bad_file_for_a_plugin_reader_is_one_line(tmp_path, monkeypatch, reade
     res = CliRunner().invoke(app, ["info", str(bad)])
     assert res.exit_code == 1 and "broken.scans.npz" in res.output and "missing arrays" in res.output
     s = Runner(parse_matrix(_matrix(tmp_path, "bad", {"kind": "npz_log", "path": str(bad)})), LocalExecutor(1),
-               progress=False).run()
+               progress=False, report=write_report).run()
     assert s.failed >= 1
     cells = load_cells(tmp_path / "results" / "bad")
     assert cells.error.str.contains("missing arrays").all()

@@ -81,7 +81,7 @@ def test_ragnnarok_runs_on_the_real_ti_bag_without_odometry():
     the Doppler + IMU one runs, and the Doppler fit of a static scene explains its points."""
     from conftest import fixture_path
 
-    from bench.config import load_matrix
+    from bench.run.config import load_matrix
     from ragnnarok.data.errors import MissingInput
     from ragnnarok.data.loaders import load_any
     from ragnnarok.frontends.discovery import create_frontend
@@ -136,7 +136,7 @@ def test_radar_inertial_odometry_tracks_as_well_as_the_wheels():
 def test_radar_inertial_odometry_runs_on_the_real_ti_bag():
     from conftest import fixture_path
 
-    from bench.config import load_matrix
+    from bench.run.config import load_matrix
     from localizers.backends.base import BackEndInputs
     from localizers.backends.rio import RadarInertialOdometry
     from ragnnarok.data.loaders import load_any
@@ -189,7 +189,7 @@ def test_slam_on_radar_inertial_odometry_closes_the_real_ti_bags_loop():
     turn the graph), it ended 25 deg off: the default for ``source: rio`` is off (decision 0023)."""
     from conftest import fixture_path
 
-    from bench.config import load_matrix
+    from bench.run.config import load_matrix
     from localizers.backends.base import BackEndInputs
     from localizers.backends.slam import PoseGraphSLAM, SLAMConfig
     from ragnnarok.data.loaders import load_any

@@ -113,13 +113,14 @@ def test_bf16_runs_where_asked_and_stays_close_to_fp32(one_thread):
 
 
 def test_the_engine_a_cell_runs_on_is_part_of_its_key(monkeypatch, tmp_path):
-    from bench.config import parse_matrix, resolve
-    from bench.runner import Runner
+    from bench.run.config import parse_matrix, resolve
+    from bench.run.runner import Runner
+    from bench.report.write import write_report
 
     doc = {"name": "k", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
            "datasets": [{"name": "p", "kind": "preset", "preset": "quick"}],
            "frontends": [{"name": "radcloud", "params": {"engine": "auto"}}], "backends": []}
-    runner = Runner(parse_matrix(doc), progress=False)
+    runner = Runner(parse_matrix(doc), progress=False, report=write_report)
     (fe,) = resolve(runner.cfg)[0]
     monkeypatch.setattr(hardware, "cpu_flags", lambda: AVX2)
     on_avx2 = runner._frontend_artifacts(fe)

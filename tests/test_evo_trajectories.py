@@ -73,16 +73,17 @@ def test_a_three_line_matrix_scores_fr2_desks_orb_estimate_as_evo_ape_align(tmp_
     plugin, no front end, no map. fr2_desk's ground truth repeats one stamp: evo keeps both rows
     (the 3D score uses every row), the sequence's frames keep the last. The report's evo table
     and the row label name the estimate; the cell record names its file."""
-    from bench.config import parse_matrix
-    from bench.executors import LocalExecutor
-    from bench.runner import Runner
+    from bench.run.config import parse_matrix
+    from bench.run.executors import LocalExecutor
+    from bench.run.runner import Runner
+    from bench.report.write import write_report
 
     folder = fixture_path("evo_test_data")
     doc = {"name": "evo", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
            "datasets": [{"name": "fr2_desk", "kind": "tum", "path": str(folder / "fr2_desk_groundtruth.txt")}],
            "backends": [{"kind": "external", "params": {"folder": str(folder), "pattern": "fr2_desk_ORB.txt",
                                                         "align": "se3", "name": "orb_slam"}}]}
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert s.failed == 0
     run = tmp_path / "results" / "evo"
     cell = pd.read_csv(run / "cells.csv").iloc[0]
@@ -99,7 +100,7 @@ def test_a_three_line_matrix_scores_fr2_desks_orb_estimate_as_evo_ape_align(tmp_
 
 
 def test_frontends_may_be_empty_only_where_no_back_end_takes_clouds(tmp_path):
-    from bench.config import ConfigError, parse_matrix
+    from bench.run.config import ConfigError, parse_matrix
 
     doc = {"name": "x", "cache_dir": str(tmp_path / "c"), "results_dir": str(tmp_path / "r"),
            "datasets": [{"name": "d", "kind": "tum", "path": str(tmp_path / "gt.txt")}],
@@ -144,8 +145,8 @@ def test_kitti_ground_truth_keys_its_times_file(tmp_path):
     import shutil
 
     from bench.cache import Cache
-    from bench.config import parse_matrix
-    from bench.datasets import prepare_dataset
+    from bench.run.config import parse_matrix
+    from bench.run.datasets import prepare_dataset
 
     folder = fixture_path("evo_test_data")
     for name in ("KITTI_00_gt.txt", "KITTI_00_gt_times.txt"):

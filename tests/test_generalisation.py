@@ -14,9 +14,10 @@ import pandas as pd
 import pytest
 import yaml
 
-from bench.config import ConfigError, parse_matrix
-from bench.executors import LocalExecutor
-from bench.runner import Runner
+from bench.run.config import ConfigError, parse_matrix
+from bench.run.executors import LocalExecutor
+from bench.run.runner import Runner
+from bench.report.write import write_report
 from ragnnarok.sim.environment import Environment, Material
 from ragnnarok.sim.floorplan import FloorPlanConfig, generate_plan, generate_plans, plan_stats
 
@@ -142,7 +143,7 @@ def test_a_users_ros_map_goes_from_a_file_to_a_report(tmp_path):
 
 def test_check_refuses_map_based_cells_without_a_map_or_a_plan(tiny_dataset, tmp_path):
     """A native dataset in an environment with no map and no floor plan: --check says so and fails."""
-    from bench.plan_check import check_matrix, check_plan
+    from bench.run.plan_check import check_matrix, check_plan
 
     import shutil
 
@@ -164,7 +165,7 @@ def test_check_refuses_map_based_cells_without_a_map_or_a_plan(tiny_dataset, tmp
 def test_a_simulate_dataset_needs_plans_that_exist(tmp_path):
     with pytest.raises(ConfigError, match="environments: required"):
         parse_matrix({"name": "x", "datasets": [{"name": "d", "kind": "simulate"}], "frontends": [{"name": "naive"}]})
-    from bench.plan_check import check_matrix
+    from bench.run.plan_check import check_matrix
 
     cfg = parse_matrix({"name": "x", "datasets": [{"name": "d", "kind": "simulate",
                                                   "environments": [str(tmp_path / "none_*.yaml")]}],
@@ -189,7 +190,7 @@ def test_claims_are_tested_over_environments_not_trials():
     """Ten environments: RaGNNarok better in 9 of them by a small margin, worse in one by a lot. Over
     environments that is significant by the sign test (9 vs 1: p = 0.021); and one environment with a
     huge number of trials cannot outvote the others."""
-    from bench.generalisation import environment_claims
+    from bench.analysis.generalisation import environment_claims
 
     rows, env_of = [], {}
     for e in range(10):
@@ -251,7 +252,7 @@ def test_the_committed_generalisation_claims_follow_from_the_committed_tables(tm
     committed generalisation.csv, to the byte."""
     import shutil
 
-    from bench.generalisation import rederive_generalisation
+    from bench.analysis.generalisation import rederive_generalisation
 
     src = ROOT / "results" / "generalisation"
     if not (src / "generalisation" / "generalisation.csv").exists():
@@ -271,7 +272,7 @@ def test_the_control_runs_verdicts_stand_beside_each_claim(tmp_path):
 
     import pandas as pd
 
-    from bench.generalisation import rederive_generalisation
+    from bench.analysis.generalisation import rederive_generalisation
 
     run = tmp_path / "generalisation"
     shutil.copytree(ROOT / "results" / "generalisation", run, ignore=shutil.ignore_patterns("trajectories", "cells"))
@@ -296,7 +297,7 @@ def test_a_flagged_reference_map_is_left_out_of_the_localization_verdicts():
     The tracking verdict uses the six (and says it cannot be significant: 6 of 6 is p = 0.031, so
     it needs all six), the same claim with the flagged maps is given beside it, and Table II, which
     does not use the map, keeps all eight."""
-    from bench.generalisation import claims_table, claims_with_maps, needed_for_significance
+    from bench.analysis.generalisation import claims_table, claims_with_maps, needed_for_significance
 
     env_of, traj, pc = {}, [], []
     for e in range(8):
@@ -374,14 +375,15 @@ def test_map_source_ground_truth_builds_true_pose_reference_maps(tmp_path):
     """``map_source: ground_truth`` builds each simulated environment's reference map from its
     mapping trial's scans at the true poses (its side file says so), keyed apart from the SLAM map, so
     a true-pose control never reuses the committed SLAM map or the other way round."""
-    from bench.executors import LocalExecutor
-    from bench.runner import Runner
+    from bench.run.executors import LocalExecutor
+    from bench.run.runner import Runner
+    from bench.report.write import write_report
 
     doc = {"name": "tm", "map_source": "ground_truth", "cache_dir": str(tmp_path / "c"),
            "results_dir": str(tmp_path / "r"), "data_root": str(tmp_path / "d"), "maps_dir": str(tmp_path / "m"),
            "datasets": [{"name": "d", "kind": "simulate", "environments": ["env3_hall"], "frames": 40}],
            "frontends": [{"name": "naive"}], "backends": [{"kind": "ekf"}]}
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert s.failed == 0
     info = json.loads((tmp_path / "m" / "env3_hall.json").read_text())
     assert info["source"] == "ground_truth"
@@ -397,7 +399,7 @@ def test_the_power_cell_counts_only_the_untied_environments_where_some_tie():
     10 of 11 is the fewest that reach 0.05 (10 of 11: p = 0.012; 9 of 11: p = 0.065)."""
     from scipy.stats import binomtest
 
-    from bench.generalisation import needs_text
+    from bench.analysis.generalisation import needs_text
 
     assert binomtest(10, 11, 0.5).pvalue < 0.05 < binomtest(9, 11, 0.5).pvalue
     assert needs_text(35, 11) == "24 of 35; 10 of the 11 untied"
@@ -454,7 +456,7 @@ def test_check_groups_many_reference_maps_by_state(tmp_path, monkeypatch):
 def test_the_reference_map_line_names_how_the_maps_were_built():
     """A control run's maps are the mapping trial's scans at the true poses, and its report says so
     (it said "lidar SLAM" for every map source)."""
-    from bench.report import reference_map_lines
+    from bench.report.write import reference_map_lines
 
     slam = reference_map_lines(["env1_office"], str(ROOT / "maps"))[0]
     true = reference_map_lines(["env1_office"], str(ROOT / "maps"), source="ground_truth")[0]

@@ -167,7 +167,7 @@ def test_ekf_tracking_on_a_real_log_is_bit_identical_with_the_bucket_search():
     """The tracking filter (filterpy EKF + point-to-point ICP, as in the paper matrix's tracking
     cells) over 400 real scans of the Intel log in its own map, with the real logs' EKF settings:
     the same poses and metrics either way."""
-    from bench.logs import SPARSE_LOG_EKF
+    from bench.run.logs import SPARSE_LOG_EKF
     from localizers.backends.ekf import EKFLocalizer
 
     seq, mp = _intel_map_and_scans()

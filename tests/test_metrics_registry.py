@@ -10,9 +10,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from bench.config import parse_matrix
-from bench.executors import LocalExecutor
-from bench.runner import Runner, load_cells
+from bench.run.config import parse_matrix
+from bench.run.executors import LocalExecutor
+from bench.run.runner import Runner, load_cells
+from bench.report.write import write_report
 from ragnnarok import codehash
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,7 +44,7 @@ def test_a_plugin_metric_reaches_metrics_csv_and_the_report(tiny_dataset, tmp_pa
     assert "end_error" in metric_registry.DISCOVERY.load_entry_points()
     spec = metric_registry.available_metrics()["end_error"]
     assert spec.kind.value == "trajectory" and spec.needs_truth and spec.source == "entry-point:ragnnarok-plugin-demo"
-    Runner(parse_matrix(_matrix(tiny_dataset, tmp_path)), LocalExecutor(1), progress=False).run()
+    Runner(parse_matrix(_matrix(tiny_dataset, tmp_path)), LocalExecutor(1), progress=False, report=write_report).run()
     run = tmp_path / "results" / "t"
     m = pd.read_csv(run / "metrics.csv")
     got = m[m.metric == "end_error.m"].set_index("sequence").value
@@ -67,7 +68,7 @@ def test_a_plugin_metric_reaches_metrics_csv_and_the_report(tiny_dataset, tmp_pa
     _install(tmp_path, monkeypatch, changed, groups=("ragnnarok.metrics",))
     metric_registry.DISCOVERY.load_entry_points()
     codehash.clear_caches()
-    s = Runner(parse_matrix(_matrix(tiny_dataset, tmp_path)), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(_matrix(tiny_dataset, tmp_path)), LocalExecutor(1), progress=False, report=write_report).run()
     assert s.computed > 0
     m2 = pd.read_csv(run / "metrics.csv")
     again = m2[m2.metric == "end_error.m"].set_index("sequence").value
@@ -103,7 +104,7 @@ def test_the_real_radar_bag_gives_label_free_numbers_through_the_runner(tmp_path
                   frontends=[{"name": "naive"}, {"name": "ragnnarok", "label": "rg",
                                                  "params": {"motion_source": "radar_doppler_imu"}}],
                   backends=[{"kind": "rio"}, {"kind": "dead_reckoning"}, {"kind": "mapping"}, {"kind": "ekf"}])
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     cells = load_cells(tmp_path / "results" / "t").set_index("cell_id")
     assert s.failed == 0, cells[cells.status == "failed"].error.tolist()
     pc = cells[cells.backend == "pointcloud"]

@@ -22,7 +22,7 @@ def test_yaw_rates_are_frame_yaw_rate_on_the_real_ti_bag():
     """Real IMU samples (float32 on disk, 8,270 of them over 412 scans) nobody here produced."""
     from conftest import fixture_path
 
-    from bench.config import load_matrix
+    from bench.run.config import load_matrix
     from ragnnarok.data.loaders import load_any
 
     fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")

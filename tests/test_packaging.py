@@ -64,7 +64,7 @@ def test_the_installed_environment_is_the_locked_one():
 def test_every_result_records_the_lock_it_was_made_with():
     import hashlib
 
-    from bench.provenance import environment_info
+    from bench.run.provenance import environment_info
 
     assert environment_info()["requirements_lock_sha256"] == hashlib.sha256(
         (ROOT / "requirements.lock").read_bytes()).hexdigest()

@@ -123,7 +123,7 @@ def test_compiled_front_end_equals_the_numpy_steps_on_the_real_ti_bag():
     """Real detections nobody here produced (TI IWR6843AOP, Doppler + IMU motion, no wheels)."""
     from conftest import fixture_path
 
-    from bench.config import load_matrix
+    from bench.run.config import load_matrix
     from ragnnarok.data.loaders import load_any
 
     fixture_path("real_radar", "ti_mmwave_rospkg_demo.bag")

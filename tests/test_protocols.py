@@ -153,7 +153,7 @@ def test_report_verdict_says_whether_the_papers_ordering_appears():
     swapped is reported reversed; a 1-restart difference is 'not significant'."""
     import pandas as pd
 
-    from bench.relocalization import paired_checks, verdict
+    from bench.analysis.relocalization import paired_checks, verdict
 
     rows = []
     for trial in range(8):
@@ -191,7 +191,7 @@ def test_correlated_restarts_do_not_make_a_verdict_significant():
     against 5, and the report must say not significant."""
     import pandas as pd
 
-    from bench.relocalization import verdict
+    from bench.analysis.relocalization import verdict
     from ragnnarok.stats import paired_comparison
 
     rows = []

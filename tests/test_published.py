@@ -1,4 +1,4 @@
-"""The published SLAM errors the real report puts beside ours (bench/published.py)."""
+"""The published SLAM errors the real report puts beside ours (bench/analysis/published.py)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from bench.published import PUBLISHED_SLAM, load_published, relations_lines, relations_table
+from bench.analysis.published import PUBLISHED_SLAM, load_published, relations_lines, relations_table
 
 LIDAR_LOGS = Path(__file__).resolve().parents[1].parent / "shared" / "fixtures" / "real_lidar"
 

@@ -114,7 +114,8 @@ def test_latency_report_states_the_measured_rows():
     import torch
     from threadpoolctl import threadpool_limits
 
-    from bench.latency import measure, report
+    from bench.run.latency import measure
+    from bench.report.table1 import report
 
     cores = len(os.sched_getaffinity(0))
     before = torch.get_num_threads()

@@ -1,5 +1,5 @@
 """Figures quoted in the documentation come from committed result files: the generated section of
-docs/results.md must equal what bench.docs_results makes of those files now. The README is a front
+docs/results.md must equal what bench.report.docs_results makes of those files now. The README is a front
 page: short, with no commit hashes or issue numbers, and every link it gives exists."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from bench import docs_results as gen
+from bench.report import docs_results as gen
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -17,7 +17,7 @@ def test_results_page_matches_its_files():
     assert gen.BEGIN in page and gen.END in page, "docs/results.md lost its generated results section"
     block = page[page.index(gen.BEGIN):page.index(gen.END) + len(gen.END)]
     assert block == gen.section(ROOT), ("docs/results.md differs from the result files: run "
-                                        "`.venv/bin/python -m bench.docs_results --write`")
+                                        "`.venv/bin/python -m bench.report.docs_results --write`")
 
 
 def test_the_generator_reads_the_numbers_it_quotes(tmp_path):

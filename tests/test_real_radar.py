@@ -208,7 +208,7 @@ def test_table2_on_real_radar_scores_the_authors_model_against_the_lidar():
 
 
 def test_the_realism_comparison_measures_the_simulated_images():
-    from bench.real_radarhd import simulated_images
+    from bench.run.real_radarhd import simulated_images
     from ragnnarok.data.radarhd_archive import read_archive
     from ragnnarok.eval.radarhd_real import realism
 

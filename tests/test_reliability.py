@@ -20,10 +20,11 @@ import pytest
 import yaml
 
 from bench.cache import Cache, verify_entry
-from bench.compare import read_non_timing
-from bench.config import ConfigError, load_matrix, parse_matrix
-from bench.executors import ExecutorUnavailable, LocalExecutor, RayExecutor
-from bench.runner import DiskFull, ResultsFolderBusy, Runner, results_lock
+from bench.analysis.compare import read_non_timing
+from bench.run.config import ConfigError, load_matrix, parse_matrix
+from bench.run.executors import ExecutorUnavailable, LocalExecutor, RayExecutor
+from bench.run.runner import DiskFull, ResultsFolderBusy, Runner, results_lock
+from bench.report.write import write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -42,7 +43,7 @@ def non_timing(run_dir: Path) -> pd.Series:
 
 
 def run(doc: dict, name: str | None = None):
-    return Runner(parse_matrix(doc), LocalExecutor(1), run_name=name, progress=False).run()
+    return Runner(parse_matrix(doc), LocalExecutor(1), run_name=name, progress=False, report=write_report).run()
 
 
 @pytest.fixture(scope="module")
@@ -210,7 +211,7 @@ def test_two_runs_started_together_on_one_results_folder_and_cache(tiny_dataset,
 def test_a_run_told_not_to_wait_refuses_a_busy_results_folder(tmp_path):
     run_dir = tmp_path / "results" / "t"
     holder = subprocess.Popen([sys.executable, "-c", (
-        "import sys, time; from pathlib import Path; from bench.runner import results_lock\n"
+        "import sys, time; from pathlib import Path; from bench.run.runner import results_lock\n"
         f"with results_lock(Path({str(run_dir)!r})):\n    print('held', flush=True); time.sleep(60)")],
         cwd=ROOT, stdout=subprocess.PIPE, text=True)
     try:
@@ -256,7 +257,7 @@ def test_a_run_or_dataset_name_that_is_not_a_plain_folder_name_is_refused(tiny_d
     with pytest.raises(ConfigError, match=r"datasets\.0\.name"):
         parse_matrix(doc, "m.yaml")
     with pytest.raises(ValueError, match="run name"):
-        Runner(parse_matrix(small(tiny_dataset, tmp_path)), run_name=name, progress=False)
+        Runner(parse_matrix(small(tiny_dataset, tmp_path)), run_name=name, progress=False, report=write_report)
 
 
 def test_a_dot_name_no_longer_replaces_its_folder(tiny_dataset, tmp_path):
@@ -364,7 +365,7 @@ def test_a_full_disk_names_the_folder_and_its_free_space_once(tiny_dataset, tmp_
 
 
 def test_disk_full_error_is_a_disk_full():
-    from bench.runner import disk_full
+    from bench.run.runner import disk_full
 
     e = disk_full([Path("/")], "/tmp/x/y.json")
     assert isinstance(e, DiskFull) and e.errno == 28 and "/tmp/x" in e.strerror and "free" in e.strerror
@@ -410,7 +411,7 @@ def test_a_death_is_named_by_its_own_signal_not_the_pools_sigterm():
     before an exit code and before SIGTERM."""
     import multiprocessing as mp
 
-    from bench.executors import _death_of
+    from bench.run.executors import _death_of
 
     events = [mp.Event(), mp.Event()]
     stopped, killed = (mp.Process(target=_sleep_forever, args=(e,)) for e in events)
@@ -429,7 +430,7 @@ def test_a_death_is_named_by_its_own_signal_not_the_pools_sigterm():
 def test_cell_files_of_distinct_cells_stay_distinct(tiny_dataset, tmp_path):
     """Front ends ``a``, ``a_b`` and back ends ``b_c``, ``c``: the ids ``.../a/b_c`` and ``.../a_b/c``
     once became one file name (``/`` and ``_`` both mapped to ``_``); every cell keeps its file."""
-    from bench.runner import _safe
+    from bench.run.runner import _safe
 
     ids = [f"tiny/t/{fe}/{be}" for fe in ("a", "a_b") for be in ("b_c", "c", "pointcloud")]
     assert len({_safe(i) for i in ids}) == len(ids)
@@ -508,7 +509,7 @@ def test_an_external_file_rewritten_after_planning_is_never_stored_under_the_old
             f.write_text(B)
             return super().map_unordered(fn, tasks)
 
-    s = Runner(parse_matrix(doc), RewriteFirst(1), progress=False).run()
+    s = Runner(parse_matrix(doc), RewriteFirst(1), progress=False, report=write_report).run()
     cells = pd.read_csv(tmp_path / "results" / "ext" / "cells.csv").set_index("backend")
     assert s.failed == 1 and "changed between planning and reading" in cells.loc["external[mine]", "error"]
     f.write_text(A)  # the first file back: its key is the first run's; nothing may be served under it
@@ -553,7 +554,7 @@ def test_a_run_that_finishes_nothing_never_replaces_a_folder_that_holds_results(
     """Issue 41's third case: every input gone (here the optional dataset's path points nowhere, as
     `--fixtures` pointing nowhere does for the real matrix) used to replace the results with an empty
     run and exit 0; now the run stops with one line and the folder keeps its previous run."""
-    from bench.runner import NothingComputed
+    from bench.run.runner import NothingComputed
 
     doc = small(tiny_dataset, tmp_path)
     assert run(doc).failed == 0
@@ -742,7 +743,7 @@ def test_log_progress_beats_while_no_item_finishes():
     "reference maps 0/3". A heartbeat line comes every ``every_s`` seconds regardless, and stops at close."""
     import io
 
-    from bench.progress import LogProgress
+    from bench.run.progress import LogProgress
 
     buf = io.StringIO()
     p = LogProgress(3, "reference maps", every_s=0.2, stream=buf)
@@ -758,7 +759,7 @@ def test_a_run_in_a_log_says_which_dataset_it_is_preparing(clean, tmp_path, caps
     """Outside a terminal the dataset stage printed nothing (simulating 72 trials was 9 silent
     minutes in the generalisation log); now each dataset has a start and an end line."""
     doc = _copy_cache(clean, tmp_path)
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=True).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=True, report=write_report).run()
     assert s.failed == 0 and s.computed == 0
     err = capsys.readouterr().err.splitlines()
     name = doc["datasets"][0]["name"]
@@ -820,7 +821,7 @@ def test_cache_gc_during_a_live_run_keeps_that_runs_entries_and_temp_files(clean
             return super().map_unordered(fn, tasks)
 
     doc["backends"] = doc["backends"] + [{"kind": "dead_reckoning", "label": "dr2", "params": {}}]  # one new cell
-    s = Runner(parse_matrix(doc), GcFirst(1), progress=False).run()
+    s = Runner(parse_matrix(doc), GcFirst(1), progress=False, report=write_report).run()
     assert outputs[0].returncode == 0, outputs[0].stderr
     assert "removed 0" in outputs[0].stdout, outputs[0].stdout
     assert s.failed == 0 and s.cached >= 5
@@ -846,7 +847,7 @@ def test_compare_and_rederive_find_an_edit_to_any_table_of_a_run(clean, tiny_dat
     from typer.testing import CliRunner
 
     from bench.cli import app
-    from bench.compare import compare_runs
+    from bench.analysis.compare import compare_runs
 
     doc, src, _ = clean
     ref = src / "results" / "t"
@@ -927,7 +928,7 @@ def test_fuzz_damage_concurrent_gc_and_a_file_rewritten_mid_run(tiny_dataset, tm
             rng.choice([_truncate, _garble, lambda x: x.unlink()])(q)
         if k == 0 and external_entry.exists():  # the first round computes the external cell, whatever the draw
             _garble(external_entry)
-        s = Runner(parse_matrix(doc), Everything(1), progress=False).run()
+        s = Runner(parse_matrix(doc), Everything(1), progress=False, report=write_report).run()
         cells = pd.read_csv(tmp_path / "results" / "t" / "cells.csv")
         mine = cells[(cells.backend == "external[x]") & (cells.sequence == seq.meta.name)].iloc[0]
         got = non_timing(tmp_path / "results" / "t")
@@ -949,7 +950,7 @@ def test_compare_names_a_repeated_row_of_a_metrics_table(clean, tmp_path):
     cell, the metric and the line."""
     import shutil
 
-    from bench.compare import compare_runs
+    from bench.analysis.compare import compare_runs
 
     run_dir = tmp_path / "t"
     shutil.copytree(clean[1] / "results" / "t", run_dir)
@@ -965,8 +966,8 @@ def test_a_committed_copy_of_a_run_without_its_ignored_folders_still_matches(cle
     trajectory exports: the manifest leaves those out, so the copy still matches the run."""
     import shutil
 
-    from bench.compare import compare_runs
-    from bench.manifest import check_manifest
+    from bench.analysis.compare import compare_runs
+    from bench.run.manifest import check_manifest
 
     ref = clean[1] / "results" / "t"
     copy = tmp_path / "t"

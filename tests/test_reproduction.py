@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from bench.compare import compare_runs, reproduce_across_machines, verdict_lines
+from bench.analysis.compare import compare_runs, reproduce_across_machines, verdict_lines
 
 ROOT = Path(__file__).resolve().parents[1]
 OTHER = ROOT.parent / "shared" / "reference_runs" / "quick_avx512"

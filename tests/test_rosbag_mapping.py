@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bench.config import parse_matrix
-from bench.executors import LocalExecutor
-from bench.runner import Runner, load_cells
+from bench.run.config import parse_matrix
+from bench.run.executors import LocalExecutor
+from bench.run.runner import Runner, load_cells
+from bench.report.write import write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -140,13 +141,13 @@ def test_mapped_bag_runs_through_the_matrix_like_simulated_data(bag_and_source, 
            "datasets": [{"name": "bag", "kind": "rosbag", "path": str(path), "map": "ground_truth", "topics": TOPICS}],
            "frontends": [{"name": "naive"}, {"name": "ragnnarok"}, {"name": "lidar"}],
            "backends": [{"kind": "ekf"}, {"kind": "dead_reckoning", "params": {"source": "odom_pose"}}]}
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     cells = load_cells(tmp_path / "results" / "mine")
     assert s.failed == 0 and (cells.status == "ok").all(), cells[["cell_id", "status", "error"]]
     ekf = cells[cells.backend == "ekf[p2p]"].set_index("frontend")["ate_tr_mean"]
     assert ekf["lidar"] < 0.3 and np.isfinite(ekf["ragnnarok"])
     bad = {**doc["datasets"][0], "topics": {**TOPICS, "lidar": "/no_such_scan"}}
     s2 = Runner(parse_matrix({**doc, "datasets": [bad], "cache_dir": str(tmp_path / "c2")}), LocalExecutor(1),
-                progress=False).run()
+                progress=False, report=write_report).run()
     err = load_cells(tmp_path / "results" / "mine").error.iloc[0]
     assert s2.failed == 1 and "/no_such_scan" in err and "not in bag" in err

@@ -12,9 +12,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from bench.config import ConfigError, parse_matrix
-from bench.executors import LocalExecutor
-from bench.runner import Runner, load_cells
+from bench.run.config import ConfigError, parse_matrix
+from bench.run.executors import LocalExecutor
+from bench.run.runner import Runner, load_cells
+from bench.report.write import write_report
 from ragnnarok import codehash
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -79,7 +80,7 @@ def test_outside_backend_package_reaches_table3(tiny_dataset, tmp_path, monkeypa
                   [{"kind": "offset_odometry", "sweep": {"offset_m": [0.25, 0.5]}}, {"kind": "dead_reckoning"}])
     with pytest.raises(ConfigError, match=r"backends.0.params.offset_m: Input should be a valid number"):
         parse_matrix({**doc, "backends": [{"kind": "offset_odometry", "params": {"offset_m": "far"}}]})
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert s.failed == 0
     t3 = pd.read_csv(tmp_path / "results" / "t" / "tiny" / "table3.csv")
     rows = t3[t3.backend.str.startswith("offset_odometry")]
@@ -101,7 +102,7 @@ def test_a_backend_that_breaks_its_spec_fails_its_cell_loudly(tiny_dataset, tmp_
     _install(tmp_path, monkeypatch, broken, groups=("ragnnarok.backends",))
     load_entry_points()
     doc = _matrix(tiny_dataset, tmp_path, [{"name": "naive"}], [{"kind": "offset_odometry"}])
-    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     cells = load_cells(tmp_path / "results" / "t")
     bad = cells[cells.backend_kind == "offset_odometry"]
     assert s.failed == 3 and bad.error.str.contains(r"did not report \['offset_m'\]").all()
@@ -123,7 +124,7 @@ def test_changed_plugin_code_reruns_exactly_its_cells(tiny_dataset, tmp_path, mo
     src = _install(tmp_path, monkeypatch, groups=("ragnnarok.frontends",))
     load_entry_points()
     doc = _matrix(tiny_dataset, tmp_path, [{"name": "naive"}, {"name": "snr_threshold"}], [{"kind": "ekf"}])
-    s1 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s1 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert (s1.computed, s1.cached) == (12, 0)
     before = load_cells(tmp_path / "results" / "t").set_index("cell_id")
     # the plugin's process() changes (its distribution's version does not): its cells must rerun
@@ -136,7 +137,7 @@ def test_changed_plugin_code_reruns_exactly_its_cells(tiny_dataset, tmp_path, mo
     registry._REGISTRY["snr_threshold"] = registry.FrontEndSpec("snr_threshold", mod.SnrThreshold, mod.SnrThreshold.Config,
                                                                 "entry-point:ragnnarok-plugin-demo")
     codehash.clear_caches()  # a new process would start with an empty memo
-    s2 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False).run()
+    s2 = Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()
     assert (s2.computed, s2.cached) == (6, 6)  # the plugin's 3 point-cloud + 3 EKF cells, nothing of naive
     after = load_cells(tmp_path / "results" / "t").set_index("cell_id")
     plug = [c for c in after.index if "/snr_threshold/" in c and c.endswith("pointcloud")]
@@ -147,9 +148,9 @@ def test_changed_plugin_code_reruns_exactly_its_cells(tiny_dataset, tmp_path, mo
 def test_relabelled_frontend_on_a_shared_cache_shows_the_new_label(tiny_dataset, tmp_path):
     doc = _matrix(tiny_dataset, tmp_path, [{"name": "naive"}, {"name": "ragnnarok_grid", "label": "grid_a"}],
                   [{"kind": "ekf"}])
-    Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     doc["frontends"][1]["label"] = "grid_b"
-    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    s = Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     assert s.computed == 0 and s.cached == 12  # same computation: every cell from the cache
     cells = load_cells(tmp_path / "results" / "t")
     assert "grid_b" in set(cells.frontend) and "grid_a" not in set(cells.frontend)
@@ -162,7 +163,7 @@ def test_nis_and_every_promised_metric_reach_metrics_csv(tiny_dataset, tmp_path)
     from localizers.backends.ekf import EKF_REPORTS
 
     doc = _matrix(tiny_dataset, tmp_path, [{"name": "lidar"}], [{"kind": "ekf"}])
-    Runner(parse_matrix(doc), LocalExecutor(2), progress=False).run()
+    Runner(parse_matrix(doc), LocalExecutor(2), progress=False, report=write_report).run()
     m = pd.read_csv(tmp_path / "results" / "t" / "metrics.csv")
     ekf = m[m.backend_kind == "ekf"]
     for name in EKF_REPORTS:
@@ -276,7 +277,7 @@ def test_a_backend_cell_digests_its_own_backend_code_not_every_registered_one():
     """A change to the SLAM module must not invalidate the EKF cells (and so on): each back end's
     cell digest covers its own module and what it imports, not the built-in registry's imports of
     every other back end (a whole paper matrix once reran after a SLAM-only refactor)."""
-    from bench.config import ResolvedBackend
+    from bench.run.config import ResolvedBackend
     from localizers.backends.discovery import available_backends
     from localizers.protocols import KidnappedProtocol
 
@@ -297,7 +298,7 @@ def test_a_cell_digests_the_icp_engine_its_config_selects_and_no_other():
     """The ICP engine is chosen by a string in the config, so no import names it: the config
     declares it (ICPConfig.selected_code) and the cell digest follows. An edit to the laser
     logs' point-to-line ICP must not rerun the EKF cells that use point-to-point ICP or KISS-ICP."""
-    from bench.config import ResolvedBackend
+    from bench.run.config import ResolvedBackend
     from localizers.backends.discovery import get_backend_spec
     from localizers.icp.base import ENGINES, ICPConfig, make_matcher
 
@@ -325,8 +326,8 @@ def test_a_cell_digests_the_icp_engine_its_config_selects_and_no_other():
 def test_named_settings_are_defined_once_and_matrices_name_them():
     """A matrix entry's `preset` is the same YAML file library code loads: the shipped matrices resolve
     to the configs their presets define, and an unknown preset is an error naming the allowed ones."""
-    from bench.config import ConfigError, load_matrix, parse_matrix, resolve
-    from bench.logs import SPARSE_LOG_EKF
+    from bench.run.config import ConfigError, load_matrix, parse_matrix, resolve
+    from bench.run.logs import SPARSE_LOG_EKF
     from bench.reference_map import REFERENCE_MAP_SLAM, SIMULATOR_SLAM
     from bench.presets import available_presets, preset_params
 
@@ -380,3 +381,34 @@ def test_no_import_circle_inside_bench():
                     seen.add(d)
                     stack.append((d, path + (d,)))
     assert not circles, "\n".join(sorted(set(circles))[:20])
+
+
+#: bench's rooms, bottom to top; a module imports only from its own room and the rooms below it.
+#: The shared modules (records, cache, presets, palette, scoring, reference_map) are bench's own
+#: top-level files (decision 0029).
+ROOMS = ("shared", "run", "analysis", "report", "workflows", "cli")
+#: What the report room may take from the run room: the typed config of the run it reports on and the
+#: sequence records its sections are about (readers of a results folder), nothing that computes.
+REPORT_READS_FROM_RUN = {"bench.run.config", "bench.run.datasets", "bench.run.manifest"}
+
+
+def _room(mod: str) -> str:
+    parts = mod.split(".")
+    return parts[1] if len(parts) > 1 and parts[1] in ROOMS else "shared"
+
+
+def test_bench_rooms_import_one_way():
+    """run -> analysis -> report -> workflows -> cli, each importing only from the rooms below it;
+    the report room reads only configs and sequence records from the run room (the runner takes
+    its report stage as an argument instead of importing it)."""
+    graph = _bench_imports()
+    assert {_room(m) for m in graph} == set(ROOMS), sorted({_room(m) for m in graph})  # every room is there
+    upward = [f"{m} -> {d}" for m, deps in graph.items() for d in deps
+              if ROOMS.index(_room(d)) > ROOMS.index(_room(m))]
+    assert not upward, upward
+    report_from_run = sorted({d for m, deps in graph.items() if _room(m) == "report" for d in deps
+                              if _room(d) == "run" and d != "bench.run"})
+    assert set(report_from_run) <= REPORT_READS_FROM_RUN, report_from_run
+    shared = sorted(m for m in graph if _room(m) == "shared" and m != "bench")
+    assert shared == ["bench.cache", "bench.palette", "bench.presets", "bench.records", "bench.reference_map",
+                      "bench.scoring"], shared

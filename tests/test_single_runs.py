@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from bench.compare import TIMING, read_non_timing
+from bench.analysis.compare import TIMING, read_non_timing
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -38,7 +38,7 @@ def intel():
 
 
 def test_slam_on_a_log_is_the_real_matrix_cell_and_cached(intel, tmp_path):
-    from bench.logs import slam_on_log
+    from bench.run.logs import slam_on_log
     from localizers.backends.slam import SLAMConfig
 
     cfg = SLAMConfig(optimiser={"mode": "isam2", "robust": "huber"})
@@ -57,7 +57,7 @@ def test_slam_on_a_log_is_the_real_matrix_cell_and_cached(intel, tmp_path):
 
 
 def test_localize_on_a_log_is_the_real_matrix_cell(intel, tmp_path):
-    from bench.logs import SPARSE_LOG_EKF, localize_on_log
+    from bench.run.logs import SPARSE_LOG_EKF, localize_on_log
 
     r = localize_on_log(intel, tmp_path / "out", SPARSE_LOG_EKF, drift=True, seed=0, cache_dir=tmp_path / "cache")
     _same(r.metrics, _committed("intel_s0_intel-corrected_lidar_ekf[p2p]"))

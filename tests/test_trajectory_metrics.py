@@ -69,9 +69,10 @@ def test_export_for_evo_reproduces_the_suites_ate_through_evos_api(tiny_dataset,
     from evo.core import metrics, sync
     from evo.tools import file_interface
 
-    from bench.config import parse_matrix
-    from bench.executors import LocalExecutor
-    from bench.runner import Runner
+    from bench.run.config import parse_matrix
+    from bench.run.executors import LocalExecutor
+    from bench.run.runner import Runner
+    from bench.report.write import write_report
 
     root = Path(__file__).resolve().parents[1]
     Runner(parse_matrix({"name": "ex", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
@@ -80,7 +81,7 @@ def test_export_for_evo_reproduces_the_suites_ate_through_evos_api(tiny_dataset,
                                        "sequences": ["*_t00"]}],
                          "frontends": [{"name": "naive"}, {"name": "lidar"}],
                          "backends": [{"kind": "ekf"}, {"kind": "dead_reckoning"}]}),
-           LocalExecutor(1), progress=False).run()
+           LocalExecutor(1), progress=False, report=write_report).run()
     out = tmp_path / "evo"
     p = subprocess.run([sys.executable, "-m", "bench.cli", "export", str(tmp_path / "results" / "ex"), "--out", str(out),
                         "--format", "evo"], cwd=root, capture_output=True, text=True)

@@ -19,8 +19,8 @@ import pytest
 from typer.testing import CliRunner
 
 from bench.cli import app
-from bench.compare import compare_runs, read_non_timing
-from bench.config import PROJECT_ROOT, load_matrix
+from bench.analysis.compare import compare_runs, read_non_timing
+from bench.run.config import PROJECT_ROOT, load_matrix
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -107,7 +107,7 @@ def test_compare_refuses_a_folder_without_a_run(tmp_path, two_copies):
 def test_committed_maps_seed_the_workdir_without_a_rebuild(tmp_path, monkeypatch):
     """The committed built-in maps carry the current key (else every fresh clone's main job would
     rebuild them), and a run's maps folder gets byte-identical copies without building any."""
-    import bench.maps as maps
+    import bench.run.maps as maps
     from bench.reference_map import map_key
 
     env = "env1_office"
@@ -128,7 +128,7 @@ def test_workdir_decides_a_user_matrixs_outputs_and_its_inputs_stay_beside_it(tm
     """A matrix saved inside a checkout wrote into the checkout even with --workdir: with
     RAGNNAROK_HOME set, its relative output folders go under it; a dataset path still resolves
     beside the matrix file; without it, everything resolves beside the file as before."""
-    from bench.config import load_matrix
+    from bench.run.config import load_matrix
 
     mine = tmp_path / "checkout" / "studies"
     mine.mkdir(parents=True)
@@ -147,7 +147,7 @@ def test_a_matrix_file_cannot_send_its_outputs_out_of_the_working_folder(tmp_pat
     """Under --workdir a shipped study's folders (written from bench/studies/ as ../../work/...) are
     the same folders under the working folder, and a user matrix whose relative folder would leave
     the working folder is refused with the field named (it was joined as given: /w/../../work/...)."""
-    from bench.config import ConfigError, load_matrix
+    from bench.run.config import ConfigError, load_matrix
 
     home = tmp_path / "w"
     monkeypatch.setenv("RAGNNAROK_HOME", str(home))

@@ -31,10 +31,10 @@ _STATE = {"debug": False}
 
 def _one_line(e: BaseException) -> tuple[str, int]:
     """The message and exit code for an error escaping a command (see the module docstring)."""
-    from bench.config import ConfigError
+    from bench.run.config import ConfigError
     from ragnnarok.data.errors import DataError
 
-    from bench.runner import DiskFull, ResultsFolderBusy
+    from bench.run.runner import DiskFull, ResultsFolderBusy
 
     user = isinstance(e, (DataError, ValueError, KeyError, FileNotFoundError, NotADirectoryError, PermissionError,
                           ConnectionError, DiskFull, ResultsFolderBusy))
@@ -90,7 +90,7 @@ def _main(verbose: bool = typer.Option(False, "--verbose", "-v", help="Log at IN
         os.environ["RAGNNAROK_HOME"] = str(workdir.resolve())
     if fixtures is not None:
         os.environ["RAGNNAROK_FIXTURES"] = str(fixtures.resolve())
-    from bench.config import workdir as _workdir
+    from bench.run.config import workdir as _workdir
 
     # the libraries' caches stay in the working folder (ONNX Runtime writes under XDG_CACHE_HOME, else ~/.cache)
     for var, sub in (("NUMBA_CACHE_DIR", "numba"), ("MPLCONFIGDIR", "matplotlib"), ("XDG_CACHE_HOME", "xdg")):

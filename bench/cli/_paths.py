@@ -14,7 +14,7 @@ class _Default:
         self.rel, self.many = rel, many
 
     def __call__(self) -> Path | list[Path]:
-        from bench.config import workdir
+        from bench.run.config import workdir
 
         p = workdir() / self.rel
         return [p] if self.many else p

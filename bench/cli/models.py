@@ -9,8 +9,8 @@ import typer
 
 from bench.cli import app
 from bench.cli._paths import wd
-from bench.evaluate import DEFAULT_AUTHORS_FOLDER as DEFAULT_FIXTURES
-from bench.evaluate import authors_checkpoints as _authors_checkpoints
+from bench.workflows.evaluate import DEFAULT_AUTHORS_FOLDER as DEFAULT_FIXTURES
+from bench.workflows.evaluate import authors_checkpoints as _authors_checkpoints
 
 
 @app.command()
@@ -143,7 +143,8 @@ def eval_gnn(
 @app.command("bench-latency")
 def bench_latency(out: Path = typer.Option(wd("results/table1_latency.md"), help="Markdown output.")) -> None:
     """Per-frame inference time of RaGNNarok and RadCloud (the paper's Table I), one and all threads."""
-    from bench.latency import measure, report
+    from bench.run.latency import measure
+    from bench.report.table1 import report
     from ragnnarok.data.atomic import atomic_write_text
 
     text = report(measure())

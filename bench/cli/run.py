@@ -11,8 +11,8 @@ import typer
 
 from bench.cli import app
 from bench.cli._paths import wd
-from bench.evaluate import DEFAULT_AUTHORS_FOLDER
-from bench.executors import ExecutorKind
+from bench.workflows.evaluate import DEFAULT_AUTHORS_FOLDER
+from bench.run.executors import ExecutorKind
 
 FRONTENDS = "naive,ragnnarok_velocity,ragnnarok_grid,ragnnarok,lidar"
 
@@ -49,7 +49,7 @@ def _finish(summary) -> None:
     typer.echo(summary.line())
     for s in summary.skipped:
         typer.echo(f"skipped: {s}", err=True)
-    from bench.config import fixtures_dir
+    from bench.run.config import fixtures_dir
 
     if summary.skipped and not fixtures_dir().is_dir():
         typer.echo(f"hint: the real fixtures' folder {fixtures_dir()} does not exist; name it with --fixtures DIR "
@@ -61,11 +61,10 @@ def _finish(summary) -> None:
 
 def _run_matrix(cfg, executor: ExecutorKind | str, workers: Optional[int], address: Optional[str],
                 run_name: Optional[str] = None):
-    from bench.executors import make_executor
-    from bench.runner import Runner
+    from bench.run.executors import make_executor
+    from bench.workflows.matrix import run_matrix
 
-    runner = Runner(cfg, make_executor(executor, workers, address), run_name=run_name)
-    summary = runner.run()
+    summary, runner = run_matrix(cfg, make_executor(executor, workers, address), run_name=run_name)
     _finish(summary)
     return summary, runner
 
@@ -97,7 +96,7 @@ def bench_cmd(
     """Run a benchmark matrix: datasets x front ends x back ends, cached and resumable; writes
     results/<run>/ (tidy CSV/Parquet per cell, Tables I-III in Markdown/CSV/LaTeX next to the
     paper's, figures, report.md). An unchanged rerun does no work; a killed run resumes."""
-    from bench.config import builtin_matrices, load_matrix, with_overrides
+    from bench.run.config import builtin_matrices, load_matrix, with_overrides
 
     if quick:
         if f"{matrix}_quick" not in builtin_matrices():
@@ -108,7 +107,7 @@ def bench_cmd(
     cfg = with_overrides(load_matrix(matrix), cache_dir=cache_dir, results_dir=results_dir, maps_dir=maps_dir,
                          data_root=data_root)
     if check:
-        from bench.plan_check import check_matrix, check_plan
+        from bench.run.plan_check import check_matrix, check_plan
 
         typer.echo(check_plan(cfg, show_config))
         raise typer.Exit(0 if check_matrix(cfg).ok else 1)
@@ -127,8 +126,8 @@ def reproduce(
     is almost instant; a killed run resumes). Wall times on a 2-core machine: README."""
     if quick == paper:
         raise typer.BadParameter("pass exactly one of --quick or --paper")
-    from bench.compare import committed_reference, compare_runs, reproduce_across_machines
-    from bench.config import load_matrix
+    from bench.analysis.compare import committed_reference, compare_runs, reproduce_across_machines
+    from bench.run.config import load_matrix
 
     summary, _ = _run_matrix(load_matrix("quick" if quick else "paper"), executor, workers, None)
     ref = committed_reference(summary.run_dir)
@@ -156,7 +155,7 @@ def compare(
 ) -> None:
     """Print every non-timing value that differs between a run and a reference run (or that they
     match); exit 1 when any differs."""
-    from bench.compare import committed_reference, compare_runs, reproduce_across_machines
+    from bench.analysis.compare import committed_reference, compare_runs, reproduce_across_machines
 
     ref = reference if reference is not None else committed_reference(run)
     if ref is None:
@@ -190,7 +189,7 @@ def build_maps(
     mapping run covered."""
     import json
 
-    from bench.maps import build_reference_maps
+    from bench.run.maps import build_reference_maps
     from bench.reference_map import map_quality
     from ragnnarok.sim.dataset import resolve_environments
 
@@ -221,7 +220,7 @@ def eval_pointclouds(
 ) -> None:
     """Point-cloud quality per front end, seen vs unseen environments (the paper's Table II).
     Runs through the benchmark runner (cached; the run's cells and report go to OUT/run/)."""
-    from bench.evaluate import evaluate_pointclouds
+    from bench.workflows.evaluate import evaluate_pointclouds
 
     res = evaluate_pointclouds(dataset, out, _split(frontends, "front end"), cache_dir, maps_dir,
                                authors_checkpoints, workers)
@@ -242,7 +241,7 @@ def eval_radarhd_real(
 ) -> None:
     """Table II on real radar (the RadarHD authors' image pairs with lidar): lidar, Naive, our RadarHD
     and the authors' own model, seen and unseen buildings; and the realism of simulated radar images."""
-    from bench.real_radarhd import evaluate
+    from bench.run.real_radarhd import evaluate
 
     md = evaluate(fixtures, out, stride, engine, sim_frames, progress=typer.echo, real_checkpoint=real_checkpoint)
     typer.echo(md.read_text())
@@ -256,7 +255,7 @@ def eval_ego_velocity(
 ) -> None:
     """The radar's ego-velocity (REVE 3D and planar) against the recording's own IMU, and the loop
     closure of radar-inertial odometry under both motion models."""
-    from bench.ego_velocity_check import write
+    from bench.run.ego_velocity_check import write
     from ragnnarok.data.loaders import load_any
 
     typer.echo(write(load_any(bag, calibration=calibration), out).read_text())
@@ -276,7 +275,7 @@ def eval_trajectories(
     """EKF + ICP localization of every front end in the reference maps, plus dead reckoning:
     the paper's Table III, ATE histogram (Figure 5) and trajectory plot (Figure 4). Runs through
     the benchmark runner (cached; the run's cells and report go to OUT/run/)."""
-    from bench.evaluate import evaluate_trajectories
+    from bench.workflows.evaluate import evaluate_trajectories
 
     engines = _split(icp, "ICP engine")
     bad = [e for e in engines if e not in {x.value for x in Engine}]
@@ -298,7 +297,7 @@ def eval_maps(
     cache_dir: Path = typer.Option(wd("cache"), help="The cache its cells share with the matrices."),
 ) -> None:
     """Maps from each front end's clouds (EKF poses and radar SLAM) vs the lidar reference (Figure 7)."""
-    from bench.maps_eval import evaluate_maps
+    from bench.workflows.maps_eval import evaluate_maps
     from ragnnarok.data import store
     from ragnnarok.sim.dataset import load_dataset
 
@@ -319,7 +318,7 @@ def slam(
     cache_dir: Path = typer.Option(wd("cache"), help="The cache its cells share with the matrices."),
 ) -> None:
     """GTSAM pose-graph SLAM on a CARMEN log with the lidar as the front end; ATE against the corrected poses."""
-    from bench.logs import slam_on_log
+    from bench.run.logs import slam_on_log
     from localizers.backends.slam import SLAMConfig
 
     r = slam_on_log(log, out, SLAMConfig(optimiser={"mode": mode.value, "robust": robust.value}), drift, seed,
@@ -340,7 +339,7 @@ def localize_log(
     cache_dir: Path = typer.Option(wd("cache"), help="The cache its cells share with the matrices."),
 ) -> None:
     """EKF localization on a CARMEN log in a map built from its corrected poses (lidar front end)."""
-    from bench.logs import SPARSE_LOG_EKF, localize_on_log
+    from bench.run.logs import SPARSE_LOG_EKF, localize_on_log
 
     if nn not in ("grid", "kdtree"):
         raise typer.BadParameter(f"{nn!r} not allowed; allowed: ['grid', 'kdtree']", param_hint="--nn")
@@ -350,25 +349,37 @@ def localize_log(
                f"heading {r.estimate.ate_hd_mean_deg:.2f} deg; {r.metrics}")
 
 
+@app.command("report")
+def report_cmd(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. work/results/quick."),
+               base: Optional[Path] = typer.Option(None, help="The matrix's folder its relative paths resolve against "
+                                                   "(default: inferred from where RUN_DIR lies under its config's "
+                                                   "results_dir; give it for a folder copied elsewhere).")) -> None:
+    """Write a finished run's report.md, tables and figures again from its folder (cell records,
+    config, sequences, latency rows) and the cache its config names; no cell is computed."""
+    from bench.workflows.matrix import rebuild_report
+
+    typer.echo(f"wrote {rebuild_report(run_dir, base)}")
+
+
 @app.command("rederive")
 def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. results/paper."),
              control: str = typer.Option(None, help="The control run beside RUN_DIR whose environment-level "
                                          "claims are shown beside the run's (default: its matrix's `control`).")) -> None:
     """Rewrite a finished run's re-acquisition verdicts and tables from its own windows.csv.gz files
     (no cache needed, no cell recomputed): brings an old run to the current statistics."""
-    from bench.relocalization import rederive_report
+    from bench.analysis.relocalization import rederive_report
 
     if not (run_dir / "report.md").exists():
         raise FileNotFoundError(f"{run_dir}: not a finished run (no report.md)")
-    from bench.generalisation import rederive_generalisation
-    from bench.manifest import check_manifest, update_manifest
+    from bench.analysis.generalisation import rederive_generalisation
+    from bench.run.manifest import check_manifest, update_manifest
 
     _, problems = check_manifest(run_dir)
     if problems:  # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
         raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
                          + "; rederive reads only files as the run wrote them")
-    from bench.generalisation import run_control
-    from bench.report import rewrite_control_summary
+    from bench.analysis.generalisation import run_control
+    from bench.report.write import rewrite_control_summary
 
     control = control or run_control(run_dir)
     written = rederive_report(run_dir) + rederive_generalisation(run_dir, control)
@@ -409,7 +420,7 @@ def export(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.
            format: ExportFormat = typer.Option(ExportFormat.EVO, help="'evo': TUM files, index.csv, evo_ape commands.")) -> None:
     """Export a run's trajectories for the ecosystem: ground truth and every estimate as evo-ready TUM
     files, with the evo_ape commands that reproduce the suite's ATE."""
-    from bench.export import export_evo
+    from bench.run.export import export_evo
 
     index = export_evo(run_dir, out)
     typer.echo(f"{index}: {sum(1 for _ in open(index)) - 1} trajectories; evo commands in {out / 'evo_commands.sh'}")

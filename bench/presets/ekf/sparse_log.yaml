@@ -1,4 +1,4 @@
-# EKF + ICP on logs with one scan every ~3 s (the real CARMEN logs; bench/logs.py, `localize-log`).
+# EKF + ICP on logs with one scan every ~3 s (the real CARMEN logs; bench/run/logs.py, `localize-log`).
 description: EKF on sparse laser logs
 params:
   icp: {max_correspondence_m: 0.5, trim_ratio: 0.8, min_pairs: 20, max_iterations: 20}  # more iterations than at 20 Hz

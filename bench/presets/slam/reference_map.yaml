@@ -1,4 +1,4 @@
-# The reference-map runs (bench/maps.py): lidar SLAM on each environment's mapping trial.
+# The reference-map runs (bench/run/maps.py): lidar SLAM on each environment's mapping trial.
 # The SLAM that holds up on the real laser logs (odometry bias state, multi-start scan factors,
 # aliasing test, correlative loop search, GNC, revisit factors), chosen on the mapping trials of the
 # built-in and generated plans, no test trial: decision record 0012. Two exceptions: the scan factors

@@ -62,7 +62,7 @@ class Comparison:
     only_reference: list[tuple[str, str]]
     cells_only_run: list[str] = dataclasses.field(default_factory=list)  # cells (any status) one run lacks
     cells_only_reference: list[str] = dataclasses.field(default_factory=list)
-    # files of either run edited, removed or added after it ran (its manifest.json; bench/manifest.py)
+    # files of either run edited, removed or added after it ran (its manifest.json; bench/run/manifest.py)
     edited: list[str] = dataclasses.field(default_factory=list)
 
     @property
@@ -135,7 +135,7 @@ def compare_runs(run_dir: str | Path, reference_dir: str | Path, rtol: float = 0
     common = sa.index.intersection(sb.index)
     changed = [c for c in common if sa[c] != sb[c]]
     status = pd.DataFrame({"cell_id": changed, "run": [sa[c] for c in changed], "reference": [sb[c] for c in changed]})
-    from bench.manifest import check_manifest
+    from bench.run.manifest import check_manifest
 
     edited = [f"run {e}" for e in check_manifest(run)[1]] + [f"reference {e}" for e in check_manifest(ref)[1]]
     return Comparison(run, ref, int(len(both)), differ, status,
@@ -154,7 +154,7 @@ def committed_reference(run_dir: str | Path) -> Path | None:
     ``metrics.csv``, ``cells.csv`` and ``config.yaml``); None where there is none or it is the run itself."""
     from importlib import resources
 
-    from bench.config import reference_dir
+    from bench.run.config import reference_dir
 
     root = reference_dir()
     name = Path(run_dir).name
@@ -299,7 +299,7 @@ def configured_otherwise(run_dir: str | Path, reference_dir: str | Path) -> dict
     """The front ends (labels) both runs have but with other parameters (their ``config.yaml``'s
     expanded front ends), each with what differs (``engine onnx_int8, reference onnx``): their cells
     are other computations, so their numbers are no reproduction of each other."""
-    from bench.manifest import run_config
+    from bench.run.manifest import run_config
 
     def params(d: Path) -> dict[str, dict]:
         fes = (run_config(d).get("expanded") or {}).get("frontends") or []

@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import os
 import time
+from typing import Any
 
 import numpy as np
 import torch
 from threadpoolctl import threadpool_limits
-
-PAPER_TABLE1 = {"RaGNNarok": (7.3, 1.3), "RadCloud": (178.5, 8.2), "RadarHD": (290.7, 33.3)}
 
 
 def _time(fn, n: int, warm: int = 3) -> np.ndarray:
@@ -119,21 +118,20 @@ def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -
     return rows
 
 
-def report(rows: list[dict], command: str = ".venv/bin/ragnnarok bench-latency") -> str:
-    lines = ["# Inference time (the paper's Table I), measured on this machine's CPU", "",
-             f"Command: `{command}`. One process, one run; median and 90th percentile "
-             "per frame.", "",
-             "| model | threads | median ms | p90 ms | ratio to RaGNNarok (numpy), same threads |", "|---|---|---|---|---|"]
-    for r in rows:
-        base = next(x for x in rows if x["threads"] == r["threads"] and x["model"].endswith("(numpy fast path)"))
-        lines.append(f"| {r['model']} | {r['threads']} | {r['median_ms']:.3f} | {r['p90_ms']:.3f} | "
-                     f"{r['median_ms'] / base['median_ms']:.1f}x |")
-    loads = [r["load_1min"] for r in rows if "load_1min" in r]
-    if loads:
-        lines += ["", f"Load average (1 min) while measured: {min(loads):.2f} to {max(loads):.2f} on "
-                      f"{os.cpu_count()} cores; above the core count the timings include waiting for a core."]
-    pi = ", ".join(f"{k} {v[0]} ms" for k, v in PAPER_TABLE1.items())
-    gpu = ", ".join(f"{k} {v[1]} ms" for k, v in PAPER_TABLE1.items())
-    lines += ["", f"The paper (Table I): Raspberry Pi 5: {pi}; desktop GPU (T1000): {gpu}. "
-              "No GPU was lent to this task, so there is no GPU column."]
-    return "\n".join(lines)
+def cached_rows(latency: Any, cache: Any) -> list[dict]:
+    """Table I's rows for the matrix's ``latency`` settings, measured once per machine, code and
+    package versions (cached under that key, so a rerun on the same machine reuses them)."""
+    import platform
+
+    from bench.cache import key_of
+    from bench.run.provenance import environment_info
+    from ragnnarok.codehash import code_digest
+
+    env = environment_info()
+    key = key_of("latency", code_digest(measure), platform.node(), env["machine"], env["packages"],
+                 latency.model_dump())
+    got = cache.get_json("latency", key)
+    if got is None:
+        got = {"rows": measure(latency.frames, latency.radcloud_runs, latency.radarhd_runs)}
+        cache.put_json("latency", key, got)
+    return got["rows"]

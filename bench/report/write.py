@@ -18,25 +18,25 @@ import pandas as pd
 import yaml
 from tqdm import tqdm
 
-from bench.cache import Cache, key_of
+from bench.cache import Cache
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
-from bench.baseline_strength import mark, strength_labels
-from bench.relocalization import paired_checks, window_table, write_relocalization
-from bench.config import MatrixConfig, portable
-from bench.datasets import SequenceRef
-from bench.published import load_published, relations_lines, relations_table
-from bench.table3 import CONVENTIONS as TRAJ_CONVENTIONS
-from bench.table3 import TrajectoryRecord, aggregate as aggregate_trajectories, ordering_checks as t3_checks
-from bench.table3 import write_reports as write_table3
+from bench.analysis.baseline_strength import mark, strength_labels
+from bench.analysis.relocalization import paired_checks, window_table, write_relocalization
+from bench.run.config import MatrixConfig, portable
+from bench.run.datasets import SequenceRef
+from bench.analysis.published import load_published, relations_lines, relations_table
+from bench.analysis.table3 import CONVENTIONS as TRAJ_CONVENTIONS
+from bench.analysis.table3 import TrajectoryRecord, aggregate as aggregate_trajectories, ordering_checks as t3_checks
+from bench.analysis.table3 import write_reports as write_table3
 from bench.palette import occupancy_from_arrays
-from bench.table3 import write_trajectories
+from bench.analysis.table3 import write_trajectories
 from localizers.core.metrics import PerFrameErrors
 from localizers.mapping.occupancy import OccupancyMap
 from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
-from bench.metrics_section import registered_section
+from bench.report.metrics_section import registered_section
 from ragnnarok.eval.table2 import GROUP_LIST_PREFIX, PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
 from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
@@ -272,7 +272,7 @@ def _table_body(md_file: Path) -> list[str]:
 def _rel(p: Path | str) -> str:
     """A path as a committed report shows it: relative to the project (``shared/fixtures/...`` for the
     fixtures), never one machine's absolute path."""
-    from bench.config import PROJECT_ROOT, fixtures_dir
+    from bench.run.config import PROJECT_ROOT, fixtures_dir
 
     q = Path(p).resolve()
     for base, prefix in ((fixtures_dir(), "shared/fixtures"), (PROJECT_ROOT, ""), (Path.cwd().resolve(), "")):
@@ -313,32 +313,20 @@ def training_notes(artifact_paths: dict[str, list[Path]]) -> list[str]:
     return notes
 
 
-def latency_table(cfg: MatrixConfig, cache: Cache, out: Path) -> list[str]:
-    """Table I, measured once per machine and software versions (cached under that key)."""
-    import platform
+def latency_table(cfg: MatrixConfig, run_dir: Path) -> list[str]:
+    """Table I from the rows the run measured (``latency.json``; cached per machine by the run)."""
+    from bench.report.table1 import report
 
-    from bench.latency import measure, report
-    from bench.provenance import environment_info
-
-    env = environment_info()
-    from ragnnarok.codehash import code_digest
-
-    key = key_of("latency", code_digest("bench.latency"), platform.node(), env["machine"], env["packages"],
-                 cfg.latency.model_dump())
-    got = cache.get_json("latency", key)
-    if got is None:
-        got = {"rows": measure(cfg.latency.frames, cfg.latency.radcloud_runs, cfg.latency.radarhd_runs)}
-        cache.put_json("latency", key, got)
-    rows = got["rows"]
+    rows = json.loads((run_dir / "latency.json").read_text())["rows"]
     text = report(rows, f"ragnnarok bench {cfg.name} (latency stage)")
-    atomic_write_text(out / "table1.md", text + "\n")
-    atomic_write_text(out / "table1.csv", pd.DataFrame(rows, columns=["model", "threads", "median_ms", "p90_ms"]
-                                                    ).to_csv(index=False))  # the same columns from the cache
+    atomic_write_text(run_dir / "table1.md", text + "\n")
+    atomic_write_text(run_dir / "table1.csv", pd.DataFrame(rows, columns=["model", "threads", "median_ms", "p90_ms"]
+                                                        ).to_csv(index=False))  # the columns of latency.json's rows
     tex = ["\\begin{tabular}{lrrr}", "\\hline", "Model & Threads & Median ms & p90 ms \\\\", "\\hline"]
     tex += [f"{r['model'].replace('_', chr(92) + '_')} & {r['threads']} & {r['median_ms']:.3f} & {r['p90_ms']:.3f} \\\\"
             for r in rows]
     tex += ["\\hline", "\\end{tabular}"]
-    atomic_write_text(out / "table1.tex", "\n".join(tex) + "\n")
+    atomic_write_text(run_dir / "table1.tex", "\n".join(tex) + "\n")
     return text.splitlines()[2:]
 
 
@@ -470,7 +458,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
         lines += _dataset_lines(ds, [r for r in refs if r.dataset == ds.name], ctx, verdicts)
     if cfg.latency.enabled:
         lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
-        lines += latency_table(cfg, cache, run_dir) + [""]
+        lines += latency_table(cfg, run_dir) + [""]
     ct = compute_time([r for r in records if isinstance(r, CellRecord)], run_dir)
     if ct:
         lines += ["## Compute time", ""] + ct + [""]
@@ -542,7 +530,7 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
                                               "sequences)" for g, e in groups.items()) + ".", ""]
     flagged: dict[str, str] = {}
     if ds.map == "reference":
-        from bench.generalisation import flagged_maps, map_flags
+        from bench.analysis.generalisation import flagged_maps, map_flags
 
         lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.cfg.maps_dir, out / "reference_maps.csv",
                                      ctx.cfg.map_source)
@@ -578,8 +566,8 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
 
 def cpu_sensitivity_lines(recs: list[Any]) -> list[str]:
     """A note under the tables where rows of the CPU-sensitive front ends appear
-    (:data:`bench.compare.CPU_SENSITIVE_FRONTENDS`)."""
-    from bench.compare import CPU_SENSITIVE_FRONTENDS, SENSITIVE_SPREAD_SHARE
+    (:data:`bench.analysis.compare.CPU_SENSITIVE_FRONTENDS`)."""
+    from bench.analysis.compare import CPU_SENSITIVE_FRONTENDS, SENSITIVE_SPREAD_SHARE
 
     names = sorted({r.frontend for r in recs if r.frontend.split("[")[0] in CPU_SENSITIVE_FRONTENDS})
     if not names:
@@ -596,7 +584,7 @@ def evo_lines(recs: list[Any], cfg: Any, out: Path) -> list[str]:
     rows = [r for r in recs if isinstance(r, CellRecord) and r.ok and "evo_ape_rmse_m" in r.metrics]
     if not rows:
         return []
-    from bench.config import resolve
+    from bench.run.config import resolve
 
     how = {}
     for be in resolve(cfg)[1]:
@@ -663,7 +651,7 @@ def _table2_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_r
                                     "train_environments": "see 'Models' below"}, paper_rows=simulated_radar)
     lines = [f"### Point-cloud quality (Table II): [`md`]({ds.name}/table2.md), [`csv`]({ds.name}/table2.csv), "
              f"[`tex`]({ds.name}/table2.tex)", ""] + _table_body(out / "table2.md")
-    weak = strength_labels(t2, ctx.artifact_paths) if simulated_radar else {}  # bench/baseline_strength.py
+    weak = strength_labels(t2, ctx.artifact_paths) if simulated_radar else {}  # bench/analysis/baseline_strength.py
     for label, why in weak.items():
         lines += [f"**{label} is not at its published strength** ({why}): its rows stand, and no ordering "
                   "verdict is drawn from it (every line comparing with it says so).", ""]
@@ -708,7 +696,7 @@ def _reacquisition_part(ds: Any, win: pd.DataFrame, trs: list[Any], out: Path, c
     """The kidnapped and perturbed-start restarts: tables, trial-level tests, basin and per-trial figures."""
     if win.empty:
         return []
-    from bench.table3 import per_sequence
+    from bench.analysis.table3 import per_sequence
 
     rl = write_relocalization(win, out, _labels(ctx.cfg), ctx.cfg.figures,
                               per_sequence([r for r in trs if r.localizer]) if trs else None, weak, verdict_win)
@@ -727,8 +715,8 @@ def _generalisation_part(ds: Any, mine: list[SequenceRef], per_seq, trs: list[An
     env_of = {r.name: r.environment for r in mine}
     if len(set(env_of.values())) < 3:
         return []
-    from bench.generalisation import claims_with_maps, control_csv, map_flags, write_generalisation
-    from bench.table3 import per_sequence
+    from bench.analysis.generalisation import claims_with_maps, control_csv, map_flags, write_generalisation
+    from bench.analysis.table3 import per_sequence
 
     tps = per_sequence([r for r in trs if r.localizer and "/" not in r.backend]) if trs else None
     gl = write_generalisation(claims_with_maps(env_of, map_flags(out), per_seq, tps, win if not win.empty else None),
@@ -742,7 +730,7 @@ def _generalisation_part(ds: Any, mine: list[SequenceRef], per_seq, trs: list[An
 
 def _collect_verdicts(name: str, t2, per_seq, t3, trs: list[Any], win: pd.DataFrame, weak: dict[str, str], out: Path,
                       ctx: _Context, verdicts: _Verdicts) -> None:
-    from bench.table3 import per_sequence
+    from bench.analysis.table3 import per_sequence
 
     checks = ((t2_checks(t2, per_seq) if t2 is not None else []) +
               (t3_checks(t3, per_sequence(trs)) if t3 is not None else []) + paired_checks(win))
@@ -861,7 +849,7 @@ def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> 
     tested over environments."""
     import re
 
-    from bench.relocalization import verdict
+    from bench.analysis.relocalization import verdict
 
     keep = []
     for c in checks:

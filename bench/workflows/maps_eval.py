@@ -14,11 +14,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.config import DatasetConfig, FrontEndVariant
-from bench.maps import reference_map
+from bench.run.config import DatasetConfig, FrontEndVariant
+from bench.run.maps import reference_map
 from bench.palette import map_panels_figure
 from bench.reference_map import SIMULATOR_SLAM
-from bench.single import backend, run_small
+from bench.run.single import backend, run_small
 from localizers.mapping.occupancy import MapperConfig, build_map, compare_maps
 from localizers.tools.map_server import save_map
 from ragnnarok.config import deep_merge

@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from bench.cache import Cache
-from bench.config import ResolvedBackend, ResolvedFrontEnd
-from bench.datasets import SequenceRef
+from bench.run.config import ResolvedBackend, ResolvedFrontEnd
+from bench.run.datasets import SequenceRef
 from bench.records import CellRecord, CellResult
 from bench.scoring import NotApplicable, backend_cell, pointcloud_cell
 from ragnnarok.data.errors import MissingInput

@@ -31,7 +31,7 @@ def environment_info() -> dict[str, Any]:
             vers[p] = None
     git: dict[str, Any] = {}
     try:
-        root = Path(__file__).resolve().parents[1]
+        root = Path(__file__).resolve().parents[2]
         git["commit"] = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
                                        check=True).stdout.strip()
         # changed tracked files outside results/ (a rerun rewrites committed reports; that is not code)
@@ -40,7 +40,7 @@ def environment_info() -> dict[str, Any]:
                                            check=True).stdout.strip())
     except (OSError, subprocess.CalledProcessError):
         git = {"commit": None, "dirty": None}
-    lock = Path(__file__).resolve().parents[1] / "requirements.lock"
+    lock = Path(__file__).resolve().parents[2] / "requirements.lock"
     lock_sha = hashlib.sha256(lock.read_bytes()).hexdigest() if lock.exists() else None
     return {"ragnnarok_bench": ragnnarok.__version__, "python": sys.version.split()[0], "packages": vers, "git": git,
             "requirements_lock_sha256": lock_sha,

@@ -3,7 +3,11 @@
 ``Runner(cfg).run()``: dataset stage (simulate / convert, digest) -> reference maps ->
 plan the cells (content-addressed keys) -> run the tasks whose cells are not cached on
 an executor -> write each cell's record atomically into ``results/<run>/cells/`` -> tidy
-tables (CSV + Parquet) -> report (Tables I-III, figures, ``report.md``). Rerunning an
+tables (CSV + Parquet), Table I's latency rows (``latency.json``), the cells in matrix order
+(``plan.json``), the sequences and front-end files the cells read (``sequences.json``,
+``artifacts.json``) -> the report stage the
+caller hands in (``Runner(cfg, report=write_report)``: Tables I-III, figures, ``report.md``; the
+run room imports no report code, so a runner without one writes the tidy results only). Rerunning an
 unchanged matrix finds every cell in the cache; a changed front-end parameter changes
 that front end's key and so reruns only its cells.
 """
@@ -21,18 +25,18 @@ import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 import pandas as pd
 import yaml
 
 import ragnnarok
 from bench.cache import Cache, file_digest, input_file_parts, key_of
-from bench.cells import CellSpec, Task, cached_result, run_task
-from bench.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
-from bench.datasets import SequenceRef, prepare_dataset
-from bench.executors import Executor, LocalExecutor, sigterm_as_interrupt
-from bench.provenance import environment_info
+from bench.run.cells import CellSpec, Task, cached_result, run_task
+from bench.run.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
+from bench.run.datasets import SequenceRef, prepare_dataset
+from bench.run.executors import Executor, LocalExecutor, sigterm_as_interrupt
+from bench.run.provenance import environment_info
 from ragnnarok.config import check_name
 from ragnnarok.data.errors import DataError
 from bench.records import ODOMETRY, POINTCLOUD, CellRecord
@@ -207,12 +211,24 @@ def _row_source(be: ResolvedBackend) -> str:
     return be.spec.row_source(be.config) if be.spec.row_source is not None else ODOMETRY
 
 
+#: What the run itself writes into its folder (everything else is the report stage's).
+RUN_FILES = frozenset({"cells", "cells.csv", "cells.parquet", "metrics.csv", "metrics.parquet", "config.yaml",
+                       "environment.json", "run.json", "latency.json", "plan.json", "sequences.json",
+                       "artifacts.json"})
+
+#: The report stage a caller hands the runner: ``(run_dir, cfg, records, refs, cache, summary,
+#: artifact_paths, progress=) -> report path`` (:func:`bench.report.write.write_report`).
+ReportStage = Callable[..., Path]
+
+
 class Runner:
-    """Plans and runs a matrix. ``progress=False`` silences the bars (tests)."""
+    """Plans and runs a matrix. ``progress=False`` silences the bars (tests); ``report``: the stage
+    that writes ``report.md`` from the run's results (none: tidy results and tables only)."""
 
     def __init__(self, cfg: MatrixConfig, executor: Executor | None = None, run_name: str | None = None,
-                 progress: bool = True, wait_for_lock: bool = True) -> None:
+                 progress: bool = True, wait_for_lock: bool = True, report: ReportStage | None = None) -> None:
         self.cfg = cfg
+        self.report = report
         self.executor = executor or LocalExecutor()
         self.run_dir = Path(cfg.results_dir) / check_name(cfg.name if run_name is None else run_name, "run name")
         self.wait_for_lock = wait_for_lock
@@ -290,7 +306,7 @@ class Runner:
     def _prepare_datasets(self, summary: RunSummary) -> tuple[list[SequenceRef], list[CellRecord]]:
         """Every dataset's sequences; a dataset that fails is one failed record (an absent optional
         one is skipped with a note), and the others go on."""
-        from bench.progress import progress as bar
+        from bench.run.progress import progress as bar
 
         failed: list[CellRecord] = []
         refs: list[SequenceRef] = []
@@ -320,7 +336,7 @@ class Runner:
         map_digest: dict[str, str] = {}
         ref_envs = sorted({r.environment for r in refs if r.map_mode == "reference"})
         if ref_envs:
-            from bench.maps import build_reference_maps
+            from bench.run.maps import build_reference_maps
 
             env_files = {r.environment: r.environment_file for r in refs
                          if r.map_mode == "reference" and r.environment_file}
@@ -452,7 +468,7 @@ class Runner:
                 summary.wall_s = time.perf_counter() - t0
                 atomic_write_text(stage / "run.json", json.dumps({"report_key": self._report_key,
                                                                   "summary": portable(asdict(summary), self.cfg.base_dir)}, indent=1))
-                from bench.manifest import write_manifest
+                from bench.run.manifest import write_manifest
 
                 write_manifest(stage)  # last: every file the run wrote, so a later edit to any table is found
                 _refuse_empty_replacement(stage, self.run_dir, summary.skipped)
@@ -481,7 +497,7 @@ class Runner:
         summary.cells = len(records) + n_todo
         summary.cached = sum(r.cached for r in records)
         summary.not_applicable = sum(r.status == "not_applicable" for r in records)
-        from bench.progress import progress
+        from bench.run.progress import progress
 
         bar_all = progress(summary.cells, "cells", self.progress, initial=len(records))
         bar_fe = progress(sum(t.frontend is not None for t in tasks), "front ends", self.progress, position=1, leave=False)
@@ -507,9 +523,20 @@ class Runner:
         # matrix order, not completion order: a fresh run and a cached rerun write the same tables
         records.sort(key=lambda r: self.plan_order.get(r.cell_id, len(self.plan_order)))
         self._write_tables(out, records)
-        from bench.report import write_report
+        if self.cfg.latency.enabled:
+            from bench.run.latency import cached_rows
 
-        self._report_key = key_of("report", code_digest("bench.report"), sorted(r.key for r in records if r.ok),
+            atomic_write_text(out / "latency.json", json.dumps({"rows": cached_rows(self.cfg.latency, self.cache)},
+                                                               indent=1))
+        self.records, self.refs = records, refs
+        base = self.cfg.base_dir
+        atomic_write_text(out / "plan.json", json.dumps({"cells": [r.cell_id for r in records]}, indent=1))
+        atomic_write_text(out / "sequences.json", json.dumps(portable([asdict(r) for r in refs], base), indent=1))
+        atomic_write_text(out / "artifacts.json", json.dumps(
+            portable({k: [str(p) for p in v] for k, v in self.artifact_paths.items()}, base), indent=1))
+        if self.report is None:
+            return
+        self._report_key = key_of("report", code_digest(self.report), sorted(r.key for r in records if r.ok),
                                   self.cfg.model_dump(mode="json"), [asdict(r) for r in refs], env["git"],
                                   summary.skipped)
         state_file = self.run_dir / "run.json"
@@ -518,23 +545,20 @@ class Runner:
                 and not summary.failed):
             self._reuse_report(out)
         else:
-            from bench.progress import progress as bar
+            from bench.run.progress import progress as bar
 
             with bar(1, "report", enabled=self.progress and not sys.stderr.isatty()) as b:  # a heartbeat in logs
-                write_report(out, self.cfg, records, refs, self.cache, summary, self.artifact_paths,
-                             progress=self.progress)
+                self.report(out, self.cfg, records, refs, self.cache, summary, self.artifact_paths,
+                            progress=self.progress)
                 b.update()
         summary.report = str(self.run_dir / "report.md")
-        self.records, self.refs = records, refs
 
     def _reuse_report(self, out: Path) -> None:
         """Copy the previous run's report files (tables, figures) into ``out``: nothing they show changed."""
         import shutil
 
-        mine = {"cells", "cells.csv", "cells.parquet", "metrics.csv", "metrics.parquet", "config.yaml",
-                "environment.json", "run.json"}
         for p in self.run_dir.iterdir():
-            if p.name in mine:
+            if p.name in RUN_FILES:
                 continue
             if p.is_dir():
                 shutil.copytree(p, out / p.name, dirs_exist_ok=True)
@@ -544,21 +568,26 @@ class Runner:
     def _write_tables(self, out: Path, records: list[CellRecord]) -> None:
         """``cells.csv/.parquet`` (one row per cell) and ``metrics.csv/.parquet`` (tidy: one row per
         cell and metric)."""
-        base = ["cell_id", "dataset", "sequence", "environment", "group", "frontend", "backend", "backend_kind",
-                "protocol", "status", "cached", "wall_s", "error"]
-        wide = []
-        for r in sorted(records, key=lambda r: r.cell_id):
-            d = r.model_dump()
-            wide.append({**{k: d.get(k) for k in base}, **r.metrics})
-        df = pd.DataFrame(wide, columns=None if wide else base)
-        tidy = df.melt(id_vars=[c for c in base if c in df.columns], var_name="metric", value_name="value")
-        tidy = tidy[tidy["value"].notna()].copy()
-        tidy["value"] = tidy["value"].astype(float)
-        for name, frame in (("cells", df), ("metrics", tidy)):
+        for name, frame in zip(("cells", "metrics"), cell_tables(records)):
             atomic_write_text(out / f"{name}.csv", frame.to_csv(index=False))
             buf = io.BytesIO()
             frame.astype({c: "string" for c in ("error",) if c in frame.columns}).to_parquet(buf, index=False)
             atomic_write_bytes(out / f"{name}.parquet", buf.getvalue())
+
+
+def cell_tables(records: list[CellRecord]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """A run's per-cell table (one row per cell, sorted by cell id) and its tidy metrics table."""
+    base = ["cell_id", "dataset", "sequence", "environment", "group", "frontend", "backend", "backend_kind",
+            "protocol", "status", "cached", "wall_s", "error"]
+    wide = []
+    for r in sorted(records, key=lambda r: r.cell_id):
+        d = r.model_dump()
+        wide.append({**{k: d.get(k) for k in base}, **r.metrics})
+    df = pd.DataFrame(wide, columns=None if wide else base)
+    tidy = df.melt(id_vars=[c for c in base if c in df.columns], var_name="metric", value_name="value")
+    tidy = tidy[tidy["value"].notna()].copy()
+    tidy["value"] = tidy["value"].astype(float)
+    return df, tidy
 
 
 def load_cells(run_dir: str | Path) -> pd.DataFrame:

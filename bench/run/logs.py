@@ -1,7 +1,7 @@
 """Library functions behind the ``slam`` and ``localize-log`` commands: one real laser log in,
 a typed result out (and its files written to an explicit folder).
 
-Each is a small matrix run through the :class:`~bench.runner.Runner` (:mod:`bench.single`): the
+Each is a small matrix run through the :class:`~bench.run.runner.Runner` (:mod:`bench.run.single`): the
 log as a CARMEN dataset, optionally with its (already corrected) odometry re-integrated with a
 seeded drift, the lidar as the front end, the back end and the drifted odometry itself as cells,
 scored against the log's corrected poses. So the commands share the matrices' cache and cell keys:
@@ -17,9 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from bench.config import DatasetConfig, FrontEndVariant, OdometryDrift
+from bench.run.config import DatasetConfig, FrontEndVariant, OdometryDrift
 from bench.presets import preset_params
-from bench.single import SmallRun, backend, run_small
+from bench.run.single import SmallRun, backend, run_small
 from localizers.backends.ekf import EKFConfig
 from localizers.backends.slam import SLAMConfig
 from localizers.core.metrics import TrajectorySummary, per_frame_errors, summarise

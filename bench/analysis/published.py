@@ -18,7 +18,7 @@ from pydantic import Field
 from ragnnarok.config import StrictConfig, load_yaml, validate_config
 from ragnnarok.eval.table2 import fmt_number
 
-PUBLISHED_SLAM = Path(__file__).with_name("published") / "slam_relations.yaml"
+PUBLISHED_SLAM = Path(__file__).resolve().parents[1] / "published" / "slam_relations.yaml"
 TARGET_RATIO = 2.0  # issue 13: our translational RRE within 2x of the published graph-mapping value
 
 

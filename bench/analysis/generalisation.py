@@ -8,7 +8,7 @@ claims are the paper's: Table II's ordering (Chamfer), tracking (ATE), re-acquis
 kidnapped starts by initial error (and pooled at 1 m or more), and perturbed starts.
 
 Inputs are the per-trial tables the report already builds: Table II's per-sequence rows, Table
-III's :func:`bench.table3.per_sequence` and the restart windows (:func:`bench.relocalization.window_table`),
+III's :func:`bench.analysis.table3.per_sequence` and the restart windows (:func:`bench.analysis.relocalization.window_table`),
 each with a sequence-to-environment map.
 
 A reference map flagged below the stated quality (``reference_maps.csv``'s ``flag``) measures the map
@@ -361,7 +361,7 @@ def control_csv(results_dir: Path, control: str | None, dataset: str) -> Path | 
 
 def run_control(run_dir: Path) -> str | None:
     """The ``control`` of the matrix a finished run ran (its dumped ``config.yaml``)."""
-    from bench.manifest import run_config
+    from bench.run.manifest import run_config
 
     return run_config(run_dir).get("control")
 

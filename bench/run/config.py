@@ -32,14 +32,14 @@ from ragnnarok.config import (NAME_PATTERN, StrictConfig, choice, deep_merge, fo
 
 #: The folder that relative input paths in the shipped matrices resolve against: the project root of a
 #: checkout, or the installed package's parent (where ``bench/plans`` and the checkpoints are).
-PROJECT_ROOT = Path(__file__).resolve().parents[1]
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
 #: The fixtures' place as the shipped matrices name it.
 FIXTURES_PREFIX = "../shared/fixtures"
 
 
 def is_checkout(root: Path = PROJECT_ROOT) -> bool:
     """Whether the package runs from a project checkout (its pyproject.toml beside it), not an install."""
-    return (root / "pyproject.toml").exists() and (root / "bench" / "config.py").exists()
+    return (root / "pyproject.toml").exists() and (root / "bench" / "run" / "config.py").exists()
 
 
 #: A checkout's default working folder (git-ignored): runs there never overwrite the committed

@@ -32,7 +32,7 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     built: each is a 2,400-frame simulation and a lidar SLAM run, about 3 minutes on one core (a
     ``coverage`` route takes as many frames as its tour, up to five times that).
     """
-    from bench.progress import progress as bar
+    from bench.run.progress import progress as bar
 
     out = Path(out)
     paths = {env: out / f"{env}.yaml" for env in envs}
@@ -51,7 +51,7 @@ def build_reference_maps(out: str | Path = "maps", seed: int = 0, resolution: fl
     if workers > 1:  # one map per process, one native thread each (as the benchmark workers)
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        from bench.executors import _die_with_parent
+        from bench.run.executors import _die_with_parent
 
         ex = ProcessPoolExecutor(workers, initializer=_die_with_parent, initargs=(os.getpid(),))
         try:
@@ -88,7 +88,7 @@ def map_is_current(folder: Path, env: str, key: str) -> bool:
 
 def reference_seed(env: str, key: str) -> Path | None:
     """The committed map of ``env`` (a checkout's ``maps/``) if it was made under ``key``, else ``None``."""
-    from bench.config import reference_dir
+    from bench.run.config import reference_dir
 
     ref = reference_dir()
     return ref / "maps" / f"{env}.yaml" if ref is not None and map_is_current(ref / "maps", env, key) else None

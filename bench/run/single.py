@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from bench.cache import Cache
-from bench.config import BackendVariant, DatasetConfig, FrontEndVariant, MatrixConfig, workdir
+from bench.run.config import BackendVariant, DatasetConfig, FrontEndVariant, MatrixConfig, workdir
 from bench.records import CellRecord
 from ragnnarok.data.errors import DataError
 from ragnnarok.data.sequence import Ragged
@@ -54,10 +54,10 @@ def run_small(name: str, dataset: DatasetConfig, frontends: list[FrontEndVariant
               results_dir: str | Path, cache_dir: str | Path | None = None, maps_dir: str | Path | None = None,
               workers: int | None = None, progress: bool = False) -> SmallRun:
     """Run ``frontends x backends`` on ``dataset`` as the matrix ``name``; its run folder is
-    ``results_dir/name`` (report, cells, config), its cache ``cache_dir`` (default: the workdir's);
+    ``results_dir/name`` (cells, config, tidy tables; no report), its cache ``cache_dir`` (default: the workdir's);
     ``workers``: processes (default: every core; 1 runs in this process)."""
-    from bench.executors import LocalExecutor
-    from bench.runner import Runner
+    from bench.run.executors import LocalExecutor
+    from bench.run.runner import Runner
 
     wd = workdir()
     cfg = MatrixConfig(name=name, datasets=[dataset], frontends=frontends, backends=backends,

@@ -13,12 +13,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.config import PROJECT_ROOT, MatrixConfig, parse_matrix
-from bench.executors import make_executor
-from bench.runner import Runner, RunSummary
+from bench.run.config import PROJECT_ROOT, MatrixConfig, parse_matrix
+from bench.run.executors import make_executor
+from bench.run.runner import RunSummary
+from bench.workflows.matrix import run_matrix
 
 #: Where the authors' checkpoints lie in a checkout with ``../shared`` beside it.
-from bench.config import fixtures_dir  # noqa: E402
+from bench.run.config import fixtures_dir  # noqa: E402
 
 DEFAULT_AUTHORS_FOLDER = fixtures_dir() / "authors_checkpoints"
 
@@ -64,13 +65,12 @@ def evaluate_pointclouds(dataset: str | Path, out: str | Path, frontends: list[s
     """Table II (point-cloud quality, seen vs unseen) for ``frontends`` on a dataset folder."""
     import yaml
 
-    from bench.report import pointcloud_records
+    from bench.report.write import pointcloud_records
     from ragnnarok.eval.table2 import aggregate, write_reports
     from ragnnarok.frontends.builtin import default_checkpoint_path
 
     cfg = dataset_matrix("eval-pointclouds", dataset, frontends, authors_folder, [], out, cache_dir, maps_dir)
-    runner = Runner(cfg, make_executor("local", workers), run_name="run", progress=progress)
-    summary = runner.run()
+    summary, runner = run_matrix(cfg, make_executor("local", workers), run_name="run", progress=progress)
     table, per_seq = aggregate(pointcloud_records(runner.records, runner.cache), [f.label or f.name for f in cfg.frontends])
     info_file = default_checkpoint_path().parent / "train_config.yaml"
     train_envs = ", ".join(yaml.safe_load(info_file.read_text()).get("train_environments", [])) if info_file.exists() else "?"
@@ -84,15 +84,14 @@ def evaluate_trajectories(dataset: str | Path, out: str | Path, frontends: list[
                           cache_dir: str | Path, maps_dir: str | Path, authors_folder: str | Path | None = None,
                           workers: int | None = None, progress: bool = True) -> EvalResult:
     """Table III (EKF + ICP per front end and engine, plus dead reckoning), its figures and TUM files."""
-    from bench.report import trajectory_records
-    from bench.table3 import aggregate, write_reports, write_trajectories
+    from bench.report.write import trajectory_records
+    from bench.analysis.table3 import aggregate, write_reports, write_trajectories
     from ragnnarok.data import store
 
     backends = [{"kind": "ekf", "params": {"icp": {"engine": e}}} for e in icp_engines]
     backends.append({"kind": "dead_reckoning"})
     cfg = dataset_matrix("eval-trajectories", dataset, frontends, authors_folder, backends, out, cache_dir, maps_dir)
-    runner = Runner(cfg, make_executor("local", workers), run_name="run", progress=progress)
-    summary = runner.run()
+    summary, runner = run_matrix(cfg, make_executor("local", workers), run_name="run", progress=progress)
     recs = trajectory_records(runner.records, runner.cache)
     table = aggregate(recs, [f.label or f.name for f in cfg.frontends])
     seqs = {r.sequence: store.load(next(x.path for x in runner.refs if x.name == r.sequence)) for r in recs}

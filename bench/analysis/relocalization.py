@@ -211,7 +211,7 @@ def write_relocalization(win: pd.DataFrame, out: Path, labels: list[str], figure
             x = d[(d.magnitude_m == m) & (d.magnitude_deg == dd)]
             cells.append(f"{x.success_rate.iloc[0]:.0%} ({_ci(x.iloc[0])})" if len(x) else "-")
         bl.append(f"| {fe} | {be} | {g} | " + " | ".join(cells) + " |")
-    from bench.baseline_strength import mark
+    from bench.analysis.baseline_strength import mark
 
     vw = win if verdict_win is None else verdict_win  # the verdicts' restarts (flagged maps left out)
     checks = [mark(c, weak or {})[0] for c in paired_checks(vw)] if not vw.empty else []
@@ -334,12 +334,12 @@ def per_trial_figure(win: pd.DataFrame, stem: Path, labels: list[str], per_trial
 def _weak_of(out: Path) -> dict[str, str]:
     """Baselines below their published strength in a finished run's dataset folder (its Table II on
     simulated radar, the shipped checkpoints' training samples)."""
-    from bench.baseline_strength import BASELINE_ROWS, strength_labels
+    from bench.analysis.baseline_strength import BASELINE_ROWS, strength_labels
 
     t2 = out / "table2.csv"
     if not t2.exists() or "The paper (real data" not in (out / "table2.md").read_text():
         return {}
-    ckpt = Path(__file__).resolve().parents[1] / "ragnnarok" / "models" / "checkpoints"
+    ckpt = Path(__file__).resolve().parents[2] / "ragnnarok" / "models" / "checkpoints"
     table = pd.read_csv(t2)
     paths = {lab: [ckpt / f"{str(lab).split('[')[0]}_sim_paper" / "model"] for lab in set(table.frontend)
              if str(lab).split("[")[0] in BASELINE_ROWS}
@@ -356,7 +356,7 @@ def rederive_report(run_dir: str | Path) -> list[Path]:
     or needing its cache. The figures are left as they are (they
     show rates, which do not change), except the convergence basin's, which is drawn from the windows
     alone. Returns the files rewritten."""
-    from bench.generalisation import flagged_maps, map_flags
+    from bench.analysis.generalisation import flagged_maps, map_flags
 
     run_dir = Path(run_dir)
     report = run_dir / "report.md"

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from bench.cache import Cache, file_digest, key_of
-from bench.config import DatasetConfig, DatasetKind, MatrixConfig
+from bench.run.config import DatasetConfig, DatasetKind, MatrixConfig
 from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.data.errors import DataError

@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from bench.config import DatasetConfig, DatasetKind, MatrixConfig, resolve
+from bench.run.config import DatasetConfig, DatasetKind, MatrixConfig, resolve
 
 
 @dataclass
@@ -109,7 +109,7 @@ def check_matrix(cfg: MatrixConfig) -> PlanCheck:
                 raise FileNotFoundError(f"{absent[0]} not found")
             usable.append(fe)
         except (FileNotFoundError, ValueError, OSError) as e:  # absent, unreadable or not a checkpoint
-            from bench.runner import first_line
+            from bench.run.runner import first_line
 
             (out.skipped if fe.optional else out.missing).append(f"front end {fe.label}: {first_line(e)}")
     out.frontends = [f.label for f in usable]
@@ -158,7 +158,7 @@ def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, e
     """Record whether ``env``'s reference map is current, will be built, or cannot exist (missing)."""
     import json
 
-    from bench.maps import map_is_current, reference_seed
+    from bench.run.maps import map_is_current, reference_seed
     from bench.reference_map import map_key, map_quality
 
     if not env or env in out.maps:
@@ -186,7 +186,7 @@ def _check_map(cfg: MatrixConfig, out: PlanCheck, ds: str, seq: str, env: str, e
 
 def check_plan(cfg: MatrixConfig, show_config: bool = False) -> str:
     """The text ``--check`` prints."""
-    from bench.config import dump_resolved
+    from bench.run.config import dump_resolved
 
     c = check_matrix(cfg)
     lines = [f"matrix {cfg.name}: {c.cells} cells",

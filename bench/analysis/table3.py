@@ -1,7 +1,7 @@
 """The paper's Table III (trajectory errors) and Figures 4 and 5 from trajectory records.
 
 A record is one front end + one back end on one sequence (computed by the benchmark
-runner, :mod:`bench.runner`). Errors are the paper's per-frame ATE/RTE without alignment
+runner, :mod:`bench.run.runner`). Errors are the paper's per-frame ATE/RTE without alignment
 (known map frame, start at the first ground-truth pose), pooled over the frames of each
 group (seen = the training environment's validation trials, unseen = the test
 environments). Trajectories are written as TUM files for evo.
@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from bench.maps import reference_map
+from bench.run.maps import reference_map
 from localizers.core.metrics import PerFrameErrors, summarise
 from localizers.tools.tum import write_tum
 from ragnnarok.data.atomic import atomic_write_text
