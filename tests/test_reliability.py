@@ -973,3 +973,33 @@ def test_a_committed_copy_of_a_run_without_its_ignored_folders_still_matches(cle
     copy = tmp_path / "t"
     shutil.copytree(ref, copy, ignore=shutil.ignore_patterns("cells", "trajectories"))
     assert check_manifest(copy) == (True, []) and compare_runs(copy, ref).same
+
+
+def test_a_reference_map_rebuilt_under_a_run_fails_its_cells_instead_of_scoring_on_it(tiny_dataset, tmp_path):
+    """Runs that share a maps folder with other settings rebuild each other's maps: a cell whose key
+    names one map must not be computed (and cached under that key) on another. The map is checked
+    against its planned digest where the cell reads it."""
+    import shutil
+
+    from bench.run.cells import run_task
+
+    maps = tmp_path / "maps"
+    shutil.copytree(ROOT / "maps", maps)
+    doc = {"name": "m", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+           "maps_dir": str(maps), "datasets": [{"name": "tiny", "kind": "native", "path": str(tiny_dataset)}],
+           "frontends": [{"name": "lidar"}], "backends": [{"kind": "ekf"}]}
+    runner = Runner(parse_matrix(doc), LocalExecutor(1), progress=False)
+    from bench.run.runner import RunSummary
+
+    tasks, _, _ = runner.plan(RunSummary(str(runner.run_dir)))
+    task = tasks[0]
+    assert task.map_digest is not None
+    env = task.seq.environment
+    pgm = maps / f"{env}.pgm"
+    data = bytearray(pgm.read_bytes())
+    data[-1] ^= 0xFF  # another run's map of the same environment
+    pgm.write_bytes(bytes(data))
+    recs = run_task(task)
+    assert recs and all(r.status == "failed" for r in recs), [r.status for r in recs]
+    assert all(f"{env}.yaml: the reference map changed after this run planned its cells" in r.error for r in recs)
+    assert runner.cache.get_json("cells", recs[0].key) is None  # nothing cached under the planned key

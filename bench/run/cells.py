@@ -16,8 +16,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 
-from bench.cache import Cache
+from bench.cache import Cache, file_digest, key_of
 from bench.run.config import ResolvedBackend, ResolvedFrontEnd
 from bench.run.datasets import SequenceRef
 from bench.records import CellRecord, CellResult
@@ -55,6 +56,7 @@ class Task:
     cache_dir: str
     maps_dir: str
     map_tolerance_m: float = 0.2
+    map_digest: str | None = None  # the reference map's digest the cells' keys hold (reference map mode)
 
 
 def _frontend_run(task: Task, seq: Sequence, cache: Cache) -> FrontEndRun:
@@ -96,8 +98,20 @@ def _maps_for(task: Task, seq: Sequence):
     p = Path(task.maps_dir) / f"{seq.meta.environment}.yaml"
     if not p.exists():
         return None, None
+    before = map_digest(task.maps_dir, seq.meta.environment)
     m = load_map(p)
+    if task.map_digest is not None and not before == map_digest(task.maps_dir, seq.meta.environment) == task.map_digest:
+        raise RuntimeError(f"{p}: the reference map changed after this run planned its cells (another run rebuilt "
+                           "it in the same maps folder?); its cells are not computed on a map their keys do not name: "
+                           "rerun, or give each matrix its own maps_dir")
     return m.occupied_points(), m
+
+
+def map_digest(maps_dir: str | Path, env: str) -> str:
+    """The identity of ``env``'s reference map in ``maps_dir``: its ``.yaml`` and image bytes."""
+    p = Path(maps_dir) / f"{env}.yaml"
+    image = yaml.safe_load(p.read_text()).get("image")
+    return key_of(file_digest(p), file_digest(p.parent / image) if image else None)
 
 
 def _failed(cell: CellSpec, e: BaseException, wall_s: float = 0.0) -> CellRecord:

@@ -23,16 +23,17 @@ import platform
 import re
 import sys
 import time
+import dataclasses
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
 import pandas as pd
-import yaml
 
 import ragnnarok
 from bench.cache import Cache, file_digest, input_file_parts, key_of
 from bench.run.cells import CellSpec, Task, cached_result, run_task
+from bench.run.cells import map_digest as digest_of_map
 from bench.run.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
 from bench.run.datasets import SequenceRef, prepare_dataset
 from bench.run.executors import Executor, LocalExecutor, sigterm_as_interrupt
@@ -120,12 +121,6 @@ def first_line(e: BaseException) -> str:
 def label_free(kind: MetricKind) -> bool:
     """Whether a registered metric of ``kind`` needs no ground truth (so a cell runs without it)."""
     return any(not s.needs_truth for s in available_metrics(kind).values())
-
-
-def _map_digest(maps_dir: str, env: str) -> str:
-    p = Path(maps_dir) / f"{env}.yaml"
-    image = yaml.safe_load(p.read_text()).get("image")
-    return key_of(file_digest(p), file_digest(p.parent / image) if image else None)
 
 
 class ResultsFolderBusy(RuntimeError):
@@ -345,7 +340,7 @@ class Runner:
                                  source=cfg.map_source, route=cfg.map_route)
             for env in ref_envs:
                 if (Path(cfg.maps_dir) / f"{env}.yaml").exists():
-                    map_digest[env] = _map_digest(cfg.maps_dir, env)
+                    map_digest[env] = digest_of_map(cfg.maps_dir, env)
         fe_code = {fe.label: self.frontend_code(fe) for fe in fes if fe.label in artifacts}
         be_code = {be.label: self.backend_code(be) for be in bes}
         pc_code = code_digest("bench.scoring", "ragnnarok.eval.pointcloud", *metric_code_roots())
@@ -389,7 +384,8 @@ class Runner:
                     cells.append(CellSpec(template(f"{ref.dataset}/{ref.name}/{fe.label}/{be.label}", key, fe.label,
                                                    be, fe, fe_key), be, reads[be.label]))
                 self._add_task(tasks, cached, Task(ref, fe, fe_key, tuple(cells), str(self.cache.source), cfg.maps_dir,
-                                                   cfg.map_tolerance_m))
+                                                   cfg.map_tolerance_m, map_digest.get(ref.environment)
+                                                   if ref.map_mode == "reference" else None))
             dr = [CellSpec(template(f"{ref.dataset}/{ref.name}/{_row_source(be)}/{be.label}",
                                     key_of("backend", be.name, be_code[be.label], ref.digest, be.config, be.protocol,
                                            *reads[be.label]),
@@ -429,8 +425,7 @@ class Runner:
             else:
                 todo.append(c)
         if todo:
-            tasks.append(Task(task.seq, task.frontend, task.frontend_key, tuple(todo), task.cache_dir, task.maps_dir,
-                              task.map_tolerance_m))
+            tasks.append(dataclasses.replace(task, cells=tuple(todo)))
 
     # ------------------------------------------------------------------ running
     def _write_cell(self, out_dir: Path, rec: CellRecord) -> None:
