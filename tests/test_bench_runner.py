@@ -767,3 +767,21 @@ def test_a_report_is_rebuilt_from_its_run_folder_byte_for_byte(tiny_dataset, tmp
     (run_dir / "plan.json").unlink()
     with pytest.raises(FileNotFoundError, match=r"no plan\.json"):
         rebuild_report(run_dir)
+
+
+def test_a_control_run_finished_later_reaches_the_report_on_a_cached_rerun(tiny_dataset, tmp_path):
+    """The Summary's control table reads the control run's files: a rerun of an unchanged matrix
+    (every cell cached) after its control run appeared rewrites the report instead of reusing the
+    one that said the control was missing."""
+    from bench.workflows.matrix import run_matrix
+
+    doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}, {"name": "ragnnarok"}],
+                 backends=[{"kind": "ekf"}], control="ctl")
+    s, _ = run_matrix(parse_matrix(doc), LocalExecutor(1), progress=False)
+    report = Path(s.report)
+    assert "Control run `ctl`: not found beside this run" in report.read_text()
+    run_matrix(parse_matrix({**doc, "name": "ctl", "control": None}), LocalExecutor(1), progress=False)
+    s2, _ = run_matrix(parse_matrix(doc), LocalExecutor(1), progress=False)
+    assert s2.computed == 0
+    text = report.read_text()
+    assert "The same claims in the control run `ctl`" in text and "not found beside this run" not in text

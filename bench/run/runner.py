@@ -533,7 +533,7 @@ class Runner:
             return
         self._report_key = key_of("report", code_digest(self.report), sorted(r.key for r in records if r.ok),
                                   self.cfg.model_dump(mode="json"), [asdict(r) for r in refs], env["git"],
-                                  summary.skipped)
+                                  summary.skipped, self._control_files())
         state_file = self.run_dir / "run.json"
         old = json.loads(state_file.read_text()) if state_file.exists() else {}
         if (old.get("report_key") == self._report_key and (self.run_dir / "report.md").exists()
@@ -547,6 +547,15 @@ class Runner:
                             progress=self.progress)
                 b.update()
         summary.report = str(self.run_dir / "report.md")
+
+    def _control_files(self) -> list[str]:
+        """Digests of what the report reads from the matrix's control run (its report and its
+        environment-level tables): a control run finished or rerun after this one rewrites the report."""
+        if not self.cfg.control:
+            return []
+        ctl = self.run_dir.parent / self.cfg.control
+        files = [ctl / "report.md", *sorted(ctl.glob("*/generalisation.csv"))]
+        return [f"{f.relative_to(ctl)}:{file_digest(f)}" for f in files if f.is_file()]
 
     def _reuse_report(self, out: Path) -> None:
         """Copy the previous run's report files (tables, figures) into ``out``: nothing they show changed."""
