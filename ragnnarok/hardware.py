@@ -72,6 +72,20 @@ def cpu_kind(flags: frozenset[str] | None = None) -> str:
     return "avx2" if "avx2" in f else "other"
 
 
+#: The int8 dot-product instructions, widest first, that ONNX Runtime's int8 kernels (MLAS) choose
+#: among at run time. Each computes the same quantised products with different intermediate
+#: saturation, so an int8 engine's outputs can differ between them.
+INT8_KERNELS = (("amx_int8", "amx"), ("avx512_vnni", "avx512_vnni"), ("avx_vnni", "avx_vnni"),
+                ("avx512bw", "avx512"), ("avx2", "avx2"))
+
+
+def int8_kernels(flags: frozenset[str] | None = None) -> str:
+    """The widest int8 instruction family of this CPU (:data:`INT8_KERNELS`; ``'other'`` without
+    AVX2): part of an int8 engine's identity."""
+    f = cpu_flags() if flags is None else flags
+    return next((name for flag, name in INT8_KERNELS if flag in f), "other")
+
+
 def numpy_dispatch() -> list[str] | None:
     """The vector extensions numpy's ufuncs dispatch to here (``AVX2``, ``FMA3``, ``AVX512*``), from
     its runtime feature table; None for a numpy without that (private) table."""
@@ -88,7 +102,7 @@ def machine_record() -> dict:
     """What ``environment.json`` records of the machine: the CPU model, its vector extensions and
     kind, the BLAS libraries and kernels (threadpoolctl), numpy's dispatch, and ONNX Runtime's
     version and providers (each None where unavailable)."""
-    out: dict = {"cpu_model": cpu_model(), "cpu_kind": cpu_kind(),
+    out: dict = {"cpu_model": cpu_model(), "cpu_kind": cpu_kind(), "int8_kernels": int8_kernels(),
                  "vector_extensions": [f for f in VECTOR_FLAGS if f in cpu_flags()]}
     try:
         import scipy.linalg  # noqa: F401  (loads the BLAS builds threadpoolctl can then see)

@@ -129,6 +129,27 @@ def test_the_engine_a_cell_runs_on_is_part_of_its_key(monkeypatch, tmp_path):
     assert on_amx != on_avx2 and on_amx[0] == on_avx2[0]  # same weights, another engine
 
 
+def test_an_int8_cell_is_keyed_on_the_cpus_int8_kernels(monkeypatch, tmp_path):
+    """int8 kernels of another instruction family round the quantised products differently: a
+    VNNI machine does not get an AVX2 machine's int8 cells from a shared cache, while an fp32 cell
+    keeps one key on both."""
+    from bench.config import parse_matrix, resolve
+    from bench.runner import Runner
+
+    keys = {}
+    for engine in ("onnx_int8", "onnx"):
+        doc = {"name": "k", "cache_dir": str(tmp_path / "cache"), "results_dir": str(tmp_path / "results"),
+               "datasets": [{"name": "p", "kind": "preset", "preset": "quick"}],
+               "frontends": [{"name": "radcloud", "params": {"engine": engine}}], "backends": []}
+        runner = Runner(parse_matrix(doc), progress=False)
+        (fe,) = resolve(runner.cfg)[0]
+        for name, flags in (("avx2", AVX2), ("vnni", AVX2 | {"avx512bw", "avx512_vnni"})):
+            monkeypatch.setattr(hardware, "cpu_flags", lambda flags=flags: flags)
+            keys[engine, name] = runner._frontend_artifacts(fe)
+    assert keys["onnx_int8", "avx2"] != keys["onnx_int8", "vnni"]
+    assert keys["onnx", "avx2"] == keys["onnx", "vnni"]
+
+
 def test_int8_is_calibrated_once_on_training_frames_and_keeps_radclouds_decisions(one_thread, tmp_path, monkeypatch):
     """onnx_int8 on the shipped RadCloud weights: built from calibration inputs of the training
     environment only, kept on disk and not recalibrated, its decisions close to fp32's on frames of

@@ -119,7 +119,7 @@ def test_radarhd_frontend_and_training(small_sequence, tmp_path):
     assert summary["train_samples"] == 1 and summary["epochs_run"] == 1 and not summary["plateaued"]
     assert "NOT plateaued" in summary["budget_note"]
     assert (tmp_path / "hd" / "training_log.csv").read_text().startswith("epoch,samples_seen,train_loss,val_loss")
-    fe = create_frontend("radarhd", {"checkpoint": str(tmp_path / "hd" / "model.pth"), "threshold": 0,
+    fe = create_frontend("radarhd", {"checkpoint": str(tmp_path / "hd" / "model.pth"), "engine": "onnx", "threshold": 0,
                                      "compensate_latency": False})
     run = run_frontend(fe, short.frames(0, 2))
     assert run.clouds.n_frames == 2
@@ -128,7 +128,7 @@ def test_radarhd_frontend_and_training(small_sequence, tmp_path):
     # in the frame where it measured, the front radar's image spans +/-90 deg about its boresight, 10.8 m
     assert (np.hypot(pts[:, 0] - 0.147, pts[:, 1]) <= 10.8 + 1e-3).all() and (pts[:, 0] >= 0.147 - 1e-3).all()
     strided = run_frontend(create_frontend("radarhd", {"checkpoint": str(tmp_path / "hd" / "model.pth"),
-                                                       "threshold": 0, "infer_every": 2}), short.frames(0, 4))
+                                                       "engine": "onnx", "threshold": 0, "infer_every": 2}), short.frames(0, 4))
     assert list(strided.evaluated) == [True, False, True, False] and strided.clouds[1].shape == (0, 2)
     torch.save(RadCloudUNet().state_dict(), tmp_path / "rc.pth")
     with pytest.raises(ValueError, match="another architecture than RadarHDUNet"):

@@ -89,7 +89,7 @@ def test_radcloud_frontend_runs_and_rejects_bad_input(small_sequence, tmp_path):
 
     torch.manual_seed(0)
     torch.save(RadCloudUNet().state_dict(), tmp_path / "rc.pth")
-    fe = create_frontend("radcloud", {"checkpoint": str(tmp_path / "rc.pth"), "threshold": 0.3,
+    fe = create_frontend("radcloud", {"checkpoint": str(tmp_path / "rc.pth"), "engine": "onnx", "threshold": 0.3,
                                       "compensate_latency": False})
     run = run_frontend(fe, small_sequence)
     assert run.clouds.n_frames == small_sequence.n_frames

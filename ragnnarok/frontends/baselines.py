@@ -25,11 +25,12 @@ from ragnnarok.frontends.base import FrontEndConfig, FrontEndOutput
 from ragnnarok.frontends.registry import register_frontend
 from ragnnarok.geometry import transform_points
 from ragnnarok.models.checkpoint import load_into
-from ragnnarok.models.engine import LazyEngine
+from ragnnarok.models.engine import LazyEngine, engine_identity
 from ragnnarok.models.radcloud import N_ANGLE, N_CHIRPS, N_RANGE, RadCloudUNet, decode, encode_cube
 
-#: How the network runs (ragnnarok.models.engine): torch fp32 is the reference; onnx, the default, gave its
-#: metrics exactly on the validation trial (docs/decisions/0018).
+#: How the network runs (ragnnarok.models.engine): torch fp32 is the reference; onnx gave its metrics exactly
+#: on the validation trial (docs/decisions/0018); onnx_int8, the default, every metric within the trial
+#: spread at 1.7-1.8x onnx's speed (docs/decisions/0027).
 EngineChoice = Literal["torch", "onnx", "torch_bf16", "onnx_int8", "auto"]
 
 
@@ -144,7 +145,7 @@ def _paths(frame: Frame, radar: str, who: str):
 
 class RadCloudConfig(FrontEndConfig):
     checkpoint: PathStr | None = None
-    engine: EngineChoice = "onnx"
+    engine: EngineChoice = "onnx_int8"
     threshold: float = 0.5
     radar: str = "front"
     seed: int = 0
@@ -168,7 +169,7 @@ class RadCloudFrontEnd:
         return [self.checkpoint_path]
 
     def runtime_identity(self) -> dict[str, str]:
-        return {"engine": self.net.engine.value}
+        return engine_identity(self.net.engine)
 
     def reset(self, meta: SequenceMeta) -> None:
         self.rng = np.random.default_rng([self.cfg.seed, meta.trial, meta.seed or 0])
@@ -186,7 +187,7 @@ class RadarHDConfig(FrontEndConfig):
     scored (``evaluated=False``); back ends see no cloud there."""
 
     checkpoint: PathStr | None = None
-    engine: EngineChoice = "onnx"
+    engine: EngineChoice = "onnx_int8"
     infer_every: int = Field(1, ge=1)
     threshold: int = 2  # on the uint8 output image (RadarHD's evaluation uses 2)
     radar: str = "front"
@@ -214,7 +215,7 @@ class RadarHDFrontEnd:
         return [self.checkpoint_path]
 
     def runtime_identity(self) -> dict[str, str]:
-        return {"engine": self.net.engine.value}
+        return engine_identity(self.net.engine)
 
     def reset(self, meta: SequenceMeta) -> None:
         self.history.clear()

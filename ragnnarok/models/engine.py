@@ -60,6 +60,18 @@ def resolve_engine(choice: Engine | str) -> Engine:
     return e
 
 
+def engine_identity(engine: Engine) -> dict[str, str]:
+    """What a cell's key records of the engine that ran: its name and, for ``onnx_int8``, the int8
+    instruction family of this CPU (:func:`ragnnarok.hardware.int8_kernels`), whose kernels round
+    the quantised products differently: an int8 result from one family is never served to another."""
+    from ragnnarok.hardware import int8_kernels
+
+    out = {"engine": engine.value}
+    if engine is Engine.ONNX_INT8:
+        out["int8_kernels"] = int8_kernels()
+    return out
+
+
 Runner = Callable[[NDArray[np.float32]], NDArray[np.float32]]
 
 
