@@ -3,10 +3,10 @@ description: 'Quick matrix on the simulator''s `quick` preset (seed 0): every bu
   front end (and the authors'' checkpoints and RadCloud where present) x EKF + ICP,
   dead reckoning, pose-graph SLAM and occupancy mapping; Table I on this machine.'
 seed: 0
-data_root: ../wt/work/data
-cache_dir: ../wt/work/cache
-maps_dir: ../wt/work/maps
-results_dir: ../wt/work/results
+data_root: ../main/work/data
+cache_dir: ../main/work/cache
+maps_dir: ../main/work/maps
+results_dir: ../main/work/results
 datasets:
 - name: quick
   kind: preset
@@ -190,6 +190,7 @@ figures: true
 map_tolerance_m: 0.2
 map_source: slam
 map_route: random
+control: null
 base_dir: .
 expanded:
   frontends:
@@ -329,7 +330,7 @@ expanded:
     name: radcloud
     params:
       checkpoint: null
-      engine: onnx
+      engine: onnx_int8
       threshold: 0.5
       radar: front
       seed: 0
@@ -340,7 +341,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
-      engine: onnx
+      engine: onnx_int8
       infer_every: 20
       threshold: 2
       radar: front

@@ -1,8 +1,8 @@
 image: env1_office_t00_radcloud_slam[isam2].pgm
 resolution: 0.1
 origin:
-- -1.0938361004440047
-- -1.1226852079907212
+- -1.1085150781116493
+- -1.111144549297281
 - 0.0
 negate: 0
 occupied_thresh: 0.65
