@@ -4,10 +4,10 @@ description: RadarHD at frame strides 1, 5 and 20 beside Naive, RadCloud and RaG
   env3_hall t00; first 300 frames each), EKF + ICP and dead reckoning. Both baselines
   were trained on env2_basement only (see "Models").
 seed: 0
-data_root: /work/main/data
-cache_dir: /work/main/cache
-maps_dir: /work/main/maps
-results_dir: /work/main/results
+data_root: work/data
+cache_dir: work/cache
+maps_dir: work/maps
+results_dir: work/results
 datasets:
 - name: stride3
   kind: preset
@@ -32,6 +32,11 @@ datasets:
   - env1_office_t00
   - env1_office_t01
   - env3_hall_t00
+  environments: null
+  trials: 1
+  frames: 600
+  people: 2
+  split: test
 frontends:
 - params: {}
   sweep: {}
@@ -69,6 +74,7 @@ backends:
   sweep: {}
   kind: ekf
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -76,6 +82,7 @@ backends:
   sweep: {}
   kind: dead_reckoning
   label: null
+  preset: null
   sequences: null
   protocol:
     kind: tracking
@@ -86,7 +93,10 @@ latency:
   radarhd_runs: 5
 figures: true
 map_tolerance_m: 0.2
-base_dir: /work/main
+map_source: slam
+map_route: random
+control: null
+base_dir: .
 expanded:
   frontends:
   - label: naive
@@ -117,12 +127,15 @@ expanded:
       grid_threshold: 0.5
       output_points: detections
       compensate_latency: true
+      motion_source: wheel
+      kernels: compiled
     optional: false
     family: ragnnarok
   - label: radcloud
     name: radcloud
     params:
       checkpoint: null
+      engine: onnx_int8
       threshold: 0.5
       radar: front
       seed: 0
@@ -133,6 +146,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
+      engine: onnx_int8
       infer_every: 1
       threshold: 2
       radar: front
@@ -144,6 +158,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
+      engine: onnx_int8
       infer_every: 5
       threshold: 2
       radar: front
@@ -155,6 +170,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
+      engine: onnx_int8
       infer_every: 20
       threshold: 2
       radar: front
@@ -185,6 +201,7 @@ expanded:
         kiss_voxel_m: 0.1
         nn: kdtree
         nn_grid_m: 0.025
+        nn_kernel: compiled
       q_diag_per_s:
       - 0.001
       - 0.001

@@ -3,10 +3,10 @@ description: 'Quick matrix on the simulator''s `quick` preset (seed 0): every bu
   front end (and the authors'' checkpoints and RadCloud where present) x EKF + ICP,
   dead reckoning, pose-graph SLAM and occupancy mapping; Table I on this machine.'
 seed: 0
-data_root: ../main/work/data
-cache_dir: ../main/work/cache
-maps_dir: ../main/work/maps
-results_dir: ../main/work/results
+data_root: work/data
+cache_dir: work/cache
+maps_dir: work/maps
+results_dir: work/results
 datasets:
 - name: quick
   kind: preset
