@@ -531,9 +531,12 @@ class Runner:
             portable({k: [str(p) for p in v] for k, v in self.artifact_paths.items()}, base), indent=1))
         if self.report is None:
             return
-        self._report_key = key_of("report", code_digest(self.report), sorted(r.key for r in records if r.ok),
-                                  self.cfg.model_dump(mode="json"), [asdict(r) for r in refs], env["git"],
-                                  summary.skipped, self._control_files())
+        # what the report shows beyond the cells' values: this run's counts and each cell's recorded
+        # times (a cell computed again under the same key has new times for the compute-time table)
+        shown = (summary.cells, summary.computed, summary.cached, summary.failed, summary.not_applicable,
+                 sorted((r.key, r.wall_s, r.frontend_wall_s) for r in records if r.ok))
+        self._report_key = key_of("report", code_digest(self.report), self.cfg.model_dump(mode="json"),
+                                  [asdict(r) for r in refs], env["git"], summary.skipped, self._control_files(), shown)
         state_file = self.run_dir / "run.json"
         old = json.loads(state_file.read_text()) if state_file.exists() else {}
         if (old.get("report_key") == self._report_key and (self.run_dir / "report.md").exists()
