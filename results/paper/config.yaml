@@ -58,13 +58,13 @@ frontends:
   label: null
   optional: false
 - params:
-    checkpoint: /work/shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth
+    checkpoint: ../shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth
   sweep: {}
   name: ragnnarok
   label: ragnnarok[authors_final]
   optional: true
 - params:
-    checkpoint: /work/shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth
+    checkpoint: ../shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth
   sweep: {}
   name: ragnnarok
   label: ragnnarok[authors_paper_era]
@@ -207,6 +207,9 @@ latency:
   radarhd_runs: 5
 figures: true
 map_tolerance_m: 0.2
+map_source: slam
+map_route: random
+control: paper_true_maps
 base_dir: .
 expanded:
   frontends:
@@ -307,7 +310,7 @@ expanded:
       max_neighbors: 32
       threshold: 0.5
       history_frames: 10
-      checkpoint: /work/shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth
+      checkpoint: ../shared/fixtures/authors_checkpoints/RaGNNarok_final_RaGNNarok_ds.pth
       engine: numpy
       stage: gnn
       grid_threshold: 0.5
@@ -332,7 +335,7 @@ expanded:
       max_neighbors: 32
       threshold: 0.5
       history_frames: 10
-      checkpoint: /work/shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth
+      checkpoint: ../shared/fixtures/authors_checkpoints/Sage_10fp_20fh_0_50_th_5mRng_0_2_res.pth
       engine: numpy
       stage: gnn
       grid_threshold: 0.5
@@ -346,7 +349,7 @@ expanded:
     name: radcloud
     params:
       checkpoint: null
-      engine: onnx
+      engine: onnx_int8
       threshold: 0.5
       radar: front
       seed: 0
@@ -357,7 +360,7 @@ expanded:
     name: radarhd
     params:
       checkpoint: null
-      engine: onnx
+      engine: onnx_int8
       infer_every: 20
       threshold: 2
       radar: front
@@ -606,6 +609,13 @@ expanded:
       doppler_omega_sigma_radps: 0.05
       gate_probability: 0.997
       restart_after_rejected: 3
+      motion_model: planar
+      doppler_threshold_mps: 0.1
+      zero_velocity_mps: 0.05
+      zero_velocity_sigma_mps: 0.01
+      bias_sigma_radps: 0.02
+      bias_walk_radps2: 0.0001
+      zero_rate_updates: imu_rest
   - label: slam[isam2]
     kind: slam
     sequences:
@@ -627,6 +637,13 @@ expanded:
           doppler_omega_sigma_radps: 0.05
           gate_probability: 0.997
           restart_after_rejected: 3
+          motion_model: planar
+          doppler_threshold_mps: 0.1
+          zero_velocity_mps: 0.05
+          zero_velocity_sigma_mps: 0.01
+          bias_sigma_radps: 0.02
+          bias_walk_radps2: 0.0001
+          zero_rate_updates: imu_rest
         sigma_base:
         - 0.02
         - 0.02
@@ -750,3 +767,20 @@ expanded:
         l_max: 4.0
         max_range_m: 10.0
         margin_m: 1.0
+      poses: ground_truth
+      rio:
+        source: radar_imu
+        accel_sigma_mps2: 1.0
+        omega_sigma_radps2: 1.0
+        gyro_sigma_radps: 0.01
+        doppler_sigma_mps: 0.03
+        doppler_omega_sigma_radps: 0.05
+        gate_probability: 0.997
+        restart_after_rejected: 3
+        motion_model: body_3d
+        doppler_threshold_mps: 0.1
+        zero_velocity_mps: 0.05
+        zero_velocity_sigma_mps: 0.01
+        bias_sigma_radps: 0.02
+        bias_walk_radps2: 0.0001
+        zero_rate_updates: imu_rest
