@@ -792,6 +792,7 @@ def test_a_report_is_reused_only_while_what_it_shows_is_unchanged(tiny_dataset, 
     key (new times for the compute-time table, other counts) writes it anew, and so does the next
     fully cached rerun (its counts differ again)."""
     from bench.cache import Cache
+    from bench.run.runner import RunSummary
 
     doc = matrix(tiny_dataset, tmp_path, frontends=[{"name": "naive"}], backends=[{"kind": "dead_reckoning"}])
     run = lambda: Runner(parse_matrix(doc), LocalExecutor(1), progress=False, report=write_report).run()  # noqa: E731
@@ -803,8 +804,8 @@ def test_a_report_is_reused_only_while_what_it_shows_is_unchanged(tiny_dataset, 
     cached = report.stat().st_mtime_ns
     run()  # the same again: reused (copied with its time)
     assert report.stat().st_mtime_ns == cached != first
-    key = next(r.key for r in Runner(parse_matrix(doc), progress=False).plan(
-        __import__("bench.run.runner", fromlist=["RunSummary"]).RunSummary("x"))[1] if r.backend_kind == "dead_reckoning")
+    key = next(r.key for r in Runner(parse_matrix(doc), progress=False).plan(RunSummary("x"))[1]
+               if r.backend_kind == "dead_reckoning")
     Cache(doc["cache_dir"]).path("cells", key, "json").unlink()
     s = run()
     assert s.computed == 1 and "(1 computed in this run" in report.read_text()

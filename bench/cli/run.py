@@ -372,12 +372,10 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
     if not (run_dir / "report.md").exists():
         raise FileNotFoundError(f"{run_dir}: not a finished run (no report.md)")
     from bench.analysis.generalisation import rederive_generalisation
-    from bench.run.manifest import check_manifest, update_manifest
+    from bench.run.manifest import check_manifest, refuse_edits, update_manifest
 
-    _, problems = check_manifest(run_dir)
-    if problems:  # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
-        raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
-                         + "; rederive reads only files as the run wrote them")
+    # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
+    refuse_edits(run_dir, check_manifest(run_dir)[1], "rederive reads only files as the run wrote them")
     from bench.analysis.generalisation import run_control
     from bench.report.write import rewrite_control_summary
 

@@ -98,9 +98,10 @@ def _maps_for(task: Task, seq: Sequence):
     p = Path(task.maps_dir) / f"{seq.meta.environment}.yaml"
     if not p.exists():
         return None, None
-    before = map_digest(task.maps_dir, seq.meta.environment)
+    check = task.map_digest is not None
+    before = map_digest(task.maps_dir, seq.meta.environment) if check else None
     m = load_map(p)
-    if task.map_digest is not None and not before == map_digest(task.maps_dir, seq.meta.environment) == task.map_digest:
+    if check and not before == map_digest(task.maps_dir, seq.meta.environment) == task.map_digest:
         raise RuntimeError(f"{p}: the reference map changed after this run planned its cells (another run rebuilt "
                            "it in the same maps folder?); its cells are not computed on a map their keys do not name: "
                            "rerun, or give each matrix its own maps_dir")
@@ -184,7 +185,7 @@ def _check_reads(cell: CellSpec, result: CellResult, task: Task) -> None:
     another's key. The back end reports the digests of the bytes it used (``input_files`` in its
     diagnostics, ``name:sha256`` each); one that does not is checked against the files as they are
     now."""
-    from bench.cache import input_file_parts, key_of
+    from bench.cache import input_file_parts
     from ragnnarok.data.errors import DataError
 
     used = result.diagnostics.get("input_files")

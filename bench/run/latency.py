@@ -118,16 +118,15 @@ def measure(frames: int = 200, radcloud_runs: int = 30, radarhd_runs: int = 5) -
     return rows
 
 
-def cached_rows(latency: Any, cache: Any) -> list[dict]:
+def cached_rows(latency: Any, cache: Any, env: dict[str, Any]) -> list[dict]:
     """Table I's rows for the matrix's ``latency`` settings, measured once per machine, code and
-    package versions (cached under that key, so a rerun on the same machine reuses them)."""
+    package versions (cached under that key, so a rerun on the same machine reuses them); ``env``:
+    the run's :func:`bench.run.provenance.environment_info`."""
     import platform
 
     from bench.cache import key_of
-    from bench.run.provenance import environment_info
     from ragnnarok.codehash import code_digest
 
-    env = environment_info()
     key = key_of("latency", code_digest(measure), platform.node(), env["machine"], env["packages"],
                  latency.model_dump())
     got = cache.get_json("latency", key)

@@ -89,3 +89,11 @@ def run_config(run_dir: str | Path) -> dict:
     f = Path(run_dir) / "config.yaml"
     doc = yaml.safe_load(f.read_text()) if f.exists() else None
     return doc if isinstance(doc, dict) else {}
+
+
+def refuse_edits(run_dir: str | Path, problems: list[str], purpose: str) -> None:
+    """``ValueError`` naming the first of ``problems`` (:func:`check_manifest`'s) and how many more,
+    where a command that reads a run's files must read them as the run wrote them; none: returns."""
+    if problems:
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        raise ValueError(f"{run_dir}: {problems[0]}{more}; {purpose}")

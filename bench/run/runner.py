@@ -23,8 +23,7 @@ import platform
 import re
 import sys
 import time
-import dataclasses
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
@@ -32,8 +31,7 @@ import pandas as pd
 
 import ragnnarok
 from bench.cache import Cache, file_digest, input_file_parts, key_of
-from bench.run.cells import CellSpec, Task, cached_result, run_task
-from bench.run.cells import map_digest as digest_of_map
+from bench.run.cells import CellSpec, Task, cached_result, run_task, map_digest as digest_of_map
 from bench.run.config import MatrixConfig, ResolvedBackend, ResolvedFrontEnd, dump_resolved, portable, resolve
 from bench.run.datasets import SequenceRef, prepare_dataset
 from bench.run.executors import Executor, LocalExecutor, sigterm_as_interrupt
@@ -198,6 +196,29 @@ def results_lock(run_dir: Path, wait: bool = True) -> Iterator[None]:
         yield
     finally:
         os.close(fd)  # closing the descriptor releases the lock
+
+
+def staging_folder(run_dir: Path) -> Path:
+    """A new, empty staging folder beside ``run_dir`` (``.<run>.<pid>-<8 hex>.partial``: a later run
+    of that name removes it if this process dies)."""
+    import secrets
+
+    parent = run_dir.parent
+    stage = inside(parent, parent / f".{run_dir.name}.{os.getpid()}-{secrets.token_hex(4)}.partial")
+    stage.mkdir(parents=True)
+    return stage
+
+
+def replace_folder(stage: Path, run_dir: Path) -> None:
+    """Put the finished ``stage`` in ``run_dir``'s place (two renames; the previous folder, if any,
+    removed after), so the folder always holds one complete run."""
+    import shutil
+
+    old = run_dir.parent / f".{run_dir.name}.{os.getpid()}.old"
+    if run_dir.exists():
+        os.replace(run_dir, old)
+    os.replace(stage, run_dir)
+    shutil.rmtree(old, ignore_errors=True)
 
 
 def _row_source(be: ResolvedBackend) -> str:
@@ -425,7 +446,7 @@ class Runner:
             else:
                 todo.append(c)
         if todo:
-            tasks.append(dataclasses.replace(task, cells=tuple(todo)))
+            tasks.append(replace(task, cells=tuple(todo)))
 
     # ------------------------------------------------------------------ running
     def _write_cell(self, out_dir: Path, rec: CellRecord) -> None:
@@ -439,7 +460,6 @@ class Runner:
         folder always describes exactly one run (a run that fails while planning, or is killed,
         leaves the previous results as they were). One run at a time writes a results folder
         (:func:`results_lock`); runs that share a cache compute each cell once (``Cache.lock``)."""
-        import secrets
         import shutil
 
         t0 = time.perf_counter()
@@ -451,8 +471,7 @@ class Runner:
             for left in parent.glob(f".{self.run_dir.name}.*.partial"):
                 if _STAGE.fullmatch(left.name[len(self.run_dir.name) + 2:]):  # not run `t.x`'s for run `t`
                     shutil.rmtree(left, ignore_errors=True)
-            stage = inside(parent, parent / f".{self.run_dir.name}.{os.getpid()}-{secrets.token_hex(4)}.partial")
-            stage.mkdir(parents=True)
+            stage = staging_folder(self.run_dir)
             try:  # SIGTERM unwinds like Ctrl-C: the staging folder is removed
                 try:
                     self._run_into(stage, summary)
@@ -467,11 +486,7 @@ class Runner:
 
                 write_manifest(stage)  # last: every file the run wrote, so a later edit to any table is found
                 _refuse_empty_replacement(stage, self.run_dir, summary.skipped)
-                old = parent / f".{self.run_dir.name}.{os.getpid()}.old"
-                if self.run_dir.exists():
-                    os.replace(self.run_dir, old)
-                os.replace(stage, self.run_dir)
-                shutil.rmtree(old, ignore_errors=True)
+                replace_folder(stage, self.run_dir)
             except BaseException:
                 shutil.rmtree(stage, ignore_errors=True)
                 raise
@@ -521,7 +536,7 @@ class Runner:
         if self.cfg.latency.enabled:
             from bench.run.latency import cached_rows
 
-            atomic_write_text(out / "latency.json", json.dumps({"rows": cached_rows(self.cfg.latency, self.cache)},
+            atomic_write_text(out / "latency.json", json.dumps({"rows": cached_rows(self.cfg.latency, self.cache, env)},
                                                                indent=1))
         self.records, self.refs = records, refs
         base = self.cfg.base_dir

@@ -55,7 +55,6 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
     from where the folder lies under the config's ``results_dir``)."""
     import json
     import os
-    import secrets
     import shutil
 
     from bench.cache import Cache
@@ -63,8 +62,8 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
     from bench.report.write import write_report
     from bench.run.config import parse_matrix
     from bench.run.datasets import SequenceRef
-    from bench.run.manifest import check_manifest, run_config, write_manifest
-    from bench.run.runner import RUN_FILES, cell_tables, results_lock
+    from bench.run.manifest import check_manifest, refuse_edits, run_config, write_manifest
+    from bench.run.runner import RUN_FILES, cell_tables, replace_folder, results_lock, staging_folder
 
     run_dir = Path(run_dir).resolve()
     missing = [n for n in REPORT_INPUTS if not (run_dir / n).exists()]
@@ -72,10 +71,8 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
         raise FileNotFoundError(f"{run_dir}: no {', '.join(missing)}: not a finished run, or one written before "
                                 "runs kept what their report reads (rerun its matrix; the cache makes that cheap)")
     _, problems = check_manifest(run_dir)
-    problems = [q for q in problems if q.split(":")[0].split("/")[0] in RUN_FILES]  # the report's files are rewritten
-    if problems:
-        raise ValueError(f"{run_dir}: {problems[0]}" + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
-                         + "; a report is rebuilt only from files as the run wrote them")
+    refuse_edits(run_dir, [q for q in problems if q.split(":")[0].split("/")[0] in RUN_FILES],  # the report's are rewritten
+                 "a report is rebuilt only from files as the run wrote them")
     doc = run_config(run_dir)
     doc.pop("expanded", None)
     root = Path(base).resolve() if base is not None else _base_of(run_dir, doc["results_dir"])
@@ -109,18 +106,14 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
         raise ValueError(f"{run_dir}: the records in cells/ do not give its cells.csv (a record edited after "
                          "the run); a report is rebuilt only from files as the run wrote them")
     with results_lock(run_dir):
-        stage = run_dir.parent / f".{run_dir.name}.{os.getpid()}-{secrets.token_hex(4)}.partial"
-        stage.mkdir()
+        stage = staging_folder(run_dir)
         try:  # the run's own files; the report's are all written anew
             for p in run_dir.iterdir():
                 if p.name in RUN_FILES:
                     (shutil.copytree if p.is_dir() else shutil.copy2)(p, stage / p.name)
             write_report(stage, cfg, records, refs, Cache(cfg.cache_dir), summary, artifacts, progress=progress)
             write_manifest(stage)
-            old = run_dir.parent / f".{run_dir.name}.{os.getpid()}.old"
-            os.replace(run_dir, old)
-            os.replace(stage, run_dir)
-            shutil.rmtree(old, ignore_errors=True)
+            replace_folder(stage, run_dir)
         except BaseException:
             shutil.rmtree(stage, ignore_errors=True)
             raise
