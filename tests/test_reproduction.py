@@ -4,6 +4,7 @@ the documented tolerances; a changed verdict or a number beyond tolerance fails.
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 from pathlib import Path
 
@@ -25,9 +26,8 @@ def other():
 
 
 def _copy(src: Path, dst: Path) -> Path:
-    dst.mkdir()
-    for name in ("metrics.csv", "cells.csv", "report.md", "config.yaml"):
-        shutil.copy(src / name, dst / name)
+    """A run's folder without its per-cell records and its manifest (the tests edit its tables)."""
+    shutil.copytree(src, dst, ignore=shutil.ignore_patterns("cells", "trajectories", "manifest.json"))
     return dst
 
 
@@ -41,13 +41,28 @@ def test_the_avx512_run_reproduces_the_committed_quick_run_at_both_levels(other)
 
 
 def test_a_changed_verdict_fails_the_reproduction(other, tmp_path):
+    """A verdict line of the report's sections, or one headline verdict of the Summary (its
+    verdicts.csv, here written for a run made before it had one), changed: not reproduced."""
+    from bench.analysis.verdicts import FILE, run_verdicts, summary_span, write_verdicts
+
     run = _copy(other, tmp_path / "run")
     text = (run / "report.md").read_text()
-    line = next(x for x in text.splitlines() if " is below Naive's " in x and "(paper: below)" in x)
-    (run / "report.md").write_text(text.replace(line, line.replace(" is below ", " is NOT below "), 1))
+    body = text[summary_span(text)[1]:]
+    line = next(x for x in body.splitlines() if " is below Naive's " in x and "(paper: below)" in x)
+    (run / "report.md").write_text(text.replace(line, line.replace(" is below ", " is NOT below ")))
     r = reproduce_across_machines(run, QUICK)
     assert not r.verdicts.same and not r.same and "NOT reproduced" in r.line()
     assert len(r.verdicts.only_run) == 1 and "NOT below" in r.verdicts.only_run[0]
+
+    (run / "report.md").write_text(text)
+    vs = run_verdicts(run)  # drawn from the folder's files: the old run has no verdicts.csv
+    assert reproduce_across_machines(run, QUICK).same
+    i = next(k for k, v in enumerate(vs) if v.answer == "not significant")
+    vs[i] = dataclasses.replace(vs[i], answer="yes")
+    write_verdicts(vs, run / FILE)
+    r = reproduce_across_machines(run, QUICK)
+    assert not r.same and len(r.verdicts.only_run) == len(r.verdicts.only_reference) == 1
+    assert r.verdicts.only_run[0] == r.verdicts.only_reference[0].replace(": not significant, ", ": yes, ")
 
 
 def test_a_number_beyond_its_tolerance_fails_the_reproduction(other, tmp_path):
@@ -62,11 +77,13 @@ def test_a_number_beyond_its_tolerance_fails_the_reproduction(other, tmp_path):
 
 
 def test_verdict_lines_keep_direction_and_significance_and_drop_digits():
+    """The report's verdict lines outside its Summary (the Summary's are compared structured)."""
     a = "- `quick`: unseen: RaGNNarok chamfer_mean 0.236 is below Naive's 0.603 (paper: below): not significant (p = 0.5)"
     b = "- `quick`: unseen: RaGNNarok chamfer_mean 0.241 is below Naive's 0.598 (paper: below): not significant (p = 0.25)"
     c = a.replace("not significant", "significant")
     assert verdict_lines(a) == verdict_lines(b) != verdict_lines(c)
     assert verdict_lines("| table | row 0.5 |\nplain text significant") == []
+    assert verdict_lines(f"# r\n\n## Summary\n\n{a}\n\n## Dataset\n\n{c}\n") == verdict_lines(c)
 
 
 def test_a_metric_one_run_never_records_is_reported_apart_and_a_lost_value_fails(other, tmp_path):

@@ -7,7 +7,7 @@ status differs, and the values only one of them has: the same-machine regression
 
 Across machines (another CPU kind: numpy's, oneDNN's and open3d's vector kernels round
 differently), :func:`reproduce_across_machines` answers at two levels: (a) every verdict of the
-report identical (:func:`verdict_lines`: each claim's direction and significance), (b) every value
+report identical (:func:`summary_verdicts` and :func:`verdict_lines`: each claim's answer and direction), (b) every value
 within its tolerance (:func:`spread_tolerance`, decision 0022). ``ragnnarok compare`` prints
 either; ``reproduce`` runs the two-level one against the committed reference.
 """
@@ -192,14 +192,28 @@ SPREAD_SHARE = 0.0
 
 
 def verdict_lines(report: str) -> list[str]:
-    """The report's verdicts (each claim's direction and significance), numbers replaced by ``#``:
-    two runs that draw the same conclusions give the same list, whatever their digits."""
+    """The report's verdicts outside its Summary (each claim's direction and significance), numbers
+    replaced by ``#``: two runs that draw the same conclusions give the same list, whatever their
+    digits. The Summary's verdicts are compared structured (:func:`summary_verdicts`)."""
+    from bench.analysis.verdicts import summary_span
+
+    start, end = summary_span(report)
     out = []
-    for line in report.splitlines():
+    for line in (report[:start] + report[end:]).splitlines():
         s = line.strip()
         if s.startswith("- ") and any(m in s for m in _VERDICT_MARKERS):
             out.append(_NUMBER.sub("#", _POWER.sub("", s)))
     return out
+
+
+def summary_verdicts(run_dir: str | Path) -> list[str]:
+    """The headline verdicts of a run (``verdicts.csv``, or drawn from the folder's files for a run
+    written before it: :func:`bench.analysis.verdicts.run_verdicts`), each as its claim, answer and
+    favoured side: what a reproduction must repeat, without counts or digits."""
+    from bench.analysis.verdicts import NAMES, run_verdicts
+
+    return [f"`{v.dataset}` · {v.claim_text}: {v.answer}, favours {NAMES.get(v.favoured, v.favoured)}"
+            for v in run_verdicts(run_dir)]
 
 
 @dataclasses.dataclass
@@ -216,11 +230,13 @@ class VerdictComparison:
 
 
 def compare_verdicts(run_dir: str | Path, reference_dir: str | Path) -> VerdictComparison:
-    """:func:`verdict_lines` of both runs' ``report.md``, as multisets."""
+    """:func:`summary_verdicts` and :func:`verdict_lines` of both runs (their ``report.md``), as multisets."""
     from collections import Counter
 
-    a = Counter(verdict_lines((Path(run_dir) / "report.md").read_text()))
-    b = Counter(verdict_lines((Path(reference_dir) / "report.md").read_text()))
+    def of(d: Path) -> Counter:
+        return Counter(summary_verdicts(d) + verdict_lines((Path(d) / "report.md").read_text()))
+
+    a, b = of(Path(run_dir)), of(Path(reference_dir))
     return VerdictComparison(sum((a & b).values()), sorted((a - b).elements()), sorted((b - a).elements()))
 
 

@@ -365,8 +365,9 @@ def report_cmd(run_dir: Path = typer.Argument(..., help="A finished run's folder
 def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, e.g. results/paper."),
              control: str = typer.Option(None, help="The control run beside RUN_DIR whose environment-level "
                                          "claims are shown beside the run's (default: its matrix's `control`).")) -> None:
-    """Rewrite a finished run's re-acquisition verdicts and tables from its own windows.csv.gz files
-    (no cache needed, no cell recomputed): brings an old run to the current statistics."""
+    """Rewrite a finished run's verdicts from its own files (windows.csv.gz, per_sequence.csv,
+    cells.csv): the re-acquisition and environment-level sections, the Summary and verdicts.csv (no
+    cache needed, no cell recomputed): brings an old run to the current statistics."""
     from bench.analysis.relocalization import rederive_report
 
     if not (run_dir / "report.md").exists():
@@ -377,12 +378,11 @@ def rederive(run_dir: Path = typer.Argument(..., help="A finished run's folder, 
     # verdicts drawn from an edited windows.csv.gz or cells.csv would be the edit's, not the run's
     refuse_edits(run_dir, check_manifest(run_dir)[1], "rederive reads only files as the run wrote them")
     from bench.analysis.generalisation import run_control
-    from bench.report.write import rewrite_control_summary
+    from bench.report.summary import rewrite_summary
 
     control = control or run_control(run_dir)
     written = rederive_report(run_dir) + rederive_generalisation(run_dir, control)
-    if rewrite_control_summary(run_dir / "report.md", control):
-        written.append(run_dir / "report.md")
+    written += rewrite_summary(run_dir, control)
     written = list(dict.fromkeys(written))
     update_manifest(run_dir, written)
     typer.echo(f"{run_dir}: {len(written)} files rewritten" if written else f"{run_dir}: no windows.csv.gz to derive from")

@@ -224,19 +224,16 @@ def generalisation(root: Path) -> list[str]:
     g = d / "generalisation.csv"
     if not g.exists():
         return []
-    t = pd.read_csv(g)
-    t = t[t.group == "unseen"]
-    parts = [f"{r.claim}: {r.verdict} ({r.ragnnarok_better} vs {r.naive_better} of {r.environments} environments, "
-             f"sign test p = {r.sign_test_p:.2g}; mean difference {r.mean_difference:+.3g} [{r.ci_lo:+.3g}, "
-             f"{r.ci_hi:+.3g}]" + (f"; with flagged maps: {r.verdict_with_flagged_maps}"
-                                   if isinstance(getattr(r, "verdict_with_flagged_maps", None), str)
-                                   and r.environments != getattr(r, "environments_with_flagged_maps", r.environments)
-                                   else "") + ")"
-             for r in t.itertuples()]
-    out = [f"- **Generalisation over {int(t.environments.max())} unseen environments** "
-           "(`results/generalisation/generalisation/generalisation.csv`, `ragnnarok bench generalisation`; the "
-           "environment is the unit; localization verdicts without the flagged reference maps): "
-           + "; ".join(parts) + "."]
+    from bench.analysis.verdicts import run_verdicts
+
+    env = [v for v in run_verdicts(d.parent) if v.unit == "environments"]
+    if not env:
+        return []
+    out = [f"- **Generalisation over {max(v.units for v in env)} unseen environments** "
+           "(`results/generalisation/verdicts.csv`, `ragnnarok bench generalisation`; the environment is the unit; "
+           "localization verdicts without the flagged reference maps; how to read a line: "
+           "[statistics](statistics.md#reading-a-summary-line)):"]
+    out += [f"  - {v.context + ': ' if v.context else ''}{v.claim}: {v.cell()}" for v in env]
     q = d / "reference_maps.csv"
     if q.exists():
         m = pd.read_csv(q)

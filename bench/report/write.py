@@ -8,7 +8,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import json
-import re
 import sys
 from pathlib import Path
 from typing import Any
@@ -37,6 +36,7 @@ from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
 from bench.report.metrics_section import registered_section
+from bench.report.summary import summary_lines
 from ragnnarok.eval.table2 import GROUP_LIST_PREFIX, PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
 from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
@@ -428,8 +428,6 @@ class _Verdicts:
     differences: list[str] = dataclasses.field(default_factory=list)  # where the paper's ordering does NOT hold
     agreements: list[str] = dataclasses.field(default_factory=list)
     not_judged: list[str] = dataclasses.field(default_factory=list)  # lines about a baseline below its strength
-    headline: list[str] = dataclasses.field(default_factory=list)  # each dataset's headline verdicts
-    figure: str | None = None  # the one figure that says most (the first convergence basin)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -463,11 +461,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
     if ct:
         lines += ["## Compute time", ""] + ct + [""]
     lines += _citing_lines(cfg, artifact_paths, verdicts)
-    if verdicts.headline:
-        head = ["## Summary", "", "The paper's claims as this run's tests judge them (the full lines, with every "
-                "comparison, are in the sections below and in \"What to know before citing these numbers\"):", ""]
-        lines[summary_at:summary_at] = (head + verdicts.headline + ([""] + [verdicts.figure] if verdicts.figure else [])
-                                        + [""] + control_summary(verdicts.headline, cfg.control, run_dir.parent))
+    lines[summary_at:summary_at] = summary_lines(run_dir, [d.name for d in _report_datasets(cfg, records)], cfg.control)
     atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
     return run_dir / "report.md"
 
@@ -738,9 +732,6 @@ def _collect_verdicts(name: str, t2, per_seq, t3, trs: list[Any], win: pd.DataFr
         c, named = mark(c, weak)
         (verdicts.not_judged if named else verdicts.differences if "NOT" in c else verdicts.agreements).append(
             f"- `{name}`: {c}")
-    verdicts.headline += _headline(name, checks, win, out)
-    if verdicts.figure is None and ctx.cfg.figures and (out / "basin.png").exists():
-        verdicts.figure = f"![convergence basin]({name}/basin.png)"
 
 
 def _citing_lines(cfg: MatrixConfig, artifact_paths: dict[str, list[Path]], verdicts: _Verdicts) -> list[str]:
@@ -762,112 +753,3 @@ def _citing_lines(cfg: MatrixConfig, artifact_paths: dict[str, list[Path]], verd
                   ""] + verdicts.not_judged
     return lines + ["", "The paper's tables were measured on real data from the authors' robots; ours on the data "
                     "named above. Side-by-side paper rows are in each table's file."]
-
-
-#: A headline verdict's claim: its dataset, and the words up to the compared quantity (``unseen, ekf[p2p]
-#: (tracking): RaGNNarok ATE``), or an environment-level claim's text without its count.
-_CLAIM = re.compile(r"^- `([^`]+)`: (.*?RaGNNarok(?:'s)? [^ :]+|[^:]+)")
-
-
-def _claim_key(line: str) -> tuple[str, str] | None:
-    env = re.match(r"^- `([^`]+)`: over \d+ environments, (.*)$", line)
-    if env:  # the claim (which may hold a colon itself) up to its verdict
-        claim = env[2].split(": not tested", 1)[0] if ": not tested" in env[2] else env[2].rsplit(": ", 1)[0]
-        return env[1], claim
-    m = _CLAIM.match(line)
-    return (m[1], m[2]) if m else None
-
-
-def control_summary(headline: list[str], control: str | None, results_dir: Path) -> list[str]:
-    """The summary's claims beside the same claims' verdicts in the control run ``control`` (a run in
-    ``results_dir``, e.g. the same trials in true-pose maps): a table, not verdict lines (those stay
-    this run's own), or one line saying the control run is missing."""
-    if not control:
-        return []
-    f = Path(results_dir) / control / "report.md"
-    if not f.exists():
-        return [f"Control run `{control}`: not found beside this run ({f}); its matrix puts each claim's verdict "
-                "under the control condition here.", ""]
-    text = f.read_text()
-    start, end = _summary_span(text)
-    theirs = {}
-    for line in text[start:end].splitlines():
-        k = _claim_key(line)
-        if k is not None:
-            theirs.setdefault(k, line)
-
-    def verdict(line: str, key: tuple[str, str]) -> str:
-        rest = line.split(key[1], 1)[1].split(" By initial error")[0]
-        return rest.replace("|", "/").strip(" :.")
-
-    rows = []
-    for line in headline:
-        k = _claim_key(line)
-        if k is None:
-            continue
-        other = theirs.get(k)
-        rows.append(f"| {k[0]} | {k[1]} | {verdict(line, k)} | {verdict(other, k) if other else 'not in that run'} |")
-    return ([f"The same claims in the control run `{control}` (its own tests; the two runs are not tested against "
-             "each other):", "", f"| dataset | claim | this run | {control} |", "|---|---|---|---|"] + rows + [""])
-
-
-#: How :func:`control_summary`'s lines start: where :func:`rewrite_control_summary` finds them again.
-_CONTROL_STARTS = ("The same claims in the control run `", "Control run `")
-
-
-def _summary_span(text: str) -> tuple[int, int]:
-    """Where a report's ``## Summary`` section starts (its heading) and ends (the next ``## ``);
-    an empty span where it has none."""
-    if "\n## Summary\n" not in text:
-        return 0, 0
-    start = text.index("\n## Summary\n") + 1
-    end = text.find("\n## ", start + 3)
-    return start, len(text) if end < 0 else end + 1
-
-
-def rewrite_control_summary(report: Path, control: str | None) -> bool:
-    """Put :func:`control_summary` of ``report``'s own Summary claims at the end of its Summary
-    (replacing the table there), for a finished run whose control run came later; False without a
-    control or a Summary."""
-    text = report.read_text()
-    start, end = _summary_span(text)
-    if not control or start == end:
-        return False
-    block = text[start:end].splitlines()
-    cut = next((i for i, line in enumerate(block) if line.startswith(_CONTROL_STARTS)), len(block))
-    while cut and not block[cut - 1].strip():
-        cut -= 1
-    headline = [line for line in block[:cut] if line.startswith("- ")]
-    new = block[:cut] + [""] + control_summary(headline, control, report.parent.parent)
-    atomic_write_text(report, text[:start] + "\n".join(new) + "\n" + text[end:])
-    return True
-
-
-def _headline(dataset: str, checks: list[str], win: pd.DataFrame, out: Path) -> list[str]:
-    """A dataset's headline verdicts: RaGNNarok against Naive in Table II and tracking (each check
-    cut to its claim and the test's verdict), re-acquisition (the ordering verdicts), and the claims
-    tested over environments."""
-    import re
-
-    from bench.analysis.relocalization import verdict
-
-    keep = []
-    for c in checks:
-        if "Naive's" not in c or not c.startswith("unseen") or "re-acquisition rate" in c:
-            continue
-        m = re.match(r"^(.*?\(paper: [a-z]+\))[;.] (not significant|significant): paired (.+?) over (\d+) (\w+) "
-                     r"p = ([^ ]+)", c)
-        keep.append(f"{m[1]}: {m[2]} ({m[3]} over {m[4]} {m[5]}, p = {m[6]})" if m else c)
-    for v in verdict(win) if not win.empty else []:
-        if v.startswith("unseen"):
-            keep.append(v.split(" By initial error")[0])
-    g = out / "generalisation.csv"
-    if g.exists():
-        t = pd.read_csv(g)
-        for r in t[t.group == "unseen"].itertuples():
-            if not np.isfinite(r.sign_test_p):  # not tested (too few environments without a flagged map)
-                keep.append(f"over {r.environments} environments, {r.claim}: {r.verdict}")
-                continue
-            keep.append(f"over {r.environments} environments, {r.claim}: {r.verdict} "
-                        f"({int(r.ragnnarok_better)} vs {int(r.naive_better)}, sign test p = {r.sign_test_p:.2g})")
-    return [f"- `{dataset}`: {k}" for k in keep]

@@ -572,7 +572,7 @@ class Runner:
         if not self.cfg.control:
             return []
         ctl = self.run_dir.parent / self.cfg.control
-        files = [ctl / "report.md", *sorted(ctl.glob("*/generalisation.csv"))]
+        files = [ctl / "report.md", ctl / "verdicts.csv", *sorted(ctl.glob("*/generalisation.csv"))]
         return [f"{f.relative_to(ctl)}:{file_digest(f)}" for f in files if f.is_file()]
 
     def _reuse_report(self, out: Path) -> None:
