@@ -387,9 +387,11 @@ def test_no_import_circle_inside_bench():
 #: The shared modules (records, cache, presets, palette, scoring, reference_map) are bench's own
 #: top-level files (decision 0029).
 ROOMS = ("shared", "run", "analysis", "report", "workflows", "cli")
-#: What the report room may take from the run room: the typed config of the run it reports on and the
-#: sequence records its sections are about (readers of a results folder), nothing that computes.
-REPORT_READS_FROM_RUN = {"bench.run.config", "bench.run.datasets", "bench.run.manifest"}
+#: What the report room may take from the run room: the typed config of the run it reports on, the
+#: sequence records its sections are about and what it read of them (readers of a results folder),
+#: nothing that computes.
+REPORT_READS_FROM_RUN = {"bench.run.config", "bench.run.datasets", "bench.run.manifest",
+                         "bench.run.report_inputs"}
 
 
 def _room(mod: str) -> str:

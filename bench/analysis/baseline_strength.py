@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from pathlib import Path
 
 import pandas as pd
@@ -26,20 +27,27 @@ FACTOR = 2.0
 BASELINE_ROWS = {"radcloud": "RadCloud", "radarhd": "RadarHD"}
 
 
-def _train_samples(paths: list[Path]) -> int | None:
+def _beside(path: Path | str, name: str) -> str | None:
+    f = Path(path).parent / name
+    return f.read_text() if f.exists() else None
+
+
+def _train_samples(paths: list[Path], read: Callable[[Path, str], str | None] = _beside) -> int | None:
     for p in paths:
-        s = Path(p).parent / "summary.json"
-        if s.exists():
+        s = read(p, "summary.json")
+        if s is not None:
             try:
-                return int(json.loads(s.read_text()).get("train_samples"))
+                return int(json.loads(s).get("train_samples"))
             except (ValueError, TypeError):
                 return None
     return None
 
 
-def strength_labels(t2: pd.DataFrame | None, artifact_paths: dict[str, list[Path]]) -> dict[str, str]:
+def strength_labels(t2: pd.DataFrame | None, artifact_paths: dict[str, list[Path]],
+                    read: Callable[[Path, str], str | None] = _beside) -> dict[str, str]:
     """``{front-end label: "under-trained: N samples (why)"}`` for every baseline whose Table II
-    quality relative to Naive is outside its paper's by more than :data:`FACTOR`."""
+    quality relative to Naive is outside its paper's by more than :data:`FACTOR`. ``read(path,
+    name)``: the text of the file ``name`` beside a model file (its training record), or None."""
     if t2 is None or t2.empty or "naive" not in set(t2.frontend):
         return {}
     naive_pts, naive_ch = PAPER_TABLE2["Naive"][0], PAPER_TABLE2["Naive"][1]
@@ -62,7 +70,7 @@ def strength_labels(t2: pd.DataFrame | None, artifact_paths: dict[str, list[Path
                 if have[k] > 0 and abs(math.log(have[k] / want[k])) > math.log(FACTOR):
                     why.append(f"{g} {k} {have[k]:.2f}x Naive's, its paper {want[k]:.2f}x")
         if why:
-            n = _train_samples(artifact_paths.get(label, []))
+            n = _train_samples(artifact_paths.get(label, []), read)
             out[label] = (f"under-trained: {n:,} samples" if n else "not at its published strength") + \
                 f" ({'; '.join(why[:2])})"
     return out

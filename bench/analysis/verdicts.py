@@ -118,8 +118,19 @@ class Verdict:
                 f"{self.answer}, {self.evidence()}")
 
     def cell(self) -> str:
-        """The answer and its evidence, for a table cell."""
-        return f"{self.answer}, {self.evidence()}".replace("|", "/")
+        """The answer, the favoured side and the test's p, for a table cell: ``no: Naive lower in 58
+        of 70 trials, p = 2.2e-08``."""
+        if self.answer == "not tested":
+            return f"not tested: {self.note}".replace("|", "\\|")
+        verb = "ahead" if "re-acquires" in self.claim else "lower"
+        if self.favoured == "neither":
+            side = f"no {self.unit[:-1]} favours either side"
+        elif "signed-rank" in self.test:
+            side = f"{NAMES[self.favoured]} {verb} by signed ranks over {self.units} {self.unit}"
+        else:
+            k = self.ref_better if self.favoured == REF else self.base_better
+            side = f"{NAMES[self.favoured]} {verb} in {k} of {self.units} {self.unit}"
+        return f"{self.answer}: {side}, p = {self.p:.2g}"
 
 
 def _answer(significant: bool, favoured: str) -> str:

@@ -233,7 +233,7 @@ def generalisation(root: Path) -> list[str]:
            "(`results/generalisation/verdicts.csv`, `ragnnarok bench generalisation`; the environment is the unit; "
            "localization verdicts without the flagged reference maps; how to read a line: "
            "[statistics](statistics.md#reading-a-summary-line)):"]
-    out += [f"  - {v.context + ': ' if v.context else ''}{v.claim}: {v.cell()}" for v in env]
+    out += [f"  - {v.context + ': ' if v.context else ''}{v.claim}: {v.answer}, {v.evidence()}" for v in env]
     q = d / "reference_maps.csv"
     if q.exists():
         m = pd.read_csv(q)

@@ -31,12 +31,12 @@ from bench.palette import occupancy_from_arrays
 from bench.analysis.table3 import write_trajectories
 from localizers.core.metrics import PerFrameErrors
 from localizers.mapping.occupancy import OccupancyMap
-from ragnnarok.data import store
 from ragnnarok.data.atomic import atomic_write_text
 from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
 from bench.report.metrics_section import registered_section
 from bench.report.summary import summary_lines
+from bench.run.report_inputs import FolderInputs, RecordingInputs
 from ragnnarok.eval.table2 import GROUP_LIST_PREFIX, PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
 from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
@@ -46,12 +46,14 @@ def _spec(r: CellRecord):
     return get_backend_spec(r.backend_kind)
 
 
-def pointcloud_records(records: list[CellRecord], cache: Cache) -> list[PointCloudRecord]:
+def pointcloud_records(records: list[CellRecord], inputs: Any) -> list[PointCloudRecord]:
+    """The point-cloud cells' per-frame metrics (``inputs``: a :mod:`bench.run.report_inputs` source,
+    or anything with its ``get_arrays``, such as the cache)."""
     out = []
     for r in records:
         if not r.ok or r.backend != POINTCLOUD:
             continue
-        a = cache.get_arrays("cells", r.key)
+        a = inputs.get_arrays("cells", r.key)
         if "chamfer" not in a:  # a recording without lidar: label-free metrics only
             continue
         counts = DetectionCounts(**r.detection_counts) if r.detection_counts else None
@@ -61,7 +63,7 @@ def pointcloud_records(records: list[CellRecord], cache: Cache) -> list[PointClo
     return out
 
 
-def trajectory_records(records: list[CellRecord], cache: Cache) -> list[TrajectoryRecord]:
+def trajectory_records(records: list[CellRecord], inputs: Any) -> list[TrajectoryRecord]:
     """The tracking-protocol trajectory cells (every back end whose spec yields a trajectory)."""
     out = []
     for r in records:
@@ -70,7 +72,7 @@ def trajectory_records(records: list[CellRecord], cache: Cache) -> list[Trajecto
         spec = _spec(r)
         if not spec.trajectory:
             continue
-        a = cache.get_arrays("cells", r.key)
+        a = inputs.get_arrays("cells", r.key)
         if "ate_tr" not in a:  # no ground truth: label-free metrics only
             continue
         out.append(TrajectoryRecord(r.frontend, r.backend, r.sequence, r.environment, r.group,
@@ -80,15 +82,15 @@ def trajectory_records(records: list[CellRecord], cache: Cache) -> list[Trajecto
 
 
 @functools.lru_cache(maxsize=8)
-def _reference_map(ref: SequenceRef, maps_dir: str) -> OccupancyMap:
+def _reference_map(ref: SequenceRef, inputs: Any) -> OccupancyMap:
     """The map a sequence is scored against; built or loaded once per report (read-only)."""
     from localizers.mapping.occupancy import MapperConfig, build_map
     from localizers.tools.map_server import load_map
 
     if ref.map_mode == "ground_truth":
-        seq = store.load(ref.path)
+        seq = inputs.sequence(ref)
         return build_map(seq.pose_gt, [seq.lidar[i] for i in range(seq.n_frames)], MapperConfig(resolution=ref.map_resolution_m))
-    return load_map(Path(maps_dir) / f"{ref.environment}.yaml")
+    return load_map(Path(inputs.maps_dir) / f"{ref.environment}.yaml")
 
 
 MAP_COLUMNS = ("frontend", "backend", "sequence", "group", "ate_tr_mean", "precision", "recall", "f1", "chamfer_m",
@@ -106,7 +108,7 @@ def map_rows(rows: list) -> pd.DataFrame:
     return df[known + sorted(c for c in df.columns if c not in MAP_COLUMNS)]
 
 
-def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg: MatrixConfig, cache: Cache,
+def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg: MatrixConfig, inputs: Any,
                   out: Path, figures: bool) -> list[str]:
     """Radar maps (slam poses / ground-truth poses) vs the reference map: table and figure."""
     from bench.palette import map_panels_figure
@@ -127,17 +129,17 @@ def _maps_section(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cfg:
     panels = []
     for r in rows:
         if r.sequence == seq:
-            m = occupancy_from_arrays(cache.get_arrays("cells", r.key))
+            m = occupancy_from_arrays(inputs.get_arrays("cells", r.key))
             save_map(m, out / "maps" / f"{seq}_{r.frontend}_{r.backend}.yaml".replace("/", "_"))
             f1, ch = r.metrics.get("map_f1", float("nan")), r.metrics.get("map_chamfer_m", float("nan"))
             panels.append((f"{r.frontend} / {r.backend}: F1 {f1:.2f}, Chamfer {ch:.2f} m", m))
     if figures and panels:
-        map_panels_figure(_reference_map(refs[seq], cfg.maps_dir), panels, out / "maps.png")
+        map_panels_figure(_reference_map(refs[seq], inputs), panels, out / "maps.png")
     return lines + ["", f"Figure (`{seq}`: the reference map, then each front end's map): ![maps](maps.png). "
                         "Maps as ROS map_server files: `maps/`."]
 
 
-def _pointcloud_figure(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], cache: Cache, out: Path) -> str | None:
+def _pointcloud_figure(recs: list[dict[str, Any]], refs: dict[str, SequenceRef], inputs: Any, out: Path) -> str | None:
     """One frame of one (unseen, if any) sequence: each front end's cloud over the lidar scan."""
     import matplotlib
 
@@ -149,13 +151,13 @@ def _pointcloud_figure(recs: list[dict[str, Any]], refs: dict[str, SequenceRef],
         return None
     seq_name = sorted({(refs[r.sequence].group != "unseen", r.sequence) for r in pcs})[0][1]
     mine = [r for r in pcs if r.sequence == seq_name]
-    seq = store.load(refs[seq_name].path)
-    arrays = [cache.get_arrays("frontend", r.frontend_key) for r in mine]
+    seq = inputs.sequence(refs[seq_name])
+    clouds = [inputs.clouds(r.frontend_key) for r in mine]
     # the frame nearest the middle that every front end produced (one inferring every n-th frame
     # outputs nothing between: a panel of "0 points" there would misstate it)
     every = np.ones(seq.n_frames, bool)
-    for a in arrays:
-        ev = a.get("evaluated")
+    for c in clouds:
+        ev = c.evaluated
         if ev is not None and len(ev) == seq.n_frames:
             every &= ev.astype(bool)
     cand = np.flatnonzero(every) if every.any() else np.arange(seq.n_frames)
@@ -164,8 +166,8 @@ def _pointcloud_figure(recs: list[dict[str, Any]], refs: dict[str, SequenceRef],
     cols = min(len(mine), 4)
     rows = int(np.ceil(len(mine) / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.6 * rows), squeeze=False)
-    for ax, r, a in zip(axes.ravel(), mine, arrays):
-        pts = a["values"][a["offsets"][i]:a["offsets"][i + 1]]
+    for ax, r, c in zip(axes.ravel(), mine, clouds):
+        pts = c.frame(i)
         ax.scatter(lidar[:, 0], lidar[:, 1], s=1, c="0.6", label="lidar")
         ax.scatter(pts[:, 0], pts[:, 1], s=5, c="tab:red", label=r.frontend)
         ax.plot(0, 0, "k^")
@@ -284,17 +286,17 @@ def _rel(p: Path | str) -> str:
     return str(p)
 
 
-def training_notes(artifact_paths: dict[str, list[Path]]) -> list[str]:
+def training_notes(artifact_paths: dict[str, list[Path]], read: Any = None) -> list[str]:
     """Where each model front end's weights come from (``artifact_paths``: per front-end label,
-    the files it loads): training environments and budget."""
+    the files it loads): training environments and budget. ``read(path, name)``: the text of the
+    file ``name`` beside ``path`` or None (default: read it there)."""
+    read = read or _beside
     notes = []
     for label, paths in artifact_paths.items():
         for p in paths:
-            d = Path(p).parent
-            tc = d / "train_config.yaml"
-            sj = d / "summary.json"
-            info = yaml.safe_load(tc.read_text()) if tc.exists() else {}
-            summ = json.loads(sj.read_text()) if sj.exists() else info.get("summary", {})
+            tc, sj = read(p, "train_config.yaml"), read(p, "summary.json")
+            info = yaml.safe_load(tc) if tc is not None else {}
+            summ = json.loads(sj) if sj is not None else info.get("summary", {})
             if not info and not summ:
                 notes.append(f"- `{label}`: `{_rel(p)}`: no training record beside it (the authors' checkpoints were "
                              "trained by the authors on their real dataset, not on this simulator).")
@@ -311,6 +313,11 @@ def training_notes(artifact_paths: dict[str, list[Path]]) -> list[str]:
                          f"{summ.get('train_graphs', summ.get('train_samples', '?'))} training samples; {plateau}. "
                          f"Command: `{cmd}`.")
     return notes
+
+
+def _beside(path: Path | str, name: str) -> str | None:
+    f = Path(path).parent / name
+    return f.read_text() if f.exists() else None
 
 
 def latency_table(cfg: MatrixConfig, run_dir: Path) -> list[str]:
@@ -438,19 +445,26 @@ class _Context:
     cfg: MatrixConfig
     records: list[Any]
     by_name: dict[str, SequenceRef]
-    cache: Cache
+    inputs: Any  # bench.run.report_inputs: RecordingInputs in a run, FolderInputs in a rebuild
     artifact_paths: dict[str, list[Path]]
 
 
 def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]], refs: list[SequenceRef],
-                 cache: Cache, summary: Any, artifact_paths: dict[str, list[Path]], progress: bool = True) -> Path:
-    """``report.md``: a summary of the paper's claims, then each section the results contain."""
+                 cache: Cache | FolderInputs, summary: Any, artifact_paths: dict[str, list[Path]],
+                 progress: bool = True) -> Path:
+    """``report.md``: a summary of the paper's claims, then each section the results contain.
+
+    ``cache``: the run's cache, whose arrays (with the sequences, reference maps and training records
+    the report reads) are copied into ``run_dir/inputs/`` as they are read; or a finished run's
+    :class:`~bench.run.report_inputs.FolderInputs`, to write its report again from its folder alone."""
     run_dir = Path(run_dir)
     _reference_map.cache_clear()  # maps may have been rebuilt since the last report in this process
+    inputs = cache if isinstance(cache, FolderInputs) else RecordingInputs(
+        run_dir, cache, cfg.maps_dir, [r.environment for r in refs if r.map_mode != "ground_truth"])
     lines = _preamble(cfg, json.loads((run_dir / "environment.json").read_text()), summary)
     summary_at = len(lines)  # the summary goes here once the sections below have drawn their verdicts
     lines += _status_lines(records, summary) + _real_log_lines(records, cfg, run_dir)
-    ctx = _Context(run_dir, cfg, records, {r.name: r for r in refs}, cache, artifact_paths)
+    ctx = _Context(run_dir, cfg, records, {r.name: r for r in refs}, inputs, artifact_paths)
     verdicts = _Verdicts()
     for ds in tqdm(_report_datasets(cfg, records), desc="report", disable=not progress or not sys.stderr.isatty()):
         lines += _dataset_lines(ds, [r for r in refs if r.dataset == ds.name], ctx, verdicts)
@@ -460,7 +474,8 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
     ct = compute_time([r for r in records if isinstance(r, CellRecord)], run_dir)
     if ct:
         lines += ["## Compute time", ""] + ct + [""]
-    lines += _citing_lines(cfg, artifact_paths, verdicts)
+    lines += _citing_lines(cfg, artifact_paths, verdicts, inputs)
+    inputs.close()
     lines[summary_at:summary_at] = summary_lines(run_dir, [d.name for d in _report_datasets(cfg, records)], cfg.control)
     atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
     return run_dir / "report.md"
@@ -526,15 +541,15 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
     if ds.map == "reference":
         from bench.analysis.generalisation import flagged_maps, map_flags
 
-        lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.cfg.maps_dir, out / "reference_maps.csv",
+        lines += reference_map_lines(sorted({r.environment for r in mine}), ctx.inputs.maps_dir, out / "reference_maps.csv",
                                      ctx.cfg.map_source)
         flagged = flagged_maps(map_flags(out))
     simulated_radar = bool(mine) and all(r.simulated for r in mine)  # the paper's rows are comparable only there
     t2_lines, t2, per_seq, weak = _table2_part(ds, recs, out, ctx, simulated_radar)
     t3_lines, trs, t3 = _table3_part(ds, recs, out, ctx, simulated_radar)
     lines += (t2_lines + t3_lines + evo_lines(recs, ctx.cfg, out) + cpu_sensitivity_lines(recs)
-              + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.cache, ctx.cfg.figures))
-    win = window_table(recs, ctx.cache)
+              + radar_inertial_lines(recs, out) + registered_section(recs, out, ds.name, ctx.inputs, ctx.cfg.figures))
+    win = window_table(recs, ctx.inputs)
     # the trial-level verdicts of localization leave out the trials in flagged reference maps (the
     # tables keep them); Table II's clouds do not use the map
     trs_v = [r for r in trs if r.environment not in flagged]
@@ -545,7 +560,7 @@ def _dataset_lines(ds: Any, mine: list[SequenceRef], ctx: _Context, verdicts: _V
                   f"the stated quality** ({', '.join(sorted(flagged))}); the tables include them.", ""]
     lines += _reacquisition_part(ds, win, trs, out, ctx, weak, win_v)
     lines += _generalisation_part(ds, mine, per_seq, trs, win, out, ctx)
-    ml = _maps_section(recs, ctx.by_name, ctx.cfg, ctx.cache, out, ctx.cfg.figures)
+    ml = _maps_section(recs, ctx.by_name, ctx.cfg, ctx.inputs, out, ctx.cfg.figures)
     if ml:
         lines += ["### Maps from front-end clouds vs the reference map (Figure 7)", "",
                   "`slam[...]`: GTSAM pose graph on the front end's own clouds and the odometry (no map given), "
@@ -636,7 +651,7 @@ def _labels(cfg: MatrixConfig) -> list[str]:
 
 def _table2_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_radar: bool):
     """Table II and the point-cloud figure: ``(lines, table, per-sequence table, weak baselines)``."""
-    pcr = pointcloud_records(recs, ctx.cache)
+    pcr = pointcloud_records(recs, ctx.inputs)
     # a table with nothing to compare (the lidar scored against itself) is left out
     if not (pcr and any(r.frames.n_points.size for r in pcr) and {r.label for r in pcr} != {"lidar"}):
         return [], None, None, {}
@@ -645,14 +660,14 @@ def _table2_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_r
                                     "train_environments": "see 'Models' below"}, paper_rows=simulated_radar)
     lines = [f"### Point-cloud quality (Table II): [`md`]({ds.name}/table2.md), [`csv`]({ds.name}/table2.csv), "
              f"[`tex`]({ds.name}/table2.tex)", ""] + _table_body(out / "table2.md")
-    weak = strength_labels(t2, ctx.artifact_paths) if simulated_radar else {}  # bench/analysis/baseline_strength.py
+    weak = strength_labels(t2, ctx.artifact_paths, ctx.inputs.training_record) if simulated_radar else {}  # bench/analysis/baseline_strength.py
     for label, why in weak.items():
         lines += [f"**{label} is not at its published strength** ({why}): its rows stand, and no ordering "
                   "verdict is drawn from it (every line comparing with it says so).", ""]
     strided = stride_notes(pcr, ctx.cfg)
     if strided:
         lines += ["Front ends run on a stride:", ""] + strided + [""]
-    fig = _pointcloud_figure(recs, ctx.by_name, ctx.cache, out) if ctx.cfg.figures else None
+    fig = _pointcloud_figure(recs, ctx.by_name, ctx.inputs, out) if ctx.cfg.figures else None
     if fig:
         lines += [fig.replace("(pointclouds.png)", f"({ds.name}/pointclouds.png)"), ""]
     return lines, t2, per_seq, weak
@@ -660,20 +675,20 @@ def _table2_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_r
 
 def _table3_part(ds: Any, recs: list[Any], out: Path, ctx: _Context, simulated_radar: bool):
     """Table III, its figures and the TUM trajectories: ``(lines, records, table)``."""
-    trs = trajectory_records(recs, ctx.cache)
+    trs = trajectory_records(recs, ctx.inputs)
     if not trs:
         return [], trs, None
     t3 = aggregate_trajectories(trs)
     gt_of, t_of = {}, {}
     for name in {r.sequence for r in trs}:
-        s = store.load(ctx.by_name[name].path)
+        s = ctx.inputs.sequence(ctx.by_name[name])
         gt_of[name], t_of[name] = np.asarray(s.pose_gt), np.asarray(s.t)
     map_of = {}
     if any(ctx.by_name[n].map_mode == "ground_truth" for n in gt_of):
         first = sorted({(r.group != "unseen", r.sequence) for r in trs})[0][1]
-        map_of = {first: _reference_map(ctx.by_name[first], ctx.cfg.maps_dir)}
+        map_of = {first: _reference_map(ctx.by_name[first], ctx.inputs)}
     write_table3(t3, trs, out, {"dataset": ds.name, "command": f"ragnnarok bench {ctx.cfg.name}",
-                                   "maps_shown": portable(ctx.cfg.maps_dir, ctx.cfg.base_dir)}, ctx.cfg.maps_dir,
+                                   "maps_shown": portable(ctx.cfg.maps_dir, ctx.cfg.base_dir)}, ctx.inputs.maps_dir,
                  gt_of, map_of, ctx.cfg.figures, paper_rows=simulated_radar, labels=_labels(ctx.cfg))
     write_trajectories(trs, t_of, gt_of, out)
     lines = [f"### Trajectory errors (Table III): [`md`]({ds.name}/table3.md), [`csv`]({ds.name}/table3.csv), "
@@ -734,13 +749,13 @@ def _collect_verdicts(name: str, t2, per_seq, t3, trs: list[Any], win: pd.DataFr
             f"- `{name}`: {c}")
 
 
-def _citing_lines(cfg: MatrixConfig, artifact_paths: dict[str, list[Path]], verdicts: _Verdicts) -> list[str]:
+def _citing_lines(cfg: MatrixConfig, artifact_paths: dict[str, list[Path]], verdicts: _Verdicts, inputs: Any) -> list[str]:
     """"What to know before citing these numbers": models, splits, conventions, seeds, orderings."""
     seeds = [f"matrix seed {cfg.seed}"] + [f"dataset `{d.name}` simulated with seed {d.seed}" for d in cfg.datasets
                                            if d.preset] + [f"dataset `{d.name}` odometry drift seed {d.odometry_drift.seed}"
                                                            for d in cfg.datasets if d.odometry_drift]
     lines = ["## What to know before citing these numbers", "",
-             "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(artifact_paths) or ["- none"])
+             "**Models** (which environments each was trained on, and its budget):", ""] + (training_notes(artifact_paths, inputs.training_record) or ["- none"])
     lines += ["", "**Tested on**: the groups listed per dataset above. Models never see test sequences in training; "
               "simulator presets split by environment as the paper does (train and validate on env2_basement; "
               "test on env1_office and env3_hall). Nothing was tuned on test sequences.", "",

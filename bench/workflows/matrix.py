@@ -24,7 +24,7 @@ def run_matrix(cfg: MatrixConfig, executor: Executor | None = None, run_name: st
 #: lack ``plan.json``, ``sequences.json``, ``artifacts.json``: rerunning the matrix, from the cache,
 #: writes them).
 REPORT_INPUTS = ("config.yaml", "run.json", "environment.json", "cells", "plan.json", "sequences.json",
-                 "artifacts.json")
+                 "artifacts.json", "inputs")
 
 
 def _base_of(run_dir: Path, results_dir: str) -> Path | None:
@@ -47,22 +47,23 @@ def _base_of(run_dir: Path, results_dir: str) -> Path | None:
 
 
 def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress: bool = True) -> Path:
-    """Write ``report.md`` and its tables and figures again from a finished run's folder: its cell
-    records (``cells/``, in ``plan.json``'s order), config, sequences, front-end files, latency rows and summary, and the
-    per-frame arrays in the cache its config names. Nothing is computed that the report would not
-    compute anyway; the folder is replaced whole (staging folder, then rename) and its manifest
+    """Write ``report.md`` and its tables and figures again from a finished run's folder alone: its
+    cell records (``cells/``, in ``plan.json``'s order), config, sequences, front-end files, latency
+    rows and summary, and what its report read beyond them (``inputs/``: per-frame arrays, ground
+    truth, reference maps, training records; :mod:`bench.run.report_inputs`). No cache, dataset or
+    maps folder is read; the folder is replaced whole (staging folder, then rename) and its manifest
     rewritten. ``base``: the matrix's folder its relative paths resolve against (default: inferred
     from where the folder lies under the config's ``results_dir``)."""
     import json
     import os
     import shutil
 
-    from bench.cache import Cache
     from bench.records import CellRecord
     from bench.report.write import write_report
     from bench.run.config import parse_matrix
     from bench.run.datasets import SequenceRef
     from bench.run.manifest import check_manifest, refuse_edits, run_config, write_manifest
+    from bench.run.report_inputs import FOLDER as INPUTS, FolderInputs
     from bench.run.runner import RUN_FILES, cell_tables, replace_folder, results_lock, staging_folder
 
     run_dir = Path(run_dir).resolve()
@@ -71,7 +72,7 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
         raise FileNotFoundError(f"{run_dir}: no {', '.join(missing)}: not a finished run, or one written before "
                                 "runs kept what their report reads (rerun its matrix; the cache makes that cheap)")
     _, problems = check_manifest(run_dir)
-    refuse_edits(run_dir, [q for q in problems if q.split(":")[0].split("/")[0] in RUN_FILES],  # the report's are rewritten
+    refuse_edits(run_dir, [q for q in problems if q.split(":")[0].split("/")[0] in RUN_FILES | {INPUTS}],  # the report's are rewritten
                  "a report is rebuilt only from files as the run wrote them")
     doc = run_config(run_dir)
     doc.pop("expanded", None)
@@ -109,9 +110,9 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
         stage = staging_folder(run_dir)
         try:  # the run's own files; the report's are all written anew
             for p in run_dir.iterdir():
-                if p.name in RUN_FILES:
+                if p.name in RUN_FILES or p.name == INPUTS:
                     (shutil.copytree if p.is_dir() else shutil.copy2)(p, stage / p.name)
-            write_report(stage, cfg, records, refs, Cache(cfg.cache_dir), summary, artifacts, progress=progress)
+            write_report(stage, cfg, records, refs, FolderInputs(stage), summary, artifacts, progress=progress)
             write_manifest(stage)
             replace_folder(stage, run_dir)
         except BaseException:
