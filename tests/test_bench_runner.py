@@ -732,8 +732,8 @@ def _files(run_dir: Path) -> dict[str, bytes]:
 
 def test_a_report_is_rebuilt_from_its_run_folder_byte_for_byte(tiny_dataset, tmp_path):
     """`ragnnarok report RUN_DIR` writes the report, its tables and figures again from the folder
-    (cell records in plan order, config, sequences, latency rows) and the cache: the same bytes as
-    the run wrote; a folder without what the report reads, or with an edited record, is refused in
+    (cell records in plan order, config, sequences, latency rows) and what its report read (inputs/),
+    with no cache: the same bytes as the run wrote; a folder without what the report reads, or with an edited record, is refused in
     one line naming it."""
     from typer.testing import CliRunner
 
@@ -744,13 +744,16 @@ def test_a_report_is_rebuilt_from_its_run_folder_byte_for_byte(tiny_dataset, tmp
                                                    {"kind": "dead_reckoning"}])
     summary, _ = run_matrix(parse_matrix(doc), LocalExecutor(1), progress=False)
     run_dir = Path(summary.run_dir)
+    import shutil
+
+    shutil.rmtree(doc["cache_dir"])  # the report reads its run's folder, not the cache
     before = _files(run_dir)
     for p in run_dir.rglob("*"):  # the report's own files go; the run's stay
         if p.is_file() and p.relative_to(run_dir).parts[0] not in ("cells", "plan.json", "sequences.json",
                                                                     "artifacts.json", "config.yaml", "run.json",
                                                                     "environment.json", "manifest.json",
                                                                     "cells.csv", "cells.parquet", "metrics.csv",
-                                                                    "metrics.parquet"):
+                                                                    "metrics.parquet", "inputs"):
             p.unlink()
     assert not (run_dir / "report.md").exists()
     res = CliRunner().invoke(app, ["report", str(run_dir)])

@@ -32,8 +32,15 @@ def quick_copy(tmp_path, monkeypatch):
     def no(*a, **k):
         raise AssertionError("the report read outside its run's folder")
 
+    own = Cache.get_arrays
+
+    def no_cache(self, stage, key):  # the run folder's own store (a Cache rooted at inputs/) only
+        if self.root.name != "inputs" or run.parent not in self.root.parents:
+            no()
+        return own(self, stage, key)
+
     monkeypatch.setattr(store, "load", no)
-    monkeypatch.setattr(Cache, "get_arrays", no)
+    monkeypatch.setattr(Cache, "get_arrays", no_cache)
     return run
 
 
@@ -49,13 +56,24 @@ def test_the_committed_quick_report_is_rebuilt_byte_for_byte_from_its_folder(qui
 
 
 def test_a_missing_input_fails_with_its_file_named_and_an_edited_one_is_refused(quick_copy):
+    """Removed or edited after the run: refused, the file named (the manifest). Never written (a
+    folder whose manifest does not list it either): the input and the file it looked for named."""
+    import json
+
     from bench.workflows.matrix import rebuild_report
 
     seq = next((quick_copy / "inputs" / "sequences").rglob("*.npz"))
+    rel = seq.relative_to(quick_copy).as_posix()
     seq.unlink()
-    with pytest.raises(MissingInput, match=r"sequence env\d_\w+_t\d\d is not in inputs/ \(inputs/sequences/"):
+    with pytest.raises(ValueError, match=rf"{rel}: removed after the run; a report is rebuilt only from files"):
+        rebuild_report(quick_copy, base=ROOT, progress=False)
+    m = quick_copy / "manifest.json"
+    doc = json.loads(m.read_text())
+    del doc["files"][rel]
+    m.write_text(json.dumps(doc))
+    with pytest.raises(MissingInput, match=rf"sequence env\d_\w+_t\d\d is not in inputs/ \({rel}\)"):
         rebuild_report(quick_copy, base=ROOT, progress=False)
     cell = next((quick_copy / "inputs" / "cells").rglob("*.npz"))
     cell.write_bytes(cell.read_bytes()[:-10])
-    with pytest.raises(ValueError, match=r"inputs/cells/.*edited after the run"):
+    with pytest.raises(ValueError, match=r"inputs/cells/.*: edited after the run"):
         rebuild_report(quick_copy, base=ROOT, progress=False)
