@@ -55,25 +55,20 @@ def test_the_committed_quick_report_is_rebuilt_byte_for_byte_from_its_folder(qui
     assert [k for k in before if before[k] != after[k]] == []
 
 
-def test_a_missing_input_fails_with_its_file_named_and_an_edited_one_is_refused(quick_copy):
-    """Removed or edited after the run: refused, the file named (the manifest). Never written (a
-    folder whose manifest does not list it either): the input and the file it looked for named."""
-    import json
-
+def test_a_missing_input_is_named_and_an_edited_one_refused(quick_copy):
+    """An input removed (or never written): the input and the file it looked for named. An input
+    edited or cut: its entry's digest fails, the file named, and the file is left where it is."""
     from bench.workflows.matrix import rebuild_report
 
     seq = next((quick_copy / "inputs" / "sequences").rglob("*.npz"))
     rel = seq.relative_to(quick_copy).as_posix()
     seq.unlink()
-    with pytest.raises(ValueError, match=rf"{rel}: removed after the run; a report is rebuilt only from files"):
-        rebuild_report(quick_copy, base=ROOT, progress=False)
-    m = quick_copy / "manifest.json"
-    doc = json.loads(m.read_text())
-    del doc["files"][rel]
-    m.write_text(json.dumps(doc))
     with pytest.raises(MissingInput, match=rf"sequence env\d_\w+_t\d\d is not in inputs/ \({rel}\)"):
         rebuild_report(quick_copy, base=ROOT, progress=False)
+    shutil.copy2(QUICK / rel, seq)
     cell = next((quick_copy / "inputs" / "cells").rglob("*.npz"))
-    cell.write_bytes(cell.read_bytes()[:-10])
-    with pytest.raises(ValueError, match=r"inputs/cells/.*: edited after the run"):
+    cut = cell.read_bytes()[:-10]
+    cell.write_bytes(cut)
+    with pytest.raises(ValueError, match=rf"{cell.name}: .*; a report is rebuilt only from files as the run wrote them"):
         rebuild_report(quick_copy, base=ROOT, progress=False)
+    assert cell.read_bytes() == cut and not (quick_copy / "inputs" / "quarantine").exists()

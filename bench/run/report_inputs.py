@@ -15,15 +15,18 @@ folder). Both speak the same four calls:
 - ``maps_dir``: a folder with the reference maps (``<env>.yaml`` and its image, ``<env>.json``);
 - ``training_record(path, name)``: the text of the file ``name`` beside a model file, or None.
 
-The copies are the cache's own self-verifying ``.npz`` entries (:class:`bench.cache.Cache` rooted at
-``inputs/``), so an edited or truncated input fails with the file named, as a cache entry does.
+Every copy is one of the cache's self-verifying entries (:class:`bench.cache.Cache` rooted at
+``inputs/``: arrays as ``.npz``, the maps' files as bytes, the training records as JSON), so an
+edited or truncated input fails with its file named and is never moved or served. Like ``cells/``,
+``inputs/`` is outside the run's manifest: a committed copy of a large run may leave it out
+(``.gitignore``), and then it is rebuilt by a rerun of its matrix.
 """
 
 from __future__ import annotations
 
 import hashlib
-import json
 import shutil
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -32,10 +35,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from bench.cache import Cache
-from ragnnarok.data.atomic import atomic_write_text
 
 #: The folder of a run that holds what its report read.
 FOLDER = "inputs"
+#: The files of a reference map (``<env>.yaml``, its image, ``<env>.json``) a report reads.
+MAP_FILES = (".yaml", ".pgm", ".png", ".json")
 
 
 class MissingInput(FileNotFoundError):
@@ -120,6 +124,18 @@ class _Store(Cache):
         atomic_write_bytes(p, buf.getvalue())
         return p
 
+    def _get(self, p: Path, read):
+        """An entry as stored, or None where absent; a bad one raises naming its file (a run's
+        inputs are never quarantined: the folder stays as the run wrote it)."""
+        from bench.cache import CacheEntryError
+
+        if not p.exists():
+            return None
+        try:
+            return read(p)
+        except CacheEntryError as e:
+            raise ValueError(f"{p}: {e}; a report is rebuilt only from files as the run wrote them") from None
+
 
 class RecordingInputs:
     """Serves the report from the cache, the datasets, the maps folder and the model files, and
@@ -132,13 +148,13 @@ class RecordingInputs:
         self._sequences: dict[str, tuple[Any, _Recorded]] = {}
         self._clouds: dict[str, tuple[dict[str, NDArray], set[int]]] = {}
         self._records: dict[str, str | None] = {}
-        self.maps_dir = self.dir / "maps"
-        self.maps_dir.mkdir(parents=True, exist_ok=True)
-        src = Path(maps_dir)
+        self.maps_dir = Path(maps_dir)
         for env in sorted(set(environments)):
-            for f in sorted(src.glob(f"{env}.*")):
-                if f.is_file() and f.suffix in (".yaml", ".pgm", ".png", ".json"):
-                    shutil.copy2(f, self.maps_dir / f.name)
+            files = {f.name: np.frombuffer(f.read_bytes(), np.uint8) for f in sorted(self.maps_dir.glob(f"{env}.*"))
+                     if f.is_file() and f.suffix in MAP_FILES}
+            if files:
+                self.local.put_arrays("maps", _digest(env), **{f"file{i}": b for i, b in enumerate(files.values())},
+                                      names=np.array(list(files)))
 
     def get_arrays(self, stage: str, key: str) -> dict[str, NDArray] | None:
         a = self.cache.get_arrays(stage, key)
@@ -190,7 +206,7 @@ class RecordingInputs:
                                   evaluated=np.asarray(ev if ev is not None else np.zeros(0, bool)),
                                   **_packed("frame", [a["values"][a["offsets"][i]:a["offsets"][i + 1]] for i in idx]))
         if self._records:
-            atomic_write_text(self.dir / "training_records.json", json.dumps(self._records, indent=1, sort_keys=True))
+            self.local.put_json("records", "training", {"records": self._records})
 
 
 def _packed(name: str, frames: list[NDArray]) -> dict[str, NDArray]:
@@ -212,9 +228,13 @@ class FolderInputs:
             raise MissingInput(f"{self.run_dir}: no {FOLDER}/ (a run written before runs kept what their report "
                                "reads: rerun its matrix; the cache makes that cheap)")
         self.local = _Store(self.dir)
-        self.maps_dir = self.dir / "maps"
-        f = self.dir / "training_records.json"
-        self._records = json.loads(f.read_text()) if f.exists() else {}
+        self.maps_dir = Path(tempfile.mkdtemp(prefix="ragnnarok-report-maps-"))  # the maps' files, written back
+        for f in sorted((self.dir / "maps").rglob("*.npz")):
+            a = self.local.get_arrays("maps", f.stem)
+            for i, name in enumerate(a["names"]):
+                (self.maps_dir / str(name)).write_bytes(a[f"file{i}"].tobytes())
+        doc = self.local.get_json("records", "training")
+        self._records = doc["records"] if doc else {}
 
     def _need(self, stage: str, key: str, what: str) -> dict[str, NDArray]:
         a = self.local.get_arrays(stage, key)
@@ -262,4 +282,4 @@ class FolderInputs:
         return self._records[k]
 
     def close(self) -> None:
-        pass
+        shutil.rmtree(self.maps_dir, ignore_errors=True)

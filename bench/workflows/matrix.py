@@ -72,7 +72,7 @@ def rebuild_report(run_dir: str | Path, base: str | Path | None = None, progress
         raise FileNotFoundError(f"{run_dir}: no {', '.join(missing)}: not a finished run, or one written before "
                                 "runs kept what their report reads (rerun its matrix; the cache makes that cheap)")
     _, problems = check_manifest(run_dir)
-    refuse_edits(run_dir, [q for q in problems if q.split(":")[0].split("/")[0] in RUN_FILES | {INPUTS}],  # the report's are rewritten
+    refuse_edits(run_dir, [q for q in problems if q.split(":")[0].split("/")[0] in RUN_FILES],  # the report's are rewritten
                  "a report is rebuilt only from files as the run wrote them")
     doc = run_config(run_dir)
     doc.pop("expanded", None)
