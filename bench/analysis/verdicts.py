@@ -180,7 +180,7 @@ def _restart_verdict(dataset: str, context: str, w: pd.DataFrame) -> Verdict | N
     names, inv = np.unique(trials, return_inverse=True)
     per = np.bincount(inv, weights=a - b, minlength=len(names)) / np.bincount(inv, minlength=len(names))
     nz = per[per != 0]
-    ranks = rankdata(np.abs(nz))
+    ranks = rankdata(np.abs(nz))  # midranks: sums in halves, compared as integers
     fav = _side(int(round(ranks[nz > 0].sum() * 2)), int(round(ranks[nz < 0].sum() * 2)), float(per.mean()))
     note = pc.power_note("RaGNNarok", "Naive", 100, " points").strip("[]")
     return Verdict(dataset, GROUP, "trials", context, "RaGNNarok re-acquires more often than Naive",
@@ -205,10 +205,13 @@ _HOLDS = {"holds": "yes", "is reversed": "no", "points the paper's way, not sign
 def _env_verdicts(dataset: str, t: pd.DataFrame) -> list[Verdict]:
     out = []
     for r in t[t.group == GROUP].itertuples():
-        m = next(((pat.match(str(r.claim)), f) for pat, f in _ENV_CLAIMS if pat.match(str(r.claim))), None)
-        if m is None:
+        for pattern, words in _ENV_CLAIMS:
+            m = pattern.match(str(r.claim))
+            if m:
+                context, claim = words(m)
+                break
+        else:  # a claim of another kind: not a headline
             continue
-        context, claim = m[1](m[0])
         n = int(r.environments)
         if not np.isfinite(r.sign_test_p):
             out.append(Verdict(dataset, GROUP, "environments", context, claim, "not tested", "neither", 0, 0, n,
@@ -222,10 +225,10 @@ def _env_verdicts(dataset: str, t: pd.DataFrame) -> list[Verdict]:
             note.append(f"power: {n} environments detect |RaGNNarok - Naive| >= "
                         f"{(100 if higher else 1) * r.detectable_difference:.2g}{' points' if higher else ' m'} at 80 %")
         flagged = getattr(r, "environments_with_flagged_maps", np.nan)
-        if isinstance(r.verdict_with_flagged_maps if hasattr(r, "verdict_with_flagged_maps") else None, str) \
-                and np.isfinite(flagged) and int(flagged) != n:
+        with_flagged = getattr(r, "verdict_with_flagged_maps", None)
+        if isinstance(with_flagged, str) and np.isfinite(flagged) and int(flagged) != n:
             note.append(f"with the flagged maps' environments included ({int(flagged)}): "
-                        f"{_HOLDS.get(r.verdict_with_flagged_maps, r.verdict_with_flagged_maps)}")
+                        f"{_HOLDS.get(with_flagged, with_flagged)}")
         out.append(Verdict(dataset, GROUP, "environments", context, claim, _answer(r.sign_test_p < ALPHA, fav), fav,
                            int(r.ragnnarok_better), int(r.naive_better), n, "sign test", float(r.sign_test_p),
                            note="; ".join(note)))
