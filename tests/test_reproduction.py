@@ -84,6 +84,7 @@ def test_verdict_lines_keep_direction_and_significance_and_drop_digits():
     assert verdict_lines(a) == verdict_lines(b) != verdict_lines(c)
     assert verdict_lines("| table | row 0.5 |\nplain text significant") == []
     assert verdict_lines(f"# r\n\n## Summary\n\n{a}\n\n## Dataset\n\n{c}\n") == verdict_lines(c)
+    assert verdict_lines(f"# r\n\n## Summary\n\n{a}\n\n## Dataset\n\n{c}\n", summary=True) == verdict_lines(a + "\n" + c)
 
 
 def test_a_metric_one_run_never_records_is_reported_apart_and_a_lost_value_fails(other, tmp_path):

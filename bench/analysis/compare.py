@@ -191,13 +191,14 @@ SENSITIVE_SPREAD_SHARE = 2.0
 SPREAD_SHARE = 0.0
 
 
-def verdict_lines(report: str) -> list[str]:
+def verdict_lines(report: str, summary: bool = False) -> list[str]:
     """The report's verdicts outside its Summary (each claim's direction and significance), numbers
     replaced by ``#``: two runs that draw the same conclusions give the same list, whatever their
-    digits. The Summary's verdicts are compared structured (:func:`summary_verdicts`)."""
+    digits. The Summary's verdicts are compared structured (:func:`summary_verdicts`); ``summary``:
+    its lines too (a folder with neither ``verdicts.csv`` nor the tables they are drawn from)."""
     from bench.analysis.verdicts import summary_span
 
-    start, end = summary_span(report)
+    start, end = (0, 0) if summary else summary_span(report)
     out = []
     for line in (report[:start] + report[end:]).splitlines():
         s = line.strip()
@@ -234,7 +235,8 @@ def compare_verdicts(run_dir: str | Path, reference_dir: str | Path) -> VerdictC
     from collections import Counter
 
     def of(d: Path) -> Counter:
-        return Counter(summary_verdicts(d) + verdict_lines((Path(d) / "report.md").read_text()))
+        structured = summary_verdicts(d)  # none: a folder without the files they come from; its Summary's lines
+        return Counter(structured + verdict_lines((Path(d) / "report.md").read_text(), summary=not structured))
 
     a, b = of(Path(run_dir)), of(Path(reference_dir))
     return VerdictComparison(sum((a & b).values()), sorted((a - b).elements()), sorted((b - a).elements()))
