@@ -7,6 +7,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from bench.run.report_inputs import MissingInput
@@ -72,3 +73,23 @@ def test_a_missing_input_is_named_and_an_edited_one_refused(quick_copy):
     with pytest.raises(ValueError, match=rf"{cell.name}: .*; a report is rebuilt only from files as the run wrote them"):
         rebuild_report(quick_copy, base=ROOT, progress=False)
     assert cell.read_bytes() == cut and not (quick_copy / "inputs" / "quarantine").exists()
+
+
+def test_arrays_the_cache_did_not_have_are_absent_in_a_rebuild_too(tmp_path):
+    """The report reads on where the cache had no arrays for a key; the rebuild gives it the same
+    None (recorded), and a key never read raises naming it."""
+    from bench.cache import Cache
+    from bench.run.report_inputs import FolderInputs, RecordingInputs
+
+    cache = Cache(tmp_path / "cache")
+    cache.put_arrays("cells", "k1", x=np.arange(3))
+    rec = RecordingInputs(tmp_path / "run", cache, tmp_path / "maps", [])
+    assert rec.get_arrays("cells", "k1")["x"].tolist() == [0, 1, 2] and rec.get_arrays("cells", "k2") is None
+    rec.close()
+    back = FolderInputs(tmp_path / "run")
+    assert back.get_arrays("cells", "k1")["x"].tolist() == [0, 1, 2] and back.get_arrays("cells", "k2") is None
+    with pytest.raises(MissingInput, match=r"cells arrays k3 is not in inputs/ \(inputs/cells/k3/k3\.npz\)"):
+        back.get_arrays("cells", "k3")
+    maps = back.maps_dir
+    back.close()
+    assert not maps.exists()

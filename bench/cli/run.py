@@ -354,8 +354,9 @@ def report_cmd(run_dir: Path = typer.Argument(..., help="A finished run's folder
                base: Optional[Path] = typer.Option(None, help="The matrix's folder its relative paths resolve against "
                                                    "(default: inferred from where RUN_DIR lies under its config's "
                                                    "results_dir; give it for a folder copied elsewhere).")) -> None:
-    """Write a finished run's report.md, tables and figures again from its folder (cell records,
-    config, sequences, latency rows) and the cache its config names; no cell is computed."""
+    """Write a finished run's report.md, tables and figures again from its folder alone (cell records,
+    config, sequences, latency rows, and inputs/: what its report read); no cache, dataset or maps
+    folder is read and no cell is computed."""
     from bench.workflows.matrix import rebuild_report
 
     typer.echo(f"wrote {rebuild_report(run_dir, base)}")

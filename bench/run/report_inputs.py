@@ -27,6 +27,7 @@ from __future__ import annotations
 import hashlib
 import shutil
 import tempfile
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -105,11 +106,10 @@ class _Store(Cache):
 
     def put_arrays(self, stage: str, key: str, **arrays: NDArray) -> Path:
         import io
+        import zipfile
 
         from bench.cache import _DIGEST_ARRAY, arrays_digest
         from ragnnarok.data.atomic import atomic_write_bytes
-
-        import zipfile
 
         p = self._write_path(stage, key, "npz")
         arrays = {k: np.asarray(v) for k, v in arrays.items()}
@@ -158,7 +158,9 @@ class RecordingInputs:
 
     def get_arrays(self, stage: str, key: str) -> dict[str, NDArray] | None:
         a = self.cache.get_arrays(stage, key)
-        if a is not None and not self.local.path(stage, key, "npz").exists():
+        if a is None:  # the report goes on without them; a rebuild must too
+            self.local.put_json("absent", f"{stage}-{key}", {"stage": stage, "key": key})
+        elif not self.local.path(stage, key, "npz").exists():
             self.local.put_arrays(stage, key, **a)
         return a
 
@@ -229,6 +231,7 @@ class FolderInputs:
                                "reads: rerun its matrix; the cache makes that cheap)")
         self.local = _Store(self.dir)
         self.maps_dir = Path(tempfile.mkdtemp(prefix="ragnnarok-report-maps-"))  # the maps' files, written back
+        self._cleanup = weakref.finalize(self, shutil.rmtree, self.maps_dir, True)  # also where a report fails
         for f in sorted((self.dir / "maps").rglob("*.npz")):
             a = self.local.get_arrays("maps", f.stem)
             for i, name in enumerate(a["names"]):
@@ -244,7 +247,11 @@ class FolderInputs:
         return a
 
     def get_arrays(self, stage: str, key: str) -> dict[str, NDArray] | None:
-        return self.local.get_arrays(stage, key)
+        """The arrays the run's report read, or None where the cache had none for it then."""
+        a = self.local.get_arrays(stage, key)
+        if a is None and self.local.get_json("absent", f"{stage}-{key}") is None:
+            self._need(stage, key, f"{stage} arrays {key}")
+        return a
 
     def sequence(self, ref: Any) -> SequenceView:
         a = self._need("sequences", _digest(ref.name), f"sequence {ref.name}")
@@ -282,4 +289,4 @@ class FolderInputs:
         return self._records[k]
 
     def close(self) -> None:
-        shutil.rmtree(self.maps_dir, ignore_errors=True)
+        self._cleanup()
