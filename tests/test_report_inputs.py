@@ -45,7 +45,21 @@ def quick_copy(tmp_path, monkeypatch):
     return run
 
 
+def _same_cpu_kind_as(run: Path) -> bool:
+    """Whether this machine's CPU kind and numpy dispatch are those the run was made with (the
+    report's own arithmetic, means over frames for one, rounds by them: decision 0022)."""
+    import json
+
+    from ragnnarok.hardware import cpu_kind, numpy_dispatch
+
+    m = json.loads((run / "environment.json").read_text()).get("machine", {})
+    return (m.get("cpu_kind"), m.get("numpy_dispatch")) == (cpu_kind(), numpy_dispatch())
+
+
 def test_the_committed_quick_report_is_rebuilt_byte_for_byte_from_its_folder(quick_copy):
+    """Byte for byte on the CPU kind the run was made on; on another, the same files and the same
+    verdicts (the tables' last digits may round otherwise there)."""
+    from bench.analysis.compare import compare_verdicts
     from bench.workflows.matrix import rebuild_report
 
     before = _files(quick_copy)
@@ -53,7 +67,11 @@ def test_the_committed_quick_report_is_rebuilt_byte_for_byte_from_its_folder(qui
     rebuild_report(quick_copy, base=ROOT, progress=False)
     after = _files(quick_copy)
     assert sorted(after) == sorted(before)
-    assert [k for k in before if before[k] != after[k]] == []
+    if _same_cpu_kind_as(QUICK):
+        assert [k for k in before if before[k] != after[k]] == []
+    else:
+        v = compare_verdicts(quick_copy, QUICK)
+        assert v.same and v.compared > 50, (v.only_run, v.only_reference)
 
 
 def test_a_missing_input_is_named_and_an_edited_one_refused(quick_copy):
