@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from bench.run.report_inputs import read_beside
 from ragnnarok.eval.table2 import PAPER_TABLE2
 
 #: How far (as a factor, either way) a baseline's ratio to Naive may be from its paper's and still
@@ -27,12 +28,7 @@ FACTOR = 2.0
 BASELINE_ROWS = {"radcloud": "RadCloud", "radarhd": "RadarHD"}
 
 
-def _beside(path: Path | str, name: str) -> str | None:
-    f = Path(path).parent / name
-    return f.read_text() if f.exists() else None
-
-
-def _train_samples(paths: list[Path], read: Callable[[Path, str], str | None] = _beside) -> int | None:
+def _train_samples(paths: list[Path], read: Callable[[Path, str], str | None] = read_beside) -> int | None:
     for p in paths:
         s = read(p, "summary.json")
         if s is not None:
@@ -44,7 +40,7 @@ def _train_samples(paths: list[Path], read: Callable[[Path, str], str | None] = 
 
 
 def strength_labels(t2: pd.DataFrame | None, artifact_paths: dict[str, list[Path]],
-                    read: Callable[[Path, str], str | None] = _beside) -> dict[str, str]:
+                    read: Callable[[Path, str], str | None] = read_beside) -> dict[str, str]:
     """``{front-end label: "under-trained: N samples (why)"}`` for every baseline whose Table II
     quality relative to Naive is outside its paper's by more than :data:`FACTOR`. ``read(path,
     name)``: the text of the file ``name`` beside a model file (its training record), or None."""

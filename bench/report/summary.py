@@ -27,11 +27,13 @@ def figure_line(run_dir: Path, datasets: list[str]) -> str | None:
     return f"![convergence basin]({ds}/basin.png)" if ds else None
 
 
-def summary_lines(run_dir: Path, datasets: list[str], control: str | None) -> list[str]:
+def summary_lines(run_dir: Path, datasets: list[str], control: str | None,
+                  cells: pd.DataFrame | None = None) -> list[str]:
     """The Summary section of the run in ``run_dir`` (its datasets' sections written), and its
-    ``verdicts.csv``; no lines (and no file) where no dataset has a headline claim."""
+    ``verdicts.csv``; no lines (and no file) where no dataset has a headline claim. ``cells``: its
+    ``cells.csv``, where the caller has read it."""
     run_dir = Path(run_dir)
-    cells = pd.read_csv(run_dir / "cells.csv", low_memory=False)
+    cells = pd.read_csv(run_dir / "cells.csv", low_memory=False) if cells is None else cells
     verdicts = [v for ds in datasets if (run_dir / ds).is_dir() for v in dataset_verdicts(run_dir, ds, cells)]
     if not verdicts:
         return []
@@ -68,7 +70,7 @@ def rewrite_summary(run_dir: Path, control: str | None) -> list[Path]:
     start, end = summary_span(text)
     if start == end:
         return []
-    datasets = list(dict.fromkeys(pd.read_csv(run_dir / "cells.csv", usecols=["dataset"]).dataset.astype(str)))
-    lines = summary_lines(run_dir, datasets, control)
+    cells = pd.read_csv(run_dir / "cells.csv", low_memory=False)
+    lines = summary_lines(run_dir, list(dict.fromkeys(cells.dataset.astype(str))), control, cells)
     atomic_write_text(report, text[:start] + "\n".join(lines) + ("\n" if lines else "") + text[end:])
     return [report] + ([run_dir / FILE] if lines else [])

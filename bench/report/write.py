@@ -36,7 +36,7 @@ from ragnnarok.eval.pointcloud import DetectionCounts, FrameMetrics
 from ragnnarok.eval.table2 import CONVENTIONS as PC_CONVENTIONS
 from bench.report.metrics_section import registered_section
 from bench.report.summary import summary_lines
-from bench.run.report_inputs import FolderInputs, RecordingInputs
+from bench.run.report_inputs import FolderInputs, RecordingInputs, read_beside
 from ragnnarok.eval.table2 import GROUP_LIST_PREFIX, PointCloudRecord, aggregate as aggregate_pointclouds, fmt_number
 from ragnnarok.eval.table2 import ordering_checks as t2_checks, write_reports as write_table2
 
@@ -290,7 +290,7 @@ def training_notes(artifact_paths: dict[str, list[Path]], read: Any = None) -> l
     """Where each model front end's weights come from (``artifact_paths``: per front-end label,
     the files it loads): training environments and budget. ``read(path, name)``: the text of the
     file ``name`` beside ``path`` or None (default: read it there)."""
-    read = read or _beside
+    read = read or read_beside
     notes = []
     for label, paths in artifact_paths.items():
         for p in paths:
@@ -313,11 +313,6 @@ def training_notes(artifact_paths: dict[str, list[Path]], read: Any = None) -> l
                          f"{summ.get('train_graphs', summ.get('train_samples', '?'))} training samples; {plateau}. "
                          f"Command: `{cmd}`.")
     return notes
-
-
-def _beside(path: Path | str, name: str) -> str | None:
-    f = Path(path).parent / name
-    return f.read_text() if f.exists() else None
 
 
 def latency_table(cfg: MatrixConfig, run_dir: Path) -> list[str]:
@@ -466,7 +461,8 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
     lines += _status_lines(records, summary) + _real_log_lines(records, cfg, run_dir)
     ctx = _Context(run_dir, cfg, records, {r.name: r for r in refs}, inputs, artifact_paths)
     verdicts = _Verdicts()
-    for ds in tqdm(_report_datasets(cfg, records), desc="report", disable=not progress or not sys.stderr.isatty()):
+    datasets = _report_datasets(cfg, records)
+    for ds in tqdm(datasets, desc="report", disable=not progress or not sys.stderr.isatty()):
         lines += _dataset_lines(ds, [r for r in refs if r.dataset == ds.name], ctx, verdicts)
     if cfg.latency.enabled:
         lines += ["## Inference time (Table I): [`md`](table1.md), [`csv`](table1.csv), [`tex`](table1.tex)", ""]
@@ -476,7 +472,7 @@ def write_report(run_dir: Path, cfg: MatrixConfig, records: list[dict[str, Any]]
         lines += ["## Compute time", ""] + ct + [""]
     lines += _citing_lines(cfg, artifact_paths, verdicts, inputs)
     inputs.close()
-    lines[summary_at:summary_at] = summary_lines(run_dir, [d.name for d in _report_datasets(cfg, records)], cfg.control)
+    lines[summary_at:summary_at] = summary_lines(run_dir, [d.name for d in datasets], cfg.control)
     atomic_write_text(run_dir / "report.md", "\n".join(lines) + "\n")
     return run_dir / "report.md"
 

@@ -25,15 +25,16 @@ def _sha(p: Path) -> str:
     return h.hexdigest()
 
 
-#: Folders of a run that a committed copy may not carry (git-ignored but for the quick run: the
-#: per-cell records, the report's inputs, whose entries verify themselves, and the trajectory
-#: exports, rebuilt by every run): the manifest leaves them out.
-NOT_COMMITTED = ("cells", "inputs", "trajectories")
+#: What a committed copy of a run may not carry (git-ignored but for the quick run), so the manifest
+#: leaves it out: the top-level per-cell records and report inputs (whose entries verify
+#: themselves), and the trajectory exports of any dataset (rebuilt by every run).
+NOT_COMMITTED = ("cells", "inputs")
+EXPORTS = "trajectories"
 
 
 def _tracked(rel: str) -> bool:
     parts = rel.split("/")
-    return parts[-1] != MANIFEST and not (parts[0] in NOT_COMMITTED[:2] or NOT_COMMITTED[2] in parts[:-1])
+    return parts[-1] != MANIFEST and not (parts[0] in NOT_COMMITTED or EXPORTS in parts[:-1])
 
 
 def _files(run_dir: Path) -> list[Path]:

@@ -82,21 +82,45 @@ def _record_key(path: str | Path, name: str) -> str:
     return "/".join(Path(path).parts[-3:]) + "::" + name
 
 
-class _Recorded(dict):
-    """Frames read from a list, recorded by index."""
+def read_beside(path: str | Path, name: str) -> str | None:
+    """The text of the file ``name`` in the folder of ``path`` (a model file's training record), or None."""
+    f = Path(path).parent / name
+    return f.read_text() if f.exists() else None
+
+
+class _Recorded:
+    """A list of frames whose frames read are kept (``read``: index -> frame)."""
 
     def __init__(self, frames: Any) -> None:
-        super().__init__()
-        self._frames = frames
+        self._frames, self.read = frames, {}
 
     def __getitem__(self, i: int) -> NDArray:
         i = int(i)
-        if i not in self:
-            super().__setitem__(i, np.asarray(self._frames[i]))
-        return super().__getitem__(i)
+        if i not in self.read:
+            self.read[i] = np.asarray(self._frames[i])
+        return self.read[i]
 
     def __len__(self) -> int:
         return len(self._frames)
+
+
+class _Frames:
+    """Frames stored by :func:`_packed` under ``name``, by their index in the sequence; one never
+    stored raises :class:`MissingInput` naming ``what``."""
+
+    def __init__(self, a: dict[str, NDArray], name: str, n_frames: int, what: str) -> None:
+        self._at = {int(i): k for k, i in enumerate(a[f"{name}_index"])}
+        self._values, self._offsets = a[f"{name}_values"], a[f"{name}_offsets"]
+        self._n, self._what = n_frames, what
+
+    def __getitem__(self, i: int) -> NDArray:
+        if int(i) not in self._at:
+            raise MissingInput(f"{self._what}: frame {i} is not in {FOLDER}/")
+        k = self._at[int(i)]
+        return self._values[self._offsets[k]:self._offsets[k + 1]]
+
+    def __len__(self) -> int:
+        return self._n
 
 
 class _Store(Cache):
@@ -188,35 +212,34 @@ class RecordingInputs:
         return CloudView(a.get("evaluated"), frame)
 
     def training_record(self, path: str | Path, name: str) -> str | None:
-        f = Path(path).parent / name
-        text = f.read_text() if f.exists() else None
+        text = read_beside(path, name)
         self._records[_record_key(path, name)] = text
         return text
 
     def close(self) -> None:
         """Write the sequences, clouds and training records served so far."""
         for name, (s, lidar) in self._sequences.items():
-            idx = np.array(sorted(dict.keys(lidar)), np.int64)
-            frames = [dict.__getitem__(lidar, i) for i in idx]
             self.local.put_arrays("sequences", _digest(name), name=np.array(name), t=np.asarray(s.t),
-                                  pose_gt=np.asarray(s.pose_gt), n_frames=np.int64(s.n_frames), lidar_index=idx,
-                                  **_packed("lidar", frames))
+                                  pose_gt=np.asarray(s.pose_gt), n_frames=np.int64(s.n_frames),
+                                  **_packed("lidar", lidar.read))
         for key, (a, asked) in self._clouds.items():
-            idx = np.array(sorted(asked), np.int64)
             ev = a.get("evaluated")
-            self.local.put_arrays("clouds", key, frame_index=idx, has_evaluated=np.bool_(ev is not None),
-                                  evaluated=np.asarray(ev if ev is not None else np.zeros(0, bool)),
-                                  **_packed("frame", [a["values"][a["offsets"][i]:a["offsets"][i + 1]] for i in idx]))
+            packed = _packed("frame", {i: a["values"][a["offsets"][i]:a["offsets"][i + 1]] for i in asked})
+            self.local.put_arrays("clouds", key, frame_index=packed.pop("frame_index"),
+                                  has_evaluated=np.bool_(ev is not None),
+                                  evaluated=np.asarray(ev if ev is not None else np.zeros(0, bool)), **packed)
         if self._records:
             self.local.put_json("records", "training", {"records": self._records})
 
 
-def _packed(name: str, frames: list[NDArray]) -> dict[str, NDArray]:
-    """Ragged frames as ``<name>_values`` (their rows stacked) and ``<name>_offsets``."""
-    offsets = np.zeros(len(frames) + 1, np.int64)
-    offsets[1:] = np.cumsum([len(f) for f in frames])
-    values = np.concatenate(frames) if frames else np.zeros((0, 2), np.float32)
-    return {f"{name}_values": values, f"{name}_offsets": offsets}
+def _packed(name: str, frames: dict[int, NDArray]) -> dict[str, NDArray]:
+    """Frames by index as ``<name>_index`` (sorted), ``<name>_values`` (their rows stacked) and
+    ``<name>_offsets`` (read back by :class:`_Frames`)."""
+    idx = np.array(sorted(frames), np.int64)
+    offsets = np.zeros(len(idx) + 1, np.int64)
+    offsets[1:] = np.cumsum([len(frames[i]) for i in idx])
+    values = np.concatenate([frames[i] for i in idx]) if len(idx) else np.zeros((0, 2), np.float32)
+    return {f"{name}_index": idx, f"{name}_values": values, f"{name}_offsets": offsets}
 
 
 class FolderInputs:
@@ -255,32 +278,13 @@ class FolderInputs:
 
     def sequence(self, ref: Any) -> SequenceView:
         a = self._need("sequences", _digest(ref.name), f"sequence {ref.name}")
-        index = {int(i): k for k, i in enumerate(a["lidar_index"])}
-        off, vals = a["lidar_offsets"], a["lidar_values"]
-
-        class Lidar:
-            def __getitem__(self, i: int) -> NDArray:
-                if int(i) not in index:
-                    raise MissingInput(f"{ref.name}: lidar frame {i} is not in {FOLDER}/")
-                k = index[int(i)]
-                return vals[off[k]:off[k + 1]]
-
-            def __len__(self) -> int:
-                return int(a["n_frames"])
-
-        return SequenceView(ref.name, a["t"], a["pose_gt"], int(a["n_frames"]), Lidar())
+        n = int(a["n_frames"])
+        return SequenceView(ref.name, a["t"], a["pose_gt"], n, _Frames(a, "lidar", n, f"{ref.name}: lidar"))
 
     def clouds(self, key: str) -> CloudView:
         a = self._need("clouds", key, f"front-end output {key}")
-        index = {int(i): k for k, i in enumerate(a["frame_index"])}
-
-        def frame(i: int) -> NDArray:
-            if int(i) not in index:
-                raise MissingInput(f"front-end output {key}: frame {i} is not in {FOLDER}/")
-            k = index[int(i)]
-            return a["frame_values"][a["frame_offsets"][k]:a["frame_offsets"][k + 1]]
-
-        return CloudView(a["evaluated"] if bool(a["has_evaluated"]) else None, frame)
+        frames = _Frames(a, "frame", len(a["frame_index"]), f"front-end output {key}")
+        return CloudView(a["evaluated"] if bool(a["has_evaluated"]) else None, frames.__getitem__)
 
     def training_record(self, path: str | Path, name: str) -> str | None:
         k = _record_key(path, name)
